@@ -1,0 +1,81 @@
+// A scenario: one run's world and mission (README "Scenario format"). Loaded from YAML and
+// validated; an invalid scenario is an Error naming the file and the key.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "core/result.hpp"
+
+namespace pp::scenario {
+
+enum class Mission { hospital, escape, drive };
+
+struct Box {        // an unknown static obstacle
+  Pose2 pose;       // centre and orientation, map frame
+  double length = 0.4;  // along the box's x
+  double width = 0.4;
+};
+
+struct Actor {      // the original simulator's moving object
+  double length = 0.3;
+  double width = 0.3;
+  double velocity = 0.5;       // m/s
+  double trigger_radius = 1.0; // starts when the robot centre comes within this distance
+  bool repeat = false;         // shuttle back and forth
+  Pose2 init_pose;
+  Pose2 final_pose;
+};
+
+struct Person {     // a walking person: a disc following waypoints in a loop
+  double radius = 0.2;
+  double velocity = 0.5;
+  double start_s = 0.0;
+  std::vector<Vec2> waypoints;
+};
+
+struct DoorEvent {
+  int index = 0;                      // map door index
+  std::optional<double> closed_from_s;  // closed from then on
+  std::optional<double> open_from_s;    // open from then on (a door closed at start opens)
+  bool closed_at_start = false;
+};
+
+enum class FaultKind {
+  laser_dropout, frozen_scan, bad_ranges, odom_jump, wheel_slip, controller_stall,
+  controller_kill, absurd_command, person_in_front, box_in_path, clock_jump,
+};
+
+struct Fault {
+  FaultKind kind = FaultKind::laser_dropout;
+  double from_s = 0.0;
+  double to_s = 0.0;
+  double magnitude = 0.0;     // kind-specific (jump size m, slip factor, NaN fraction...)
+};
+
+struct Scenario {
+  std::string source;          // the file, for messages
+  std::string map_path;        // resolved absolute path
+  Mission mission = Mission::hospital;
+  std::vector<int> cabinets;   // hospital visit order
+  bool random_start = false;   // uniform in start_area, any heading (drawn from seed)
+  Pose2 start;                 // map frame (when not random)
+  std::optional<Segment> finish_line;  // escape
+  double time_limit_s = 600.0;
+  uint64_t seed = 1;
+  std::vector<Box> boxes;
+  std::vector<Actor> actors;
+  std::vector<Person> people;
+  std::vector<DoorEvent> doors;
+  std::vector<Fault> faults;
+};
+
+// Parses scenario YAML text; relative map paths resolve against `scenario_dir`, then `maps_dir`.
+Result<Scenario> parseScenario(const std::string& yaml_text, const std::string& source,
+                               const std::string& scenario_dir, const std::string& maps_dir);
+Result<Scenario> loadScenario(const std::string& path, const std::string& maps_dir);
+
+}  // namespace pp::scenario
