@@ -9,7 +9,7 @@ namespace pp {
 constexpr double kPi = 3.14159265358979323846;
 
 // Wraps an angle to (-pi, pi].
-inline double wrapAngle(double a) noexcept {
+inline double wrap_angle(double a) noexcept {
   a = std::fmod(a + kPi, 2.0 * kPi);
   if (a <= 0.0) a += 2.0 * kPi;
   return a - kPi;
@@ -43,11 +43,11 @@ inline Vec2 position(const Pose2& p) noexcept { return {p.x, p.y}; }
 // a ⊕ b: b expressed in a's frame, returned in a's parent frame.
 inline Pose2 compose(const Pose2& a, const Pose2& b) noexcept {
   const Vec2 t = rotate({b.x, b.y}, a.theta);
-  return {a.x + t.x, a.y + t.y, wrapAngle(a.theta + b.theta)};
+  return {a.x + t.x, a.y + t.y, wrap_angle(a.theta + b.theta)};
 }
 inline Pose2 inverse(const Pose2& a) noexcept {
   const Vec2 t = rotate({-a.x, -a.y}, -a.theta);
-  return {t.x, t.y, wrapAngle(-a.theta)};
+  return {t.x, t.y, wrap_angle(-a.theta)};
 }
 // The point p (in a's frame) in a's parent frame.
 inline Vec2 transform(const Pose2& a, Vec2 p) noexcept { return position(a) + rotate(p, a.theta); }

@@ -43,17 +43,17 @@ struct Map {
 };
 
 // Parses map JSON text; `source` names it in error messages.
-Result<Map> parseMap(const std::string& json_text, const std::string& source);
+Result<Map> parse_map(const std::string& json_text, const std::string& source);
 // Reads and parses a file.
-Result<Map> loadMap(const std::string& path);
+Result<Map> load_map(const std::string& path);
 
 // True when p is inside the cabinet's visit square (the square in front of its front segment).
-bool inVisitSquare(const Cabinet& cabinet, Vec2 p);
+bool in_visit_square(const Cabinet& cabinet, Vec2 p);
 
 // Every segment that is solid in the static map: walls and cabinet sides (doors excluded).
-std::vector<Segment> staticSegments(const Map& map);
+std::vector<Segment> static_segments(const Map& map);
 // Door outlines as segments (solid only while the door is closed).
-std::vector<Segment> doorSegments(const Map& map, int door_index);
+std::vector<Segment> door_segments(const Map& map, int door_index);
 
 // An occupancy raster of the static map. Cell (row, col) covers
 // x in [origin_x + col*res, +res), y in [origin_y + row*res, +res). 1 = occupied, 0 = free.

@@ -14,7 +14,7 @@ struct Header {
 
 // Copies a C string into a fixed buffer, always terminated.
 template <std::size_t N>
-inline void copyText(char (&dst)[N], const char* src) noexcept {
+inline void copy_text(char (&dst)[N], const char* src) noexcept {
   std::strncpy(dst, src, N - 1);
   dst[N - 1] = '\0';
 }

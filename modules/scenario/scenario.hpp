@@ -74,8 +74,8 @@ struct Scenario {
 };
 
 // Parses scenario YAML text; relative map paths resolve against `scenario_dir`, then `maps_dir`.
-Result<Scenario> parseScenario(const std::string& yaml_text, const std::string& source,
+Result<Scenario> parse_scenario(const std::string& yaml_text, const std::string& source,
                                const std::string& scenario_dir, const std::string& maps_dir);
-Result<Scenario> loadScenario(const std::string& path, const std::string& maps_dir);
+Result<Scenario> load_scenario(const std::string& path, const std::string& maps_dir);
 
 }  // namespace pp::scenario
