@@ -9,6 +9,7 @@
 #include "msgs/laser_scan.hpp"
 #include "msgs/mission_event.hpp"
 #include "msgs/nav_goal.hpp"
+#include "msgs/nav_status.hpp"
 #include "msgs/obstacles.hpp"
 #include "msgs/odometry.hpp"
 #include "msgs/path.hpp"
@@ -39,6 +40,7 @@ constexpr Topic<PoseEstimate> kPose{"localization/pose"};
 constexpr Topic<Obstacles> kObstacles{"world/obstacles"};
 constexpr Topic<NavGoal> kGoal{"mission/goal"};
 constexpr Topic<Path> kPath{"planning/path"};
+constexpr Topic<NavStatus> kNavStatus{"control/status"};
 constexpr Topic<BaseCommand> kCommandRequest{"control/cmd"};  // controller -> safety
 constexpr Topic<SafetyStatus> kSafetyStatus{"safety/status"};
 constexpr Topic<MissionEvent> kMissionEvent{"mission/event"}; // queued
