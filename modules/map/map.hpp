@@ -11,7 +11,8 @@
 
 namespace pp::map {
 
-// A closed polygon given as segments (first segment first, in file order).
+// A closed polygon given as segments (first segment first, in file order). The loader orients the
+// sides so that each one ends where the next begins (the file may give either direction per pair).
 struct Polygon {
   std::vector<Segment> sides;
 };
@@ -21,7 +22,8 @@ struct Cabinet {
   Polygon shape;          // shape.sides[0] is the front
   Vec2 centre;            // mean of the polygon's corners
   Vec2 front_mid;         // midpoint of the front segment
-  Vec2 outward;           // unit vector from the cabinet out through its front
+  Vec2 outward;           // unit vector from the cabinet out through its front: the front's normal
+                          // on the polygon's outside (equal to centre->front_mid for a rectangle)
   double front_length = 0.0;
   // The visit target: centre of the square in front of the front segment (side = front length),
   // heading facing the cabinet (opposite to outward).
@@ -47,8 +49,22 @@ Result<Map> parse_map(const std::string& json_text, const std::string& source);
 // Reads and parses a file.
 Result<Map> load_map(const std::string& path);
 
+// Writes a map in the course's JSON format (points deduplicated, one item per line); parse_map of
+// the result gives the same geometry back.
+std::string to_json(const Map& map);
+
+// The corners of a polygon in order (sides[i].a).
+std::vector<Vec2> corners(const Polygon& polygon);
+// Signed area (positive when the corners run counter-clockwise).
+double signed_area(const Polygon& polygon);
+// Derives a cabinet's data from its closed polygon (front first, sides chained, non-zero area).
+Cabinet make_cabinet(int index, const Polygon& shape);
+
 // True when p is inside the cabinet's visit square (the square in front of its front segment).
+// Boundaries count as inside.
 bool in_visit_square(const Cabinet& cabinet, Vec2 p);
+// The visit square's corners: front.a, front.b, then the two corners at front_length outward.
+std::vector<Vec2> visit_square(const Cabinet& cabinet);
 
 // Every segment that is solid in the static map: walls and cabinet sides (doors excluded).
 std::vector<Segment> static_segments(const Map& map);
@@ -57,6 +73,10 @@ std::vector<Segment> door_segments(const Map& map, int door_index);
 
 // An occupancy raster of the static map. Cell (row, col) covers
 // x in [origin_x + col*res, +res), y in [origin_y + row*res, +res). 1 = occupied, 0 = free.
+// origin = (min_x - padding, min_y - padding); cols = floor((max_x - min_x + 2 padding) / res) + 1
+// (rows likewise), so the far edge is inside. A coordinate within 1e-9 cells below a cell boundary
+// counts as on it (0.3 / 0.1 is cell 3). Every cell a segment passes through is occupied
+// (4-connected grid traversal).
 struct Raster {
   double origin_x = 0.0;
   double origin_y = 0.0;
@@ -68,5 +88,9 @@ struct Raster {
 // Rasterises every static segment (and, if include_doors, every door) with a margin of `padding_m`
 // around the map bounds.
 Raster rasterize(const Map& map, double resolution_m, double padding_m, bool include_doors);
+// Marks every cell segment s passes through (cells outside the raster are skipped).
+void rasterize_segment(Raster& raster, const Segment& s);
+// The cell index of a coordinate along one axis (may be outside the raster).
+int cell_of(double coordinate, double origin, double resolution);
 
 }  // namespace pp::map
