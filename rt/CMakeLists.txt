@@ -1,0 +1,16 @@
+# rt: the runtime (clocks, tasks, executors, histograms, logging, health) and the iceoryx bus.
+# The only place with threads and iceoryx; modules stay plain C++.
+add_library(picopilot_rt
+  bus.cpp
+  clock.cpp
+  health.cpp
+  histogram.cpp
+  lockstep_executor.cpp
+  log.cpp
+  realtime_executor.cpp
+  task.cpp
+)
+target_include_directories(picopilot_rt PUBLIC ${PICOPILOT_SOURCE_DIR})
+target_link_libraries(picopilot_rt
+  PUBLIC picopilot_msgs iceoryx_posh::iceoryx_posh iceoryx_hoofs::iceoryx_hoofs Threads::Threads
+  PRIVATE iceoryx_posh::iceoryx_posh_roudi)

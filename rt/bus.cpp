@@ -1,0 +1,238 @@
+// Starting and stopping the bus: the embedded RouDi (iceoryx single-process pattern) with our small
+// mempools, or a runtime attached to an external iox-roudi; and the checks that turn iceoryx's
+// fatal "RouDi still running" paths into plain errors before iceoryx can meet them.
+#include "rt/bus.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "iceoryx_hoofs/log/logmanager.hpp"
+#include "iceoryx_posh/iceoryx_posh_config.hpp"
+#include "iceoryx_posh/internal/roudi/roudi.hpp"
+#include "iceoryx_posh/roudi/iceoryx_roudi_components.hpp"
+#include "iceoryx_posh/runtime/posh_runtime.hpp"
+#include "iceoryx_posh/runtime/posh_runtime_single_process.hpp"
+
+namespace pp::rt {
+
+namespace {
+std::atomic<bool> g_bus_exists{false};
+std::atomic<bool> g_external_used{false};
+
+// iceoryx prints its start-up chatter ("Reserving N bytes ...", "RouDi is ready") on the standard
+// streams whatever the log level; keep it off while the bus starts.
+class QuietStreams {
+ public:
+  QuietStreams()
+      : out_(std::cout.rdbuf(nullptr)), err_(std::cerr.rdbuf(nullptr)), log_(std::clog.rdbuf(nullptr)) {}
+  ~QuietStreams() {
+    std::cout.rdbuf(out_);
+    std::cerr.rdbuf(err_);
+    std::clog.rdbuf(log_);
+    std::cout.clear();
+    std::cerr.clear();
+    std::clog.clear();
+  }
+
+ private:
+  std::streambuf* out_;
+  std::streambuf* err_;
+  std::streambuf* log_;
+};
+
+bool valid_app_name(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+std::string lock_path_for(const std::string& name) { return "/tmp/" + name + ".lock"; }
+
+// The pid holding an flock on the file with this inode, from /proc/locks (0 if not found).
+long flock_owner(ino_t inode) {
+  std::ifstream locks("/proc/locks");
+  std::string line;
+  while (std::getline(locks, line)) {
+    if (line.find("->") != std::string::npos || line.find("FLOCK") == std::string::npos) continue;
+    std::istringstream in(line);
+    std::string id, type, mode, rw, dev;
+    long pid = 0;
+    in >> id >> type >> mode >> rw >> pid >> dev;
+    const auto colon = dev.rfind(':');
+    if (colon == std::string::npos) continue;
+    if (std::strtoull(dev.c_str() + colon + 1, nullptr, 10) == inode) return pid;
+  }
+  return 0;
+}
+
+std::string process_name(long pid) {
+  std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
+  std::string name;
+  std::getline(comm, name);
+  return name;
+}
+}  // namespace
+
+const char* to_string(BusMode mode) noexcept {
+  return mode == BusMode::embedded ? "embedded" : "external";
+}
+
+std::optional<BusMode> parse_bus_mode(const std::string& text) noexcept {
+  if (text == "embedded") return BusMode::embedded;
+  if (text == "external") return BusMode::external;
+  return std::nullopt;
+}
+
+const std::vector<MemPool>& bus_mempools() {
+  // Sized for our messages (sizes without the ~40-byte chunk header): small state messages
+  // (<= 128 B), MissionEvent (~150 B), LaserScan (~4.2 KB) and Obstacles (~4.6 KB), Path (~12.4 KB).
+  // Counts cover history + every subscriber's queue + held samples + loans, with a wide margin.
+  static const std::vector<MemPool> pools = {
+      {128, 1024},
+      {256, 256},
+      {8192, 128},
+      {16384, 48},
+  };
+  return pools;
+}
+
+uint32_t mempool_for(std::size_t bytes) {
+  for (const MemPool& p : bus_mempools()) {
+    if (bytes <= p.payload_bytes) return p.payload_bytes;
+  }
+  return 0;
+}
+
+std::string roudi_lock_path() {
+  return std::string(iox::platform::IOX_LOCK_FILE_PATH_PREFIX) + iox::roudi::ROUDI_LOCK_NAME + ".lock";
+}
+
+std::optional<std::string> lock_holder(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;  // no lock file: no one has ever held it or it was removed
+  std::optional<std::string> holder;
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    if (errno == EWOULDBLOCK) {
+      struct stat st {};
+      long pid = ::fstat(fd, &st) == 0 ? flock_owner(st.st_ino) : 0;
+      if (pid == static_cast<long>(::getpid())) {
+        holder = "held by this process";
+      } else if (pid > 0) {
+        holder = "held by pid " + std::to_string(pid) + " " + process_name(pid);
+      } else {
+        holder = "held by another process";
+      }
+    }
+  } else {
+    ::flock(fd, LOCK_UN);
+  }
+  ::close(fd);
+  return holder;
+}
+
+iox::capro::ServiceDescription service_for(const char* topic_name) {
+  return {"picopilot", iox::capro::IdString_t(iox::cxx::TruncateToCapacity, topic_name), "v1"};
+}
+
+struct Bus::Embedded {
+  std::unique_ptr<iox::roudi::IceOryxRouDiComponents> components;
+  std::unique_ptr<iox::roudi::RouDi> roudi;
+  std::unique_ptr<iox::runtime::PoshRuntimeSingleProcess> runtime;
+
+  ~Embedded() {
+    QuietStreams quiet;
+    runtime.reset();
+    roudi.reset();
+    components.reset();
+  }
+};
+
+Bus::Bus(BusMode mode, std::string app_name) : mode_(mode), app_name_(std::move(app_name)) {}
+
+Bus::~Bus() {
+  embedded_.reset();
+  g_bus_exists.store(false);
+}
+
+pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app_name) {
+  if (!valid_app_name(app_name)) {
+    return pp::Error{"bus: invalid application name '" + app_name +
+                     "' (1 to 64 characters of a-z, A-Z, 0-9, '_', '-')"};
+  }
+  const std::string roudi_lock = roudi_lock_path();
+  const auto roudi_holder = lock_holder(roudi_lock);
+  if (mode == BusMode::embedded && roudi_holder) {
+    return pp::Error{"bus: another iceoryx RouDi is running on this machine (" + roudi_lock + " " +
+                     *roudi_holder + "); stop it or use --bus external"};
+  }
+  if (mode == BusMode::external && !roudi_holder) {
+    return pp::Error{"bus: no iceoryx RouDi is running on this machine (" + roudi_lock +
+                     " is not held); start one with 'iox-roudi -c config/roudi.toml' or use "
+                     "--bus embedded"};
+  }
+  if (const auto holder = lock_holder(lock_path_for(app_name))) {
+    return pp::Error{"bus: another process is already connected to iceoryx as '" + app_name + "' (" +
+                     lock_path_for(app_name) + " " + *holder + ")"};
+  }
+  if (g_bus_exists.exchange(true)) {
+    return pp::Error{"bus: a Bus already exists in this process (one per process)"};
+  }
+  if (mode == BusMode::external && g_external_used.exchange(true)) {
+    g_bus_exists.store(false);
+    return pp::Error{"bus: the external iceoryx runtime can be started once per process"};
+  }
+
+  auto& logs = iox::log::LogManager::GetLogManager();
+  logs.SetDefaultLogLevel(iox::log::LogLevel::kError, iox::log::LogLevelOutput::kHideLogLevel);
+  std::unique_ptr<Bus> bus(new Bus(mode, app_name));
+  {
+    QuietStreams quiet;
+    const iox::RuntimeName_t name(iox::cxx::TruncateToCapacity, app_name.c_str());
+    if (mode == BusMode::embedded) {
+      iox::mepoo::MePooConfig pools;
+      for (const MemPool& p : bus_mempools()) pools.addMemPool({p.payload_bytes, p.count});
+      iox::RouDiConfig_t config;
+      const auto group = iox::posix::PosixGroup::getGroupOfCurrentProcess().getName();
+      config.m_sharedMemorySegments.push_back({group, group, pools});
+      auto e = std::make_unique<Embedded>();
+      e->components = std::make_unique<iox::roudi::IceOryxRouDiComponents>(config);
+      e->roudi = std::make_unique<iox::roudi::RouDi>(
+          e->components->rouDiMemoryManager, e->components->portManager,
+          iox::roudi::RouDi::RoudiStartupParameters{iox::roudi::MonitoringMode::OFF, false});
+      e->runtime = std::make_unique<iox::runtime::PoshRuntimeSingleProcess>(name);
+      bus->embedded_ = std::move(e);
+    } else {
+      iox::runtime::PoshRuntime::initRuntime(name);
+    }
+  }
+  logs.SetDefaultLogLevel(iox::log::LogLevel::kWarn, iox::log::LogLevelOutput::kHideLogLevel);
+  return pp::Result<std::unique_ptr<Bus>>(std::move(bus));
+}
+
+bool wait_subscribed(const std::vector<const SubscriberBase*>& subscribers, int64_t timeout_ms) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (true) {
+    bool all = true;
+    for (const SubscriberBase* s : subscribers) all = all && s->subscribed();
+    if (all) return true;
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+}  // namespace pp::rt

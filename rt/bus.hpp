@@ -1,0 +1,241 @@
+// The data bus: typed, zero-copy publish/subscribe over iceoryx 2.0 (loan, publish, take).
+// One Bus per process: embedded (RouDi runs inside this process, the iceoryx single-process pattern)
+// or external (connects to an iox-roudi started with config/roudi.toml). Latest-value topics keep
+// the newest sample (publisher history 1); queued topics deliver every sample in order.
+// Real-time paths: publish, publish_in_place, update, drain, latest, age never allocate or block.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "core/result.hpp"
+#include "iceoryx_posh/popo/publisher.hpp"
+#include "iceoryx_posh/popo/subscriber.hpp"
+#include "iceoryx_posh/popo/wait_set.hpp"
+#include "msgs/topics.hpp"
+#include "rt/clock.hpp"
+
+namespace pp::rt {
+
+enum class BusMode { embedded, external };
+const char* to_string(BusMode mode) noexcept;
+std::optional<BusMode> parse_bus_mode(const std::string& text) noexcept;
+
+// One iceoryx mempool: chunks of `payload_bytes` (the message, without iceoryx's chunk header).
+struct MemPool {
+  uint32_t payload_bytes;
+  uint32_t count;
+};
+// The pools the embedded RouDi creates; config/roudi.toml lists the same for iox-roudi.
+const std::vector<MemPool>& bus_mempools();
+// Smallest pool chunk that holds `bytes` (0 if none does).
+uint32_t mempool_for(std::size_t bytes);
+
+// Who holds the iceoryx lock file `path` (default: RouDi's /tmp/iox-unique-roudi.lock), e.g.
+// "pid 1234 iox-roudi"; nothing when no one holds it.
+std::optional<std::string> lock_holder(const std::string& path);
+std::string roudi_lock_path();
+
+class Bus {
+ public:
+  // Starts the bus. Errors (never a crash or a hang): another RouDi already runs (embedded), no
+  // RouDi runs (external), another process already uses app_name, a Bus already exists here.
+  static pp::Result<std::unique_ptr<Bus>> start(BusMode mode, const std::string& app_name);
+  ~Bus();
+  Bus(const Bus&) = delete;
+  Bus& operator=(const Bus&) = delete;
+
+  BusMode mode() const noexcept { return mode_; }
+  const std::string& app_name() const noexcept { return app_name_; }
+
+ private:
+  struct Embedded;
+  Bus(BusMode mode, std::string app_name);
+
+  BusMode mode_;
+  std::string app_name_;
+  std::unique_ptr<Embedded> embedded_;
+};
+
+using WaitSet = iox::popo::WaitSet<>;
+
+// iceoryx names a topic by three strings; ours are ("picopilot", topic name, "v1").
+iox::capro::ServiceDescription service_for(const char* topic_name);
+
+template <typename T>
+class Publisher {
+  static_assert(std::is_trivially_copyable_v<T>, "bus messages must be trivially copyable");
+
+ public:
+  Publisher(Bus& bus, msgs::Topic<T> topic)
+      : topic_(topic.name), pub_(service_for(topic.name), options()) {
+    (void)bus;  // proof that the runtime exists
+  }
+
+  // Sets msg.header.seq (the caller sets header.stamp_ns) and copies msg into a loaned chunk.
+  // False if no chunk was free (the message is lost; subscribers see the sequence gap).
+  bool publish(T& msg) noexcept {
+    msg.header.seq = ++seq_;
+    auto loaned = pub_.loan();
+    if (loaned.has_error()) {
+      ++failures_;
+      return false;
+    }
+    auto& sample = loaned.value();
+    *sample.get() = msg;
+    sample.publish();
+    return true;
+  }
+
+  // Zero copy: loans a chunk holding a default T, calls fill(T&) on it, stamps seq and publishes.
+  template <typename F>
+  bool publish_in_place(F&& fill) noexcept {
+    const uint64_t seq = ++seq_;
+    auto loaned = pub_.loan();
+    if (loaned.has_error()) {
+      ++failures_;
+      return false;
+    }
+    auto& sample = loaned.value();
+    fill(*sample.get());
+    sample.get()->header.seq = seq;
+    sample.publish();
+    return true;
+  }
+
+  uint64_t sequence() const noexcept { return seq_; }  // last sequence number handed out
+  uint64_t failures() const noexcept { return failures_; }
+  bool has_subscribers() noexcept { return pub_.hasSubscribers(); }
+  const char* topic() const noexcept { return topic_; }
+
+ private:
+  static iox::popo::PublisherOptions options() {
+    iox::popo::PublisherOptions o;
+    o.historyCapacity = 1;  // a late subscriber to a latest-value topic gets the current value
+    o.subscriberTooSlowPolicy = iox::popo::ConsumerTooSlowPolicy::DISCARD_OLDEST_DATA;
+    return o;
+  }
+
+  const char* topic_;
+  iox::popo::Publisher<T> pub_;
+  uint64_t seq_ = 0;
+  uint64_t failures_ = 0;
+};
+
+enum class QueueKind {
+  latest,  // state: keep the newest; the subscriber asks for the publisher's last sample on joining
+  queued,  // events: every sample in order, up to `depth` pending; no history on joining
+};
+
+// What an executor needs from any subscriber: is a sample waiting, and a WaitSet to wake on.
+class SubscriberBase {
+ public:
+  explicit SubscriberBase(const char* topic) noexcept : topic_(topic) {}
+  virtual ~SubscriberBase() = default;
+  SubscriberBase(const SubscriberBase&) = delete;
+  SubscriberBase& operator=(const SubscriberBase&) = delete;
+
+  virtual bool has_data() const noexcept = 0;
+  // True once connected to a publisher.
+  virtual bool subscribed() const noexcept = 0;
+  // Wakes `ws` whenever a sample arrives (an event attachment; one WaitSet per subscriber).
+  virtual bool attach(WaitSet& ws) noexcept = 0;
+
+  const char* topic() const noexcept { return topic_; }
+  uint64_t received() const noexcept { return received_; }  // samples taken
+  uint64_t missed() const noexcept { return missed_; }      // sequence gaps: samples never seen
+
+ protected:
+  void note_sequence(uint64_t seq) noexcept {
+    // A sequence at or below the last one means the publisher restarted: a new stream, no gap.
+    if (last_seq_ != 0 && seq > last_seq_ + 1) missed_ += seq - last_seq_ - 1;
+    last_seq_ = seq;
+    ++received_;
+  }
+
+ private:
+  const char* topic_;
+  uint64_t last_seq_ = 0;
+  uint64_t received_ = 0;
+  uint64_t missed_ = 0;
+};
+
+template <typename T>
+class Subscriber final : public SubscriberBase {
+  static_assert(std::is_trivially_copyable_v<T>, "bus messages must be trivially copyable");
+
+ public:
+  // depth: how many samples may wait (iceoryx drops the oldest beyond it; missed() shows it).
+  Subscriber(Bus& bus, msgs::Topic<T> topic, QueueKind kind = QueueKind::latest, uint32_t depth = 1)
+      : SubscriberBase(topic.name), sub_(service_for(topic.name), options(kind, depth)) {
+    (void)bus;
+  }
+
+  // Takes everything pending and keeps the newest sample (holding its chunk, no copy).
+  // True if something new arrived.
+  bool update() noexcept {
+    bool got = false;
+    while (true) {
+      auto taken = sub_.take();
+      if (taken.has_error()) break;
+      note_sequence(taken.value()->header.seq);
+      latest_.reset();
+      latest_.emplace(std::move(taken.value()));
+      got = true;
+    }
+    return got;
+  }
+
+  // Calls on_sample(const T&) for every pending sample in order; the last becomes latest().
+  template <typename F>
+  std::size_t drain(F&& on_sample) noexcept {
+    std::size_t n = 0;
+    while (true) {
+      auto taken = sub_.take();
+      if (taken.has_error()) break;
+      note_sequence(taken.value()->header.seq);
+      on_sample(*taken.value().get());
+      latest_.reset();
+      latest_.emplace(std::move(taken.value()));
+      ++n;
+    }
+    return n;
+  }
+
+  // The newest sample taken so far; valid until the next update()/drain(). nullptr if none.
+  const T* latest() const noexcept { return latest_ ? latest_->get() : nullptr; }
+  // now - latest()->header.stamp_ns, or kNever if no sample was taken yet.
+  Nanos age(Nanos now) const noexcept {
+    return latest_ ? now - latest_->get()->header.stamp_ns : kNever;
+  }
+
+  bool has_data() const noexcept override { return sub_.hasData(); }
+  bool subscribed() const noexcept override {
+    return sub_.getSubscriptionState() == iox::SubscribeState::SUBSCRIBED;
+  }
+  bool attach(WaitSet& ws) noexcept override {
+    return !ws.attachEvent(sub_, iox::popo::SubscriberEvent::DATA_RECEIVED).has_error();
+  }
+
+ private:
+  static iox::popo::SubscriberOptions options(QueueKind kind, uint32_t depth) {
+    iox::popo::SubscriberOptions o;
+    o.queueCapacity = depth == 0 ? 1 : depth;
+    o.historyRequest = kind == QueueKind::latest ? 1 : 0;
+    o.queueFullPolicy = iox::popo::QueueFullPolicy::DISCARD_OLDEST_DATA;
+    return o;
+  }
+
+  mutable iox::popo::Subscriber<T> sub_;
+  std::optional<iox::popo::Sample<const T>> latest_;  // after sub_: released before it
+};
+
+// Waits (real time, up to timeout_ms) until every subscriber in the list is connected.
+bool wait_subscribed(const std::vector<const SubscriberBase*>& subscribers, int64_t timeout_ms);
+
+}  // namespace pp::rt

@@ -1,0 +1,117 @@
+// Executors run Tasks. RealtimeExecutor: one POSIX thread per task (SCHED_FIFO, affinity, stack,
+// mlockall), degrading to SCHED_OTHER with one warning where that is not permitted.
+// LockstepExecutor: every task in one thread on a SimClock, deterministic and as fast as the CPU
+// allows. Both keep the same per-task statistics (run_cycle in task.hpp).
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "rt/clock.hpp"
+#include "rt/task.hpp"
+
+namespace pp::rt {
+
+class Executor {
+ public:
+  virtual ~Executor() = default;
+  // Before run().
+  virtual void add(Task& task) = 0;
+  // Runs the tasks; blocks until request_stop().
+  virtual void run() = 0;
+  // Any thread (not a signal handler: set a flag there and call this from a normal thread).
+  virtual void request_stop() noexcept = 0;
+  virtual Clock& clock() = 0;
+  const std::vector<Task*>& tasks() const noexcept { return tasks_; }
+
+ protected:
+  std::vector<Task*> tasks_;
+};
+
+struct RtPolicy {
+  bool realtime = true;     // SCHED_FIFO at each task's priority; false: SCHED_OTHER, no warning
+  bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE) once per process (with realtime)
+  // Test hook: act as if sched_setscheduler/pthread_create(SCHED_FIFO) and mlockall said EPERM.
+  bool simulate_no_permission = false;
+  // Receives the (single) degradation warning and other start-up warnings; default: stderr.
+  std::function<void(const std::string&)> warn;
+};
+
+class RealtimeExecutor final : public Executor {
+ public:
+  // With a SimClock, periodic tasks sleep on simulated time (a test driver advances it) and
+  // triggered tasks poll their WaitSet every millisecond of real time.
+  explicit RealtimeExecutor(RtPolicy policy = {}, Clock& clock = monotonic_clock());
+  ~RealtimeExecutor() override;
+
+  void add(Task& task) override;
+  void run() override;
+  void request_stop() noexcept override;
+  Clock& clock() override { return clock_; }
+
+  // Real-time scheduling or memory locking was asked for and refused.
+  bool degraded() const noexcept { return degraded_.load(); }
+  // Warnings given (the degradation warning counts once however many threads were refused).
+  std::size_t warnings() const noexcept { return warnings_.load(); }
+  bool running() const noexcept { return running_.load(); }
+
+ private:
+  struct Worker;
+  void warn(const std::string& text);
+  void thread_main(Worker& w) noexcept;
+  bool sleep_to(Nanos t) noexcept;
+  int create_thread(Worker& w, bool fifo);
+
+  RtPolicy policy_;
+  Clock& clock_;
+  std::vector<std::unique_ptr<Worker>> workers_;
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> running_{false};
+  std::atomic<bool> degraded_{false};
+  std::atomic<std::size_t> warnings_{0};
+  std::mutex mutex_;
+  std::condition_variable stopped_;
+  Nanos t0_ = 0;
+};
+
+class LockstepExecutor final : public Executor {
+ public:
+  explicit LockstepExecutor(SimClock& clock) : clock_(clock) {}
+
+  void add(Task& task) override;
+  // Runs until request_stop() (from a task or another thread).
+  void run() override;
+  // Runs every release up to and including t_end, then leaves the clock at t_end. May be called
+  // repeatedly; the first call fixes the first release of every task at the clock's time then.
+  void run_until(Nanos t_end);
+  void request_stop() noexcept override {
+    stop_.store(true);
+    clock_.interrupt();
+  }
+  Clock& clock() override { return clock_; }
+  SimClock& sim_clock() noexcept { return clock_; }
+
+  // Times a triggered task still found data after kMaxRunsPerInstant event runs at one instant
+  // (a task that never takes its trigger's samples); it then waits for the next instant.
+  uint64_t livelocks() const noexcept { return livelocks_; }
+  static constexpr int kMaxRunsPerInstant = 10'000;
+
+ private:
+  void start_timers();
+  void run_instant(Nanos t);
+
+  SimClock& clock_;
+  std::vector<CycleTimer> timers_;  // parallel to tasks_
+  std::vector<std::size_t> order_;  // task indices, highest priority first, ties in add order
+  std::vector<int> event_runs_;     // per task, at the current instant
+  bool started_ = false;
+  std::atomic<bool> stop_{false};
+  uint64_t livelocks_ = 0;
+};
+
+}  // namespace pp::rt
