@@ -1,0 +1,234 @@
+// The world model's tracker (see obstacle_tracker.hpp).
+#include "obstacles/obstacle_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pp::obstacles {
+
+namespace {
+
+DoorParams door_params(const TrackerParams& p) {
+  DoorParams d = p.doors;
+  d.tolerance = p.map_tolerance;
+  return d;
+}
+
+// The static map's distance field over the area of the whole map (doors included), padded.
+DistanceGrid make_grid(const map::Map& map, const TrackerParams& p) {
+  const std::vector<Segment> solid = map::static_segments(map);
+  std::vector<Segment> all = solid;
+  for (int i = 0; i < static_cast<int>(map.doors.size()); ++i) {
+    const std::vector<Segment> d = map::door_segments(map, i);
+    all.insert(all.end(), d.begin(), d.end());
+  }
+  Vec2 lo, hi;
+  if (!segment_bounds(all, lo, hi)) return DistanceGrid{};
+  const Vec2 pad{p.grid_padding, p.grid_padding};
+  return DistanceGrid(solid, lo - pad, hi + pad, p.grid_resolution, p.map_tolerance + 2.0 * p.grid_resolution);
+}
+
+// Distance from p to the axis-aligned box around c.
+double box_distance(Vec2 p, Vec2 c, double size_x, double size_y) noexcept {
+  const double dx = std::fmax(0.0, std::fabs(p.x - c.x) - 0.5 * size_x);
+  const double dy = std::fmax(0.0, std::fabs(p.y - c.y) - 0.5 * size_y);
+  return std::hypot(dx, dy);
+}
+
+// Centre along one axis: when the visible extent is smaller than the remembered size and the sensor
+// is outside the extent, the visible edge nearest to the sensor is the object's near face.
+double complete_axis(double lo, double hi, double size, double sensor) noexcept {
+  if (hi - lo >= size) return 0.5 * (lo + hi);
+  if (sensor < lo) return lo + 0.5 * size;
+  if (sensor > hi) return hi - 0.5 * size;
+  return 0.5 * (lo + hi);
+}
+
+// The size along one axis after a measurement. With the sensor level with the object along this
+// axis, the face towards it shows the whole extent. Otherwise the far side may be hidden and the
+// measurement only bounds the size from below; a view showing less than half the remembered size
+// (the near face only) says nothing about it, a larger one lets the memory fade towards it.
+double remembered_size(double lo, double hi, double size, double shrink, double sensor) noexcept {
+  const double seen = hi - lo;
+  if (sensor >= lo && sensor <= hi) return seen;
+  if (seen >= size) return seen;
+  if (seen < 0.5 * size) return size;
+  return std::fmax(seen, size - shrink);
+}
+
+}  // namespace
+
+ObstacleTracker::ObstacleTracker(const map::Map& map, const TrackerParams& params)
+    : params_(params), grid_(make_grid(map, params)), doors_(map, door_params(params)) {
+  reset();
+}
+
+void ObstacleTracker::reset() noexcept {
+  for (Track& t : tracks_) t = Track{};
+  doors_.reset();
+  stats_ = {};
+}
+
+bool ObstacleTracker::door_closed(int door_index) const noexcept {
+  return doors_.state(door_index) == DoorState::kClosed;
+}
+
+DoorState ObstacleTracker::door_state(int door_index) const noexcept { return doors_.state(door_index); }
+
+Vec2 ObstacleTracker::measured_centre(const Cluster& c, const Track* t, Vec2 sensor) const noexcept {
+  if (t == nullptr) return c.box_centre();
+  const double sx = std::fmax(t->size_x, c.extent_x()), sy = std::fmax(t->size_y, c.extent_y());
+  return {complete_axis(c.min_x, c.max_x, sx, sensor.x), complete_axis(c.min_y, c.max_y, sy, sensor.y)};
+}
+
+void ObstacleTracker::start_track(const Cluster& c, int64_t t_ns, Vec2 sensor) noexcept {
+  Track* slot = nullptr;
+  for (Track& t : tracks_) {
+    if (!t.live) {
+      slot = &t;
+      break;
+    }
+  }
+  if (slot == nullptr) {
+    ++stats_.lost_clusters;
+    return;
+  }
+  Track& t = *slot;
+  t = Track{};
+  t.live = true;
+  t.id = next_id_++;
+  const Vec2 z = measured_centre(c, nullptr, sensor);
+  const double r = params_.measurement_noise * params_.measurement_noise;
+  const double v0 = params_.initial_speed_std * params_.initial_speed_std;
+  t.fx.init(z.x, r, v0);
+  t.fy.init(z.y, r, v0);
+  t.size_x = c.extent_x();
+  t.size_y = c.extent_y();
+  t.filter_ns = t_ns;
+  t.last_seen_ns = t_ns;
+  t.hits = 1;
+  ++stats_.new_tracks;
+}
+
+void ObstacleTracker::correct_track(Track& t, const Cluster& c, int64_t t_ns, Vec2 sensor) noexcept {
+  const double since_seen = static_cast<double>(t_ns - t.last_seen_ns) * 1e-9;
+  const double shrink = params_.size_shrink_rate * (since_seen > 0.0 ? since_seen : 0.0);
+  t.size_x = remembered_size(c.min_x, c.max_x, t.size_x, shrink, sensor.x);
+  t.size_y = remembered_size(c.min_y, c.max_y, t.size_y, shrink, sensor.y);
+  const Vec2 z = measured_centre(c, &t, sensor);
+  const double r = params_.measurement_noise * params_.measurement_noise;
+  t.fx.update(z.x, r);
+  t.fy.update(z.y, r);
+  t.last_seen_ns = t_ns;
+  ++t.hits;
+  classify(t, since_seen);
+}
+
+void ObstacleTracker::classify(Track& t, double dt) const noexcept {
+  if (!(dt > 0.0)) return;
+  const double speed = std::hypot(t.fx.v, t.fy.v);
+  t.fast_s = speed > params_.dynamic_speed ? t.fast_s + dt : 0.0;
+  t.slow_s = speed < params_.static_speed ? t.slow_s + dt : 0.0;
+  if (!t.dynamic && t.fast_s >= params_.dynamic_after_s) t.dynamic = true;
+  if (t.dynamic && t.slow_s >= params_.static_after_s) t.dynamic = false;
+}
+
+void ObstacleTracker::update(int64_t t_ns, const sensing::ScanPoints& pts, const Pose2& robot_pose_map,
+                             msgs::Obstacles& out) noexcept {
+  stats_ = {};
+  const uint32_t n_pts = pts.count < sensing::ScanPoints::kCapacity ? pts.count : sensing::ScanPoints::kCapacity;
+  stats_.points = n_pts;
+  const Vec2 sensor = position(robot_pose_map);
+  const double tol = params_.map_tolerance;
+
+  // Points the map explains are dropped; the rest keep their scan order for clustering.
+  doors_.begin(sensor);
+  uint32_t n = 0;
+  for (uint32_t i = 0; i < n_pts; ++i) {
+    const Vec2 q = transform(robot_pose_map, pts.items[i].p);
+    bool inside = false;
+    const double d = grid_.distance(q, &inside);
+    if (!inside) {
+      ++stats_.outside;
+      continue;
+    }
+    const bool on_door = doors_.observe(q, d);
+    if (d <= tol || on_door) {
+      ++stats_.explained;
+      continue;
+    }
+    points_[n++] = q;
+  }
+  doors_.finish();
+  cluster_points(points_, n, sensor, params_.cluster_gap, params_.min_cluster_points, clusters_);
+  stats_.clusters = clusters_.count;
+  stats_.lost_clusters = clusters_.dropped;
+
+  // Predict every track to now; drop those unseen for too long.
+  const double accel_var = params_.accel_noise * params_.accel_noise;
+  for (Track& t : tracks_) {
+    if (!t.live) continue;
+    if (static_cast<double>(t_ns - t.last_seen_ns) * 1e-9 > params_.drop_after_s) {
+      t.live = false;
+      continue;
+    }
+    const double dt = static_cast<double>(t_ns - t.filter_ns) * 1e-9;
+    if (dt > 0.0) {
+      t.fx.predict(dt, accel_var);
+      t.fy.predict(dt, accel_var);
+      t.filter_ns = t_ns;
+    }
+  }
+
+  // Global nearest neighbour, greedily: the closest cluster-track pairs within the gate first.
+  uint32_t n_pairs = 0;
+  for (uint32_t c = 0; c < clusters_.count; ++c) {
+    cluster_track_[c] = -1;
+    const Vec2 centre = clusters_.items[c].box_centre();
+    for (uint32_t k = 0; k < kMaxTracks; ++k) {
+      const Track& t = tracks_[k];
+      if (!t.live) continue;
+      const double d = norm(centre - Vec2{t.fx.p, t.fy.p});
+      if (d <= params_.gate + 0.5 * std::fmax(t.size_x, t.size_y))
+        pairs_[n_pairs++] = {static_cast<float>(d), static_cast<uint16_t>(c), static_cast<uint16_t>(k)};
+    }
+  }
+  std::sort(pairs_, pairs_ + n_pairs, [](const Pair& a, const Pair& b) { return a.cost < b.cost; });
+  for (bool& taken : track_taken_) taken = false;
+  for (uint32_t i = 0; i < n_pairs; ++i) {
+    const Pair& p = pairs_[i];
+    if (cluster_track_[p.cluster] >= 0 || track_taken_[p.track]) continue;
+    cluster_track_[p.cluster] = p.track;
+    track_taken_[p.track] = true;
+  }
+  for (uint32_t c = 0; c < clusters_.count; ++c) {
+    if (cluster_track_[c] >= 0) {
+      correct_track(tracks_[cluster_track_[c]], clusters_.items[c], t_ns, sensor);
+      ++stats_.associated;
+    } else {
+      start_track(clusters_.items[c], t_ns, sensor);
+    }
+  }
+
+  out.header.stamp_ns = t_ns;
+  out.header.seq = ++seq_;
+  out.count = 0;
+  for (const Track& t : tracks_) {
+    if (!t.live) continue;
+    ++stats_.tracks;
+    if (t.hits < params_.publish_after_hits || out.count == msgs::Obstacles::kMaxObstacles) continue;
+    msgs::Obstacle& o = out.items[out.count++];
+    o.id = t.id;
+    o.x = t.fx.p;
+    o.y = t.fy.p;
+    o.length = t.size_x;
+    o.width = t.size_y;
+    o.vx = t.fx.v;
+    o.vy = t.fy.v;
+    o.distance = box_distance(sensor, {t.fx.p, t.fy.p}, t.size_x, t.size_y);
+    o.dynamic = t.dynamic;
+  }
+  stats_.published = out.count;
+}
+
+}  // namespace pp::obstacles
