@@ -1,0 +1,85 @@
+// The map as the localizer sees it, precomputed once: per cell the distance to the nearest map
+// segment (walls, cabinets and doors, since a door may be closed) and that segment's index, so a
+// point can be scored by table look-up (filter) or by its exact distance to the segment
+// (refinement); plus the free cells where the robot can stand, for uniform sampling.
+//
+// Doors: the field measures the distance to the nearest of static segments and door segments.
+// A closed door then explains the beams that hit it, and an open door costs nothing either: the
+// beams pass through the doorway and end on static walls, which the field explains as usual.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "localization/localization_params.hpp"
+#include "map/map.hpp"
+
+namespace pp::localization {
+
+class LikelihoodField {
+ public:
+  static constexpr uint16_t kFarMm = 65535;
+
+  // static_segments: walls and cabinet sides; door_segments: every door's outline.
+  LikelihoodField(const std::vector<Segment>& static_segments, const std::vector<Segment>& door_segments,
+                  const map::Bounds& bounds, const std::optional<map::Polygon>& start_area,
+                  const LocalizationParams& params);
+
+  int rows() const noexcept { return rows_; }
+  int cols() const noexcept { return cols_; }
+  double resolution() const noexcept { return resolution_; }
+  double origin_x() const noexcept { return origin_x_; }
+  double origin_y() const noexcept { return origin_y_; }
+
+  // Cell index of a point, or -1 outside the field.
+  int cell(double x, double y) const noexcept {
+    const double fx = (x - origin_x_) * inv_resolution_;
+    const double fy = (y - origin_y_) * inv_resolution_;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < cols_ && fy < rows_)) return -1;
+    return static_cast<int>(fy) * cols_ + static_cast<int>(fx);
+  }
+  // Distance (mm, rounded, kFarMm when unknown) from the cell centre to the nearest segment.
+  uint16_t distance_mm(int cell) const noexcept { return distance_mm_[static_cast<size_t>(cell)]; }
+  const uint16_t* distance_mm_data() const noexcept { return distance_mm_.data(); }
+  // Exact distance from p to the segment nearest to p's cell; returns false when p is outside
+  // the field or farther than the band from every segment. closest receives the nearest point.
+  bool exact_distance(Vec2 p, double& distance, Vec2& closest) const noexcept;
+
+  // Free cells (reachable from the start area, clear of static walls); cell indices.
+  const std::vector<int32_t>& free_cells() const noexcept { return free_cells_; }
+  Vec2 cell_corner(int32_t cell) const noexcept {
+    return {origin_x_ + (cell % cols_) * resolution_, origin_y_ + (cell / cols_) * resolution_};
+  }
+  // True when the point lies in a free cell.
+  bool is_free(double x, double y) const noexcept {
+    const int c = cell(x, y);
+    return c >= 0 && free_mask_[static_cast<size_t>(c)] != 0;
+  }
+
+  const std::vector<Segment>& segments() const noexcept { return segments_; }
+
+  // True when the straight line from `from` to `to` crosses a static wall cell (doors excluded:
+  // they may be open). Walks every cell the line touches (4-connected), so it cannot slip
+  // diagonally through a rasterised wall. Points outside the field end the walk (no crossing).
+  bool crosses_wall(Vec2 from, Vec2 to) const noexcept;
+
+ private:
+  std::vector<Segment> segments_;  // static first, then doors
+  double origin_x_ = 0.0, origin_y_ = 0.0, resolution_ = 0.02, inv_resolution_ = 50.0;
+  int rows_ = 0, cols_ = 0;
+  std::vector<uint16_t> distance_mm_;
+  std::vector<int32_t> nearest_;   // segment index, -1 beyond the band
+  std::vector<uint8_t> free_mask_;
+  std::vector<uint8_t> wall_mask_;  // 1 on rasterised static segments
+  std::vector<int32_t> free_cells_;
+};
+
+// The static segments of a map (walls and every cabinet side: the same set as
+// map::static_segments, gathered here so this module needs only the map's data types).
+std::vector<Segment> map_static_segments(const map::Map& map);
+// Every door's outline segments.
+std::vector<Segment> map_door_segments(const map::Map& map);
+
+}  // namespace pp::localization

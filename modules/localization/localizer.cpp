@@ -1,0 +1,276 @@
+// The localizer's update logic: when to run the filter, which pose to refine, and the
+// convergence / loss judgement. See localizer.hpp.
+#include "localization/localizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pp::localization {
+
+namespace {
+// Odometry deltas larger than this in one sample are jumps (0.5 m/s, 1.2 rad/s at 30 Hz would
+// be 1.7 cm and 0.04 rad; the margins allow dropped samples).
+constexpr double kMaxOdomStep = 0.5;   // m
+constexpr double kMaxOdomTurn = 1.0;   // rad
+constexpr double kGolden = 0.6180339887498949;
+
+bool finite_pose(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
+// Picks `want` of the `n` points evenly, starting at a fractional phase.
+int subsample(const double* x, const double* y, int n, int want, double phase, double* ox, double* oy) noexcept {
+  if (want >= n) {
+    std::copy(x, x + n, ox);
+    std::copy(y, y + n, oy);
+    return n;
+  }
+  const double stride = static_cast<double>(n) / want;
+  for (int k = 0; k < want; ++k) {
+    const int i = std::min(n - 1, static_cast<int>((k + phase) * stride));
+    ox[k] = x[i];
+    oy[k] = y[i];
+  }
+  return want;
+}
+}  // namespace
+
+Localizer::Localizer(const map::Map& map, const LocalizationParams& params)
+    : params_(params),
+      field_(map_static_segments(map), map_door_segments(map), map.bounds, map.start_area, params_),
+      filter_(field_, params_, map.start_area),
+      refiner_(field_, params_),
+      rng_(params.seed) {
+  filter_.init_start_area(rng_);
+  filter_stats_ = filter_.stats();
+  pose_ = filter_stats_.mode;
+  publish_from_filter();
+}
+
+void Localizer::on_odometry(const msgs::Odometry& odom) noexcept {
+  ++stats_.odometry_samples;
+  const Pose2 cur{odom.x, odom.y, odom.theta};
+  if (!finite_pose(cur)) {
+    ++stats_.odometry_jumps;
+    return;
+  }
+  if (!have_odom_) {
+    have_odom_ = true;
+    last_odom_ = cur;
+    odom_at_filter_ = cur;
+    return;
+  }
+  const Pose2 d = compose(inverse(last_odom_), cur);
+  if (std::hypot(d.x, d.y) > kMaxOdomStep || std::fabs(d.theta) > kMaxOdomTurn) {
+    // Re-anchor without integrating: keep the motion the filter has not seen yet.
+    ++stats_.odometry_jumps;
+    const Pose2 pending = compose(inverse(odom_at_filter_), last_odom_);
+    last_odom_ = cur;
+    odom_at_filter_ = compose(cur, inverse(pending));
+    return;
+  }
+  last_odom_ = cur;
+  pose_ = compose(pose_, d);
+  estimate_.pose = pose_;
+}
+
+int Localizer::prepare_beams(const msgs::LaserScan& scan) noexcept {
+  const uint32_t count = scan.count;
+  if (count == 0 || count > msgs::LaserScan::kMaxBeams || !std::isfinite(scan.angle_min) ||
+      !std::isfinite(scan.angle_increment))
+    return 0;
+  if (count != cached_count_ || scan.angle_min != cached_angle_min_ || scan.angle_increment != cached_increment_) {
+    for (uint32_t i = 0; i < count; ++i) {
+      const double a = scan.angle_min + i * scan.angle_increment;
+      beam_cos_[i] = std::cos(a);
+      beam_sin_[i] = std::sin(a);
+    }
+    cached_count_ = count;
+    cached_angle_min_ = scan.angle_min;
+    cached_increment_ = scan.angle_increment;
+  }
+  const double rmin = std::max(static_cast<double>(scan.range_min), 1e-3);
+  const double rmax = static_cast<double>(scan.range_max);
+  const Pose2& off = params_.laser_offset;
+  const double oc = std::cos(off.theta), os = std::sin(off.theta);
+  int n = 0;
+  for (uint32_t i = 0; i < count; ++i) {
+    const double r = scan.ranges[i];
+    // No return (below range_min, at or above range_max, NaN, inf): skipped, never an obstacle.
+    if (!(r >= rmin && r < rmax)) continue;
+    const double lx = r * beam_cos_[i], ly = r * beam_sin_[i];
+    bx_[n] = off.x + oc * lx - os * ly;
+    by_[n] = off.y + os * lx + oc * ly;
+    ++n;
+  }
+  return n;
+}
+
+void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
+  ++stats_.scans;
+  const int n = prepare_beams(scan);
+  if (n < params_.min_valid_beams) {
+    ++stats_.scans_rejected;
+    return;
+  }
+
+  // Filter update: every scan until converged, then after enough motion.
+  const Pose2 delta = compose(inverse(odom_at_filter_), last_odom_);
+  const bool moved = std::hypot(delta.x, delta.y) > params_.update_min_translation ||
+                     std::fabs(delta.theta) > params_.update_min_rotation;
+  if (!converged_ || moved) {
+    filter_.predict(delta, !converged_, rng_);
+    odom_at_filter_ = last_odom_;
+    const int budget = params_.max_beam_evaluations / std::max(1, filter_.size());
+    const int want = std::min(n, std::clamp(budget, params_.min_filter_beams, params_.filter_beams));
+    beam_phase_ = (beam_phase_ + 1) % 1000003u;
+    const double phase = std::fmod(beam_phase_ * kGolden, 1.0);
+    const int nb = subsample(bx_, by_, n, want, phase, fx_, fy_);
+    const double sigma = std::clamp(params_.sigma_spread_gain * filter_stats_.spread_xy, params_.sigma_hit_min,
+                                    params_.sigma_hit_max);
+    const double w_avg = filter_.weigh(fx_, fy_, nb, sigma);
+    filter_.compute_stats();
+    filter_stats_ = filter_.stats();  // before resampling: the mode needs the weights
+    if (w_slow_ <= 0.0) {
+      w_slow_ = w_fast_ = w_avg;
+    } else {
+      w_slow_ += params_.alpha_slow * (w_avg - w_slow_);
+      w_fast_ += params_.alpha_fast * (w_avg - w_fast_);
+    }
+    const double inject = std::clamp(1.0 - w_fast_ / w_slow_, 0.0, params_.max_injection);
+    if (filter_.resample_if_needed(inject, rng_)) {
+      ++stats_.resamplings;
+      stats_.last_injection = inject;
+    }
+    ++stats_.filter_updates;
+  }
+
+  // The filter's mode now (it was computed at the last filter update).
+  const Pose2 pending = compose(inverse(odom_at_filter_), last_odom_);
+  const Pose2 mode = compose(filter_stats_.mode, pending);
+
+  // Refinement, from the tracked pose when there is one, and from the filter's mode when not
+  // tracking or when the two disagree; the better agreement wins (the track needs a clear loss).
+  const int rn = subsample(bx_, by_, n, std::min(n, params_.refine_beams), 0.5, rx_, ry_);
+  const auto far_from = [&](const Pose2& a, const Pose2& b) {
+    return std::hypot(a.x - b.x, a.y - b.y) > params_.consistency_xy ||
+           std::fabs(wrap_angle(a.theta - b.theta)) > params_.consistency_theta;
+  };
+  RefineResult r;
+  bool have = false;
+  if (tracking_) {
+    r = refiner_.refine(pose_, rx_, ry_, rn);
+    have = true;
+  }
+  if (!tracking_ || far_from(mode, pose_)) {
+    const RefineResult rm = refiner_.refine(mode, rx_, ry_, rn);
+    if (!have || (rm.ok && (!r.ok || rm.agreement > r.agreement + 0.1))) r = rm;
+    have = true;
+  }
+  if (r.ok) {
+    ++stats_.refinements_ok;
+    pose_ = r.pose;
+  } else if (!tracking_) {
+    pose_ = mode;
+  }
+  match_ = r.agreement;
+  const double through = see_through(pose_, n);
+  stats_.last_see_through = through;
+
+  // Convergence: a tight cloud, agreement with the map, and the two estimates consistent,
+  // sustained over converge_count scans. Loss: agreement collapsed over lost_count scans.
+  const ParticleStats& st = filter_stats_;
+  const bool consistent = !far_from(pose_, mode);
+  const bool tight = st.spread_xy < params_.converged_spread_xy && st.spread_theta < params_.converged_spread_theta;
+  if (!converged_) {
+    const bool good = r.ok && tight && consistent && match_ >= params_.agreement_converged &&
+                      through <= params_.see_through_converged;
+    good_scans_ = good ? good_scans_ + 1 : 0;
+    if (good_scans_ >= params_.converge_count) {
+      converged_ = true;
+      tracking_ = true;
+      bad_scans_ = 0;
+      stuck_scans_ = 0;
+    }
+    // A tight cloud that the scan plainly contradicts is a wrong mode: the true pose lost its
+    // particles, and only a fresh global spread can bring them back.
+    const bool rejected = tight && (match_ < params_.agreement_lost || through > params_.see_through_lost);
+    stuck_scans_ = rejected ? stuck_scans_ + 1 : 0;
+    if (stuck_scans_ >= params_.stuck_count) {
+      ++stats_.stuck_restarts;
+      relocalize_global();
+      return;
+    }
+  } else {
+    const bool bad = !r.ok || !consistent || match_ < params_.agreement_lost || through > params_.see_through_lost;
+    bad_scans_ = bad ? bad_scans_ + 1 : 0;
+    if (bad_scans_ >= params_.lost_count) {
+      ++stats_.lost_events;
+      relocalize_global();
+      return;
+    }
+    if (st.spread_xy > 2.0 * params_.converged_spread_xy || st.spread_theta > 2.0 * params_.converged_spread_theta) {
+      converged_ = false;
+      tracking_ = false;
+      good_scans_ = 0;
+    }
+  }
+  publish_from_filter();
+}
+
+void Localizer::relocalize_global() noexcept {
+  ++stats_.global_relocalizations;
+  filter_.init_free_space(rng_);
+  filter_stats_ = filter_.stats();
+  odom_at_filter_ = last_odom_;
+  converged_ = false;
+  tracking_ = false;
+  good_scans_ = 0;
+  bad_scans_ = 0;
+  stuck_scans_ = 0;
+  w_slow_ = w_fast_ = 0.0;
+  match_ = 0.0;
+  pose_ = filter_stats_.mode;
+  publish_from_filter();
+}
+
+double Localizer::see_through(const Pose2& pose, int n) const noexcept {
+  const int want = std::min(n, params_.see_through_beams);
+  if (want <= 0) return 0.0;
+  const Vec2 laser{params_.laser_offset.x, params_.laser_offset.y};
+  const Vec2 origin = transform(pose, laser);
+  const double stride = static_cast<double>(n) / want;
+  int checked = 0, crossing = 0;
+  for (int k = 0; k < want; ++k) {
+    const int i = std::min(n - 1, static_cast<int>((k + 0.5) * stride));
+    const Vec2 b{bx_[i], by_[i]};
+    const double range = norm(b - laser);
+    const double stop = range - params_.see_through_margin;
+    if (stop <= 0.0) continue;
+    const Vec2 end = transform(pose, laser + (stop / range) * (b - laser));
+    ++checked;
+    if (field_.crosses_wall(origin, end)) ++crossing;
+  }
+  return checked > 0 ? static_cast<double>(crossing) / checked : 0.0;
+}
+
+void Localizer::publish_from_filter() noexcept {
+  estimate_.pose = pose_;
+  for (int k = 0; k < 9; ++k) estimate_.cov[k] = filter_stats_.cov[k];
+  estimate_.converged = converged_;
+  estimate_.spread_xy = filter_stats_.spread_xy;
+  estimate_.spread_theta = filter_stats_.spread_theta;
+  estimate_.match_score = match_;
+  estimate_.particles = filter_.size();
+}
+
+msgs::PoseEstimate to_message(const Estimate& e, const msgs::Header& header) noexcept {
+  msgs::PoseEstimate m;
+  m.header = header;
+  m.x = e.pose.x;
+  m.y = e.pose.y;
+  m.theta = e.pose.theta;
+  for (int k = 0; k < 9; ++k) m.covariance[k] = e.cov[k];
+  m.converged = e.converged;
+  return m;
+}
+
+}  // namespace pp::localization

@@ -1,0 +1,113 @@
+// The localizer: where PICO is on the known map, from validated odometry and laser scans.
+// A particle filter finds and keeps the global hypothesis; a scan-to-map refinement makes the
+// published pose precise; odometry propagates it between scans, so the pose is available at the
+// odometry rate. Convergence is judged from the particle spread AND the scan's agreement with
+// the map, sustained over several scans; it drops when the agreement collapses (lost), which
+// also starts a global re-localization.
+//
+// Call pattern (one thread, the localization node): on_odometry() for each odometry sample,
+// on_scan() for each validated scan (after the odometry of the same instant), estimate() any
+// time. Nothing here allocates after construction, throws, or reads a clock.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "core/geometry.hpp"
+#include "localization/likelihood_field.hpp"
+#include "localization/localization_params.hpp"
+#include "localization/particle_filter.hpp"
+#include "localization/rng.hpp"
+#include "localization/scan_refiner.hpp"
+#include "map/map.hpp"
+#include "msgs/laser_scan.hpp"
+#include "msgs/odometry.hpp"
+#include "msgs/pose_estimate.hpp"
+
+namespace pp::localization {
+
+struct Estimate {
+  Pose2 pose;                 // map frame
+  double cov[9] = {};         // row-major over (x, y, theta): the particle cloud's covariance
+  bool converged = false;
+  double spread_xy = 0.0;     // m, weighted std of particle positions
+  double spread_theta = 0.0;  // rad, circular std of particle headings
+  double match_score = 0.0;   // fraction of valid beams within agreement_distance of the map
+  int particles = 0;
+};
+
+// Counters for diagnostics and tests (monotonic since construction).
+struct LocalizerStats {
+  uint64_t odometry_samples = 0;
+  uint64_t odometry_jumps = 0;     // deltas no base can make in one period: not integrated
+  uint64_t scans = 0;
+  uint64_t scans_rejected = 0;     // too few valid beams
+  uint64_t filter_updates = 0;
+  uint64_t resamplings = 0;
+  uint64_t refinements_ok = 0;
+  uint64_t lost_events = 0;        // converged track lost (agreement collapsed)
+  uint64_t global_relocalizations = 0;
+  uint64_t stuck_restarts = 0;     // tight cloud the scan kept rejecting: global restart
+  double last_injection = 0.0;     // fraction injected at the last resampling
+  double last_see_through = 0.0;   // fraction of checked beams crossing a static wall
+};
+
+class Localizer {
+ public:
+  // Builds the likelihood field from the map (static segments and doors) and spreads the
+  // particles over the start area (over the free space if the map has none). params should
+  // have passed validate_params().
+  Localizer(const map::Map& map, const LocalizationParams& params);
+
+  void on_odometry(const msgs::Odometry& odom) noexcept;
+  void on_scan(const msgs::LaserScan& scan) noexcept;
+  Estimate estimate() const noexcept { return estimate_; }
+  // Forgets the pose: particles uniform over the whole free map, not converged.
+  void relocalize_global() noexcept;
+
+  const LocalizerStats& stats() const noexcept { return stats_; }
+  const LikelihoodField& field() const noexcept { return field_; }
+  const ParticleFilter& filter() const noexcept { return filter_; }
+
+ private:
+  int prepare_beams(const msgs::LaserScan& scan) noexcept;
+  void publish_from_filter() noexcept;
+  double see_through(const Pose2& pose, int n) const noexcept;
+
+  LocalizationParams params_;
+  LikelihoodField field_;
+  ParticleFilter filter_;
+  ScanRefiner refiner_;
+  Rng rng_;
+
+  // Beam geometry cache (recomputed when the scan's metadata changes).
+  double cached_angle_min_ = 0.0, cached_increment_ = 0.0;
+  uint32_t cached_count_ = 0;
+  double beam_cos_[msgs::LaserScan::kMaxBeams] = {};
+  double beam_sin_[msgs::LaserScan::kMaxBeams] = {};
+  // Valid beam end points of the current scan in the robot frame, and subsets of them.
+  double bx_[msgs::LaserScan::kMaxBeams] = {}, by_[msgs::LaserScan::kMaxBeams] = {};
+  double fx_[msgs::LaserScan::kMaxBeams] = {}, fy_[msgs::LaserScan::kMaxBeams] = {};
+  double rx_[msgs::LaserScan::kMaxBeams] = {}, ry_[msgs::LaserScan::kMaxBeams] = {};
+  uint32_t beam_phase_ = 0;
+
+  bool have_odom_ = false;
+  Pose2 last_odom_{};       // odom frame
+  Pose2 odom_at_filter_{};  // odom frame, at the last filter update
+  Pose2 pose_{};            // published pose, map frame, propagated by odometry
+  bool tracking_ = false;   // pose_ comes from a converged track
+  bool converged_ = false;
+  int good_scans_ = 0;
+  int bad_scans_ = 0;
+  int stuck_scans_ = 0;
+  double w_slow_ = 0.0, w_fast_ = 0.0;
+  double match_ = 0.0;
+  ParticleStats filter_stats_;  // at the last filter update, before resampling
+  Estimate estimate_;
+  LocalizerStats stats_;
+};
+
+// The bus message for an estimate.
+msgs::PoseEstimate to_message(const Estimate& estimate, const msgs::Header& header) noexcept;
+
+}  // namespace pp::localization
