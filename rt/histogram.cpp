@@ -111,7 +111,8 @@ Nanos Histogram::percentile(double p) const noexcept {
   for (const auto& b : buckets_) total += b.load(kRelaxed);
   if (total == 0) return 0;
   p = std::clamp(p, 0.0, 100.0);
-  auto rank = static_cast<uint64_t>(std::ceil(p / 100.0 * static_cast<double>(total)));
+  // Multiply first and allow for rounding, so 99.9 % of 100000 is rank 99900, not 99901.
+  auto rank = static_cast<uint64_t>(std::ceil(p * static_cast<double>(total) / 100.0 - 1e-9));
   rank = std::clamp<uint64_t>(rank, 1, total);
   uint64_t seen = 0;
   std::size_t bucket = kBuckets - 1;

@@ -85,7 +85,7 @@ std::size_t Logger::flush() { return drain(); }
 
 void Logger::start(Sink sink) {
   if (thread_.joinable()) return;
-  sink_ = std::move(sink);
+  if (sink) sink_ = std::move(sink);
   stop_.store(false);
   thread_ = std::thread([this] {
     while (!stop_.load()) {

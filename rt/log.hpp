@@ -33,7 +33,9 @@ class Logger {
   bool log(LogLevel level, const char* fmt, ...) noexcept __attribute__((format(printf, 3, 4)));
   bool vlog(LogLevel level, const char* fmt, va_list args) noexcept;
 
-  // Starts the printing thread; without a sink, lines go to stderr.
+  // Where lines go (default: stderr). Set before start() or flush().
+  void set_sink(Sink sink) { sink_ = std::move(sink); }
+  // Starts the printing thread; a sink given here replaces the current one.
   void start(Sink sink = {});
   // Prints everything queued, then "log: N messages dropped" if any were, and joins the thread.
   void stop();
