@@ -1,0 +1,323 @@
+// The monitor's cycle: watchdogs -> target (limits, or zero on a fault) -> acceleration limits relative
+// to the last output -> the footprint sweep, which always has the last word, so neither a ramp nor a
+// fallback can move the robot toward something the laser has seen.
+#include "safety/safety_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace pp::safety {
+namespace {
+
+using msgs::SafetyReason;
+using msgs::SafetyState;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kZeroCommand = 1e-6;  // below this (m/s or rad/s) an output is exactly zero
+
+int64_t to_ns(double seconds) noexcept { return static_cast<int64_t>(std::llround(seconds * 1e9)); }
+double speed_of(const Twist& t) noexcept { return std::hypot(t.vx, t.vy); }
+Twist scaled(const Twist& t, double s) noexcept { return {t.vx * s, t.vy * s, t.w * s}; }
+bool is_zero(const Twist& t) noexcept { return t.vx == 0.0 && t.vy == 0.0 && t.w == 0.0; }
+
+// Faults stop the robot; listed most important first (a blind robot matters more than a silent one).
+constexpr SafetyReason kFaultPriority[] = {
+    SafetyReason::scan_stale,      SafetyReason::scan_invalid,     SafetyReason::odom_jump,
+    SafetyReason::odom_stale,      SafetyReason::command_invalid,  SafetyReason::heartbeat_missed,
+    SafetyReason::deadline_misses, SafetyReason::command_stale,
+};
+constexpr uint32_t fault_mask() noexcept {
+  uint32_t m = 0;
+  for (SafetyReason r : kFaultPriority) m |= reason_bit(r);
+  return m;
+}
+constexpr uint32_t kFaultMask = fault_mask();
+
+}  // namespace
+
+SafetyMonitor::SafetyMonitor(const SafetyParams& params)
+    : params_(params),
+      scratch_points_(msgs::LaserScan::kMaxBeams),
+      scratch_thresholds_(msgs::LaserScan::kMaxBeams) {
+  watched_count_ = std::min(params_.watched_threads.size(), kMaxWatched);
+  for (std::size_t i = 0; i < watched_count_; ++i) msgs::copy_text(watched_[i].name, params_.watched_threads[i].c_str());
+}
+
+bool SafetyMonitor::fresh(int64_t stamp_ns, int64_t now_ns, double max_age) const noexcept {
+  // A stamp far in the future is as untrustworthy as an old one.
+  const int64_t limit = to_ns(max_age);
+  return now_ns - stamp_ns <= limit && stamp_ns - now_ns <= limit;
+}
+
+void SafetyMonitor::on_scan(const msgs::LaserScan& scan) noexcept {
+  if (have_scan_ && scan.header.stamp_ns <= scan_stamp_ns_) return;  // repeated or out of order
+  have_scan_ = true;
+  scan_stamp_ns_ = scan.header.stamp_ns;
+  scan_seq_ = scan.header.seq;
+  const uint32_t repeats = frozen_.update(scan);
+  scan_frozen_ = repeats > params_.frozen_scan_limit;
+  ScanPoints& next = points_[1 - active_points_];
+  const ScanSummary summary = next.convert(scan, params_.footprint, params_.self_hit_depth);
+  scan_valid_ = summary.well_formed &&
+                static_cast<double>(summary.valid) >= params_.min_valid_fraction * summary.beams;
+  // A repeat carries old data under a new stamp: keep the original (older) points, so the sweep
+  // accounts for their true age until the frozen-scan watchdog stops the robot.
+  if (scan_valid_ && repeats == 0) {
+    active_points_ = 1 - active_points_;
+    have_points_ = true;
+  }
+}
+
+void SafetyMonitor::on_odometry(const msgs::Odometry& odometry) noexcept {
+  const Pose2 pose{odometry.x, odometry.y, odometry.theta};
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) {
+    odometry_jump_pending_ = true;  // broken odometry: treated as a jump, and it goes stale
+    return;
+  }
+  const int64_t stamp = odometry.header.stamp_ns;
+  if (have_odometry_) {
+    if (stamp <= odometry_stamp_ns_) return;
+    const OdometryJumpLimits limits{params_.odom_jump_speed, params_.odom_jump_distance,
+                                    params_.odom_jump_turn_rate, params_.odom_jump_angle};
+    if (is_odometry_jump(odometry_pose_, odometry_stamp_ns_, pose, stamp, limits)) {
+      odometry_jump_pending_ = true;
+      odometry_.clear();  // poses across the jump cannot be compared
+    }
+  }
+  odometry_.push(stamp, pose);
+  odometry_pose_ = pose;
+  odometry_stamp_ns_ = stamp;
+  have_odometry_ = true;
+}
+
+void SafetyMonitor::on_request(const msgs::BaseCommand& request) noexcept {
+  if (have_request_ && request.header.stamp_ns < request_.header.stamp_ns) return;
+  have_request_ = true;
+  request_ = request;
+  const bool finite = std::isfinite(request.vx) && std::isfinite(request.vy) && std::isfinite(request.w);
+  request_valid_ = finite && std::hypot(request.vx, request.vy) <= params_.absurd_factor * params_.max_speed &&
+                   std::fabs(request.w) <= params_.absurd_factor * params_.max_turn;
+}
+
+void SafetyMonitor::on_obstacles(const msgs::Obstacles& obstacles) noexcept {
+  if (have_obstacles_ && obstacles.header.stamp_ns < obstacles_stamp_ns_) return;
+  have_obstacles_ = true;
+  obstacles_stamp_ns_ = obstacles.header.stamp_ns;
+  bool near = false;
+  const uint32_t count = std::min(obstacles.count, msgs::Obstacles::kMaxObstacles);
+  for (uint32_t i = 0; i < count; ++i) {
+    const msgs::Obstacle& o = obstacles.items[i];
+    if (o.dynamic && !(o.distance >= params_.dynamic_radius)) near = true;  // NaN distance counts as near
+  }
+  dynamic_near_ = near;
+}
+
+void SafetyMonitor::on_health(const msgs::ThreadHealth& health) noexcept {
+  for (std::size_t i = 0; i < watched_count_; ++i) {
+    Watched& w = watched_[i];
+    if (std::strncmp(w.name, health.name, kThreadNameSize) != 0) continue;
+    if (w.seen && health.header.stamp_ns < w.stamp_ns) return;
+    w.seen = true;
+    w.stamp_ns = health.header.stamp_ns;
+    w.misses.update(health.header.stamp_ns, health.deadline_misses);
+    return;
+  }
+}
+
+uint32_t SafetyMonitor::evaluate_faults(int64_t now) noexcept {
+  std::array<bool, kReasons> cond{};
+  auto set = [&cond](SafetyReason r, bool v) { cond[static_cast<std::size_t>(r)] = v; };
+  set(SafetyReason::scan_stale, !have_scan_ || !fresh(scan_stamp_ns_, now, params_.scan_max_age));
+  set(SafetyReason::scan_invalid, have_scan_ && (!scan_valid_ || scan_frozen_));
+  set(SafetyReason::odom_stale, !have_odometry_ || !fresh(odometry_stamp_ns_, now, params_.odom_max_age));
+  set(SafetyReason::odom_jump, odometry_jump_pending_);
+  odometry_jump_pending_ = false;
+  set(SafetyReason::command_stale,
+      !have_request_ || !fresh(request_.header.stamp_ns, now, params_.command_max_age));
+  set(SafetyReason::command_invalid, have_request_ && !request_valid_);
+  bool missed = false, misses = false;
+  const int64_t window = to_ns(params_.deadline_window);
+  for (std::size_t i = 0; i < watched_count_; ++i) {
+    const Watched& w = watched_[i];
+    if (!w.seen || !fresh(w.stamp_ns, now, params_.heartbeat_max_age)) missed = true;
+    if (w.misses.misses_within(now, window) > params_.max_deadline_misses) misses = true;
+  }
+  set(SafetyReason::heartbeat_missed, missed);
+  set(SafetyReason::deadline_misses, misses);
+
+  const int64_t hold = to_ns(params_.recovery_hold);
+  uint32_t active = 0;
+  for (SafetyReason r : kFaultPriority) {
+    const auto i = static_cast<std::size_t>(r);
+    if (cond[i]) {
+      last_true_ns_[i] = now;
+      ever_true_[i] = true;
+      latched_ |= params_.latching_faults & reason_bit(r);
+    }
+    if (cond[i] || (ever_true_[i] && now - last_true_ns_[i] < hold) || (latched_ & reason_bit(r))) {
+      active |= reason_bit(r);
+    }
+  }
+  return active;
+}
+
+Twist SafetyMonitor::limit_request(const Twist& request, int64_t now, RequestScales& k) const noexcept {
+  // Every limit is a scale factor of the same command, so they compare like with like, and applying
+  // the smallest keeps the path's curvature.
+  const double speed = speed_of(request);
+  const double turn = std::fabs(request.w);
+  k = RequestScales{};
+  if (speed > params_.max_speed) k.speed = params_.max_speed / speed;
+  if (turn > params_.max_turn) k.speed = std::min(k.speed, params_.max_turn / turn);
+  const bool assume_near = !have_obstacles_ || !fresh(obstacles_stamp_ns_, now, params_.obstacles_max_age);
+  if ((dynamic_near_ || assume_near) && speed > params_.dynamic_speed) k.dynamic = params_.dynamic_speed / speed;
+  // The laser sees +-2 rad only: backwards the robot is blind, so it backs up slowly.
+  if (-request.vx > params_.max_unseen_speed) k.unseen = params_.max_unseen_speed / -request.vx;
+  return scaled(request, std::min({k.speed, k.dynamic, k.unseen}));
+}
+
+Twist SafetyMonitor::limit_acceleration(const Twist& target, double dt, uint32_t& limits) const noexcept {
+  const Twist& last = last_output_;
+  const double dvx = target.vx - last.vx, dvy = target.vy - last.vy, dw = target.w - last.w;
+  // Braking (a change against the current motion) may use the higher deceleration.
+  const double a_v = dvx * last.vx + dvy * last.vy < 0.0 ? params_.max_brake : params_.max_accel;
+  const double a_w = dw * last.w < 0.0 ? params_.max_angular_brake : params_.max_angular_accel;
+  const double needed = std::max(std::hypot(dvx, dvy) / a_v, std::fabs(dw) / a_w);
+  if (needed <= dt) return target;
+  limits |= reason_bit(SafetyReason::accel_limit);
+  // Straight towards the target in twist space: a pure slow-down stays a scaled copy of the last
+  // output, so the robot brakes along the path the sweep checked.
+  const double f = dt / needed;
+  return {last.vx + f * dvx, last.vy + f * dvy, last.w + f * dw};
+}
+
+SafeScale SafetyMonitor::sweep(const Twist& command, const Pose2& start, const StopModel& stop) noexcept {
+  const ScanPoints& pts = points_[active_points_];
+  const SweepScratch scratch{scratch_points_.data(), scratch_thresholds_.data(), scratch_points_.size()};
+  return largest_safe_scale(params_.footprint, start, command, stop, params_.min_clearance, pts.data(),
+                            pts.size(), params_.sweep_resolution, scratch);
+}
+
+Twist SafetyMonitor::limit_clearance(const Twist& command, int64_t now, uint32_t& limits,
+                                     double& clearance) noexcept {
+  clearance = kInf;
+  if (!have_points_) {
+    // Never seen anything: no sight, no motion.
+    if (!is_zero(command)) limits |= reason_bit(SafetyReason::clearance);
+    return {};
+  }
+  const ScanPoints& pts = points_[active_points_];
+  // Where the robot is now relative to where the scan was taken, and how long it may have moved unseen.
+  Pose2 start{};
+  double unseen = (now - pts.stamp_ns()) * 1e-9;
+  Pose2 at_scan;
+  if (params_.compensate_motion && have_odometry_ && fresh(odometry_stamp_ns_, now, params_.odom_max_age) &&
+      odometry_.pose_at(pts.stamp_ns(), at_scan)) {
+    start = compose(inverse(at_scan), odometry_.latest_pose());
+    unseen = (now - odometry_.latest_stamp()) * 1e-9;
+  }
+  const StopModel stop{std::max(unseen, 0.0) + params_.cycle_period + params_.actuation_delay, params_.max_brake,
+                       params_.max_angular_brake};
+  SafeScale result = sweep(command, start, stop);
+  clearance = result.clearance;
+  double s = result.scale < params_.min_scale ? 0.0 : result.scale;
+  if (s >= 1.0) return command;
+  limits |= reason_bit(SafetyReason::clearance);
+  Twist out = scaled(command, s);
+  const bool translates = command.vx != 0.0 || command.vy != 0.0;
+  if (s == 0.0 && params_.rotate_when_blocked && translates && command.w != 0.0) {
+    // The path is blocked; turning on the spot (or sliding without turning) may still be safe.
+    const Twist parts[2] = {{0.0, 0.0, command.w}, {command.vx, command.vy, 0.0}};
+    double best = 0.0;
+    for (const Twist& part : parts) {
+      const double ps = sweep(part, start, stop).scale;
+      if (ps < params_.min_scale) continue;
+      const double progress =
+          ps * std::max(speed_of(part) / params_.max_speed, std::fabs(part.w) / params_.max_turn);
+      if (progress > best) {
+        best = progress;
+        out = scaled(part, ps);
+      }
+    }
+  }
+  return out;
+}
+
+msgs::BaseCommand SafetyMonitor::step(int64_t now, msgs::SafetyStatus& status) noexcept {
+  double dt = params_.cycle_period;
+  if (have_step_) dt = std::clamp((now - last_step_ns_) * 1e-9, 0.0, 2.0 * params_.cycle_period);
+  last_step_ns_ = now;
+  have_step_ = true;
+
+  const uint32_t faults = evaluate_faults(now);
+  const bool stop = (faults & kFaultMask) != 0;
+  Twist request{};
+  if (have_request_ && request_valid_) request = {request_.vx, request_.vy, request_.w};
+
+  RequestScales k;
+  const Twist target = stop ? Twist{} : limit_request(request, now, k);
+  uint32_t limits = 0;
+  if (k.speed < 1.0) limits |= reason_bit(SafetyReason::speed_limit);
+  if (k.dynamic < 1.0) limits |= reason_bit(SafetyReason::dynamic_near);
+  const Twist ramped = limit_acceleration(target, dt, limits);
+  double clearance = kInf;
+  uint32_t swept = 0;
+  Twist out = limit_clearance(ramped, now, swept, clearance);
+  if (k.unseen < 1.0) swept |= reason_bit(SafetyReason::clearance);
+  limits |= swept;
+  if (speed_of(out) < kZeroCommand && std::fabs(out.w) < kZeroCommand) out = {};
+  last_output_ = out;
+
+  msgs::BaseCommand command;
+  command.header.stamp_ns = now;
+  command.header.seq = ++command_seq_;
+  command.vx = out.vx;
+  command.vy = out.vy;
+  command.w = out.w;
+  command.source = stop || !have_request_ ? msgs::CommandSource::safety : request_.source;
+
+  status = msgs::SafetyStatus{};
+  status.header.stamp_ns = now;
+  status.header.seq = ++status_seq_;
+  status.vx = out.vx;
+  status.vy = out.vy;
+  status.w = out.w;
+  status.min_clearance = clearance;
+  status.active_faults = faults | limits;
+  const bool moving = !is_zero(out);
+  if (stop) {
+    status.state = moving ? SafetyState::stopping : SafetyState::stopped;
+    for (SafetyReason r : kFaultPriority) {
+      if (faults & reason_bit(r)) {
+        status.reason = r;
+        break;
+      }
+    }
+    status.scale = 0.0;
+    return command;
+  }
+  // The sweep has the last word; otherwise the smallest of the request's scale factors binds
+  // (ties go to the more important reason); acceleration limits only delay the request.
+  if (swept) {
+    status.reason = SafetyReason::clearance;
+  } else if (k.dynamic < 1.0 || k.speed < 1.0) {
+    status.reason = k.dynamic <= k.speed ? SafetyReason::dynamic_near : SafetyReason::speed_limit;
+  } else if (limits & reason_bit(SafetyReason::accel_limit)) {
+    status.reason = SafetyReason::accel_limit;
+  }
+  const auto norm = [this](const Twist& t) {
+    return std::max(speed_of(t) / params_.max_speed, std::fabs(t.w) / params_.max_turn);
+  };
+  const double requested = norm(request);
+  status.scale = requested > 0.0 ? std::min(1.0, norm(out) / requested) : 1.0;
+  if (!is_zero(request) && !moving) {
+    status.state = SafetyState::stopped;
+  } else {
+    status.state = status.reason == SafetyReason::none ? SafetyState::ok : SafetyState::limiting;
+  }
+  return command;
+}
+
+}  // namespace pp::safety

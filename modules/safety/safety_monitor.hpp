@@ -1,0 +1,115 @@
+// The safety monitor: the only thing that decides what the base does. It takes the controller's request,
+// clips it to the limits, stops it short of anything the laser sees (the 5 cm stop), and stops the robot
+// when an input goes stale or wrong. Plain C++: a node feeds the inputs as they arrive and calls step()
+// from the highest-priority thread. Every method is noexcept and allocation-free after construction.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "msgs/base_command.hpp"
+#include "msgs/laser_scan.hpp"
+#include "msgs/obstacles.hpp"
+#include "msgs/odometry.hpp"
+#include "msgs/safety_status.hpp"
+#include "msgs/thread_health.hpp"
+#include "safety/footprint_sweep.hpp"
+#include "safety/frozen_scan.hpp"
+#include "safety/miss_window.hpp"
+#include "safety/odometry_history.hpp"
+#include "safety/safety_params.hpp"
+#include "safety/scan_points.hpp"
+
+namespace pp::safety {
+
+class SafetyMonitor {
+ public:
+  // Allocates every buffer. Expects params that passed validate_safety_params.
+  explicit SafetyMonitor(const SafetyParams& params);
+
+  // Inputs, stored as they arrive (raw sensor data, never the localization estimate).
+  void on_scan(const msgs::LaserScan& scan) noexcept;
+  void on_odometry(const msgs::Odometry& odometry) noexcept;
+  void on_request(const msgs::BaseCommand& request) noexcept;
+  void on_obstacles(const msgs::Obstacles& obstacles) noexcept;
+  void on_health(const msgs::ThreadHealth& health) noexcept;
+
+  // One decision at time now_ns (the clock of the message stamps): the command the base must obey, and
+  // why, in status. Call it every cycle and after each new scan or request.
+  msgs::BaseCommand step(int64_t now_ns, msgs::SafetyStatus& status) noexcept;
+
+  // Forgets latched faults (an operator's reset); they come back at once if their cause persists.
+  void clear_latched() noexcept { latched_ = 0; }
+
+  const SafetyParams& params() const noexcept { return params_; }
+
+ private:
+  static constexpr std::size_t kReasons = static_cast<std::size_t>(msgs::SafetyReason::deadline_misses) + 1;
+
+  struct Watched {
+    char name[kThreadNameSize] = {};
+    bool seen = false;
+    int64_t stamp_ns = 0;
+    MissWindow misses;
+  };
+
+  // The factors by which each limit would scale the request (1: not limiting).
+  struct RequestScales {
+    double speed = 1.0;    // speed and turn-rate limits
+    double dynamic = 1.0;  // dynamic obstacle near (or Obstacles stale)
+    double unseen = 1.0;   // backing up into the laser's blind side
+  };
+
+  bool fresh(int64_t stamp_ns, int64_t now_ns, double max_age) const noexcept;
+  uint32_t evaluate_faults(int64_t now_ns) noexcept;
+  Twist limit_request(const Twist& request, int64_t now_ns, RequestScales& scales) const noexcept;
+  Twist limit_acceleration(const Twist& target, double dt, uint32_t& limits) const noexcept;
+  Twist limit_clearance(const Twist& command, int64_t now_ns, uint32_t& limits, double& clearance) noexcept;
+  SafeScale sweep(const Twist& command, const Pose2& start, const StopModel& stop) noexcept;
+
+  SafetyParams params_;
+
+  // Laser: the latest scan received, and the points of the latest one good enough to steer by.
+  std::array<ScanPoints, 2> points_;
+  int active_points_ = 0;
+  bool have_points_ = false;
+  bool have_scan_ = false;
+  int64_t scan_stamp_ns_ = 0;
+  uint64_t scan_seq_ = 0;
+  bool scan_valid_ = false;
+  bool scan_frozen_ = false;
+  FrozenScanDetector frozen_;
+
+  OdometryHistory odometry_;
+  bool have_odometry_ = false;
+  int64_t odometry_stamp_ns_ = 0;
+  Pose2 odometry_pose_;
+  bool odometry_jump_pending_ = false;
+
+  bool have_request_ = false;
+  bool request_valid_ = false;
+  msgs::BaseCommand request_;
+
+  bool have_obstacles_ = false;
+  int64_t obstacles_stamp_ns_ = 0;
+  bool dynamic_near_ = false;
+
+  std::array<Watched, kMaxWatched> watched_{};
+  std::size_t watched_count_ = 0;
+
+  std::array<int64_t, kReasons> last_true_ns_{};
+  std::array<bool, kReasons> ever_true_{};
+  uint32_t latched_ = 0;
+
+  Twist last_output_;
+  int64_t last_step_ns_ = 0;
+  bool have_step_ = false;
+  uint64_t command_seq_ = 0;
+  uint64_t status_seq_ = 0;
+
+  std::vector<Vec2> scratch_points_;
+  std::vector<double> scratch_thresholds_;
+};
+
+}  // namespace pp::safety
