@@ -78,4 +78,15 @@ Result<Scenario> parse_scenario(const std::string& yaml_text, const std::string&
                                const std::string& scenario_dir, const std::string& maps_dir);
 Result<Scenario> load_scenario(const std::string& path, const std::string& maps_dir);
 
+// "hospital", "escape", "drive": the names used in scenario files and reports.
+std::string mission_name(Mission mission);
+// The fault kind's name as written in scenario files ("laser_dropout", ...).
+std::string fault_kind_name(FaultKind kind);
+
+// A scenario file for an escape room (e.g. one made by map::generate_escape_room): `map_ref` is
+// written as the map key as given (relative to the scenario's folder, or to maps/). Numbers are
+// written so that they read back to the same doubles.
+std::string escape_scenario_yaml(const std::string& map_ref, const Segment& finish_line, const Pose2& start,
+                                 uint64_t seed, double time_limit_s = 300.0);
+
 }  // namespace pp::scenario
