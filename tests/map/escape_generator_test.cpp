@@ -120,3 +120,20 @@ TEST_CASE("the same seed gives the same room and another seed another", "[map][e
   CHECK(a.start.theta == b.start.theta);
   CHECK(pp::map::to_json(a.map) != pp::map::to_json(c.map));
 }
+
+TEST_CASE("seed 42 gives the same room on every platform", "[map][escape]") {
+  // mt19937_64 output is fixed by the standard and the mapping to [0, 1) is our own, so these
+  // values must not change with the compiler or standard library.
+  const auto r = pp::map::generate_escape_room(42);
+  CHECK(r.room_width == 5.27);
+  CHECK(r.room_height == 4.92);
+  CHECK(r.exit_wall == pp::map::ExitWall::south);
+  CHECK(r.corridor_width == 0.64);
+  CHECK(r.exit_offset == 4.18);
+  CHECK(r.corridor_length == 3.64);
+  CHECK(r.start.x == Approx(2.0870289268848885).margin(1e-12));
+  CHECK(r.start.y == Approx(1.5842614857230557).margin(1e-12));
+  CHECK(r.start.theta == Approx(0.46853903912495731).margin(1e-12));
+  CHECK(r.finish_line.a.y == Approx(-3.0).margin(1e-12));
+  CHECK(r.map.walls.size() == 16);
+}
