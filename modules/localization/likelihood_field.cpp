@@ -28,15 +28,12 @@ void draw_segments(cv::Mat& image, const std::vector<Segment>& segments, double 
 
 }  // namespace
 
-std::vector<Segment> map_static_segments(const map::Map& map) {
-  std::vector<Segment> out = map.walls;
-  for (const map::Cabinet& c : map.cabinets) out.insert(out.end(), c.shape.sides.begin(), c.shape.sides.end());
-  return out;
-}
-
-std::vector<Segment> map_door_segments(const map::Map& map) {
+std::vector<Segment> all_door_segments(const map::Map& map) {
   std::vector<Segment> out;
-  for (const map::Polygon& d : map.doors) out.insert(out.end(), d.sides.begin(), d.sides.end());
+  for (int i = 0; i < static_cast<int>(map.doors.size()); ++i) {
+    const std::vector<Segment> d = map::door_segments(map, i);
+    out.insert(out.end(), d.begin(), d.end());
+  }
   return out;
 }
 

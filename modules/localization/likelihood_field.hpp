@@ -76,10 +76,7 @@ class LikelihoodField {
   std::vector<int32_t> free_cells_;
 };
 
-// The static segments of a map (walls and every cabinet side: the same set as
-// map::static_segments, gathered here so this module needs only the map's data types).
-std::vector<Segment> map_static_segments(const map::Map& map);
-// Every door's outline segments.
-std::vector<Segment> map_door_segments(const map::Map& map);
+// Every door's outline segments (map::door_segments of each door).
+std::vector<Segment> all_door_segments(const map::Map& map);
 
 }  // namespace pp::localization

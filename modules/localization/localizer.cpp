@@ -35,7 +35,7 @@ int subsample(const double* x, const double* y, int n, int want, double phase, d
 
 Localizer::Localizer(const map::Map& map, const LocalizationParams& params)
     : params_(params),
-      field_(map_static_segments(map), map_door_segments(map), map.bounds, map.start_area, params_),
+      field_(map::static_segments(map), all_door_segments(map), map.bounds, map.start_area, params_),
       filter_(field_, params_, map.start_area),
       refiner_(field_, params_),
       rng_(params.seed) {

@@ -53,6 +53,13 @@ World world_from_map(const map::Map& m, bool door_closed) {
   return w;
 }
 
+World world_from_map(const map::Map& m, const std::vector<bool>& door_closed) {
+  World w = world_from_map(m, false);
+  for (size_t i = 0; i < m.doors.size() && i < door_closed.size(); ++i)
+    if (door_closed[i]) w.solid.insert(w.solid.end(), m.doors[i].sides.begin(), m.doors[i].sides.end());
+  return w;
+}
+
 void add_box(World& w, double x0, double y0, double x1, double y1) {
   const map::Polygon p = box(x0, y0, x1, y1);
   w.solid.insert(w.solid.end(), p.sides.begin(), p.sides.end());
@@ -108,6 +115,8 @@ Sample Drive::step(localization::Localizer& loc, const Twist& tw) {
   s.estimate = loc.estimate();
   s.error_xy = std::hypot(s.estimate.pose.x - truth_.x, s.estimate.pose.y - truth_.y);
   s.error_theta = std::fabs(wrap_angle(s.estimate.pose.theta - truth_.theta));
+  s.clearance = std::numeric_limits<double>::infinity();
+  for (const Segment& seg : world_.solid) s.clearance = std::min(s.clearance, distance(position(truth_), seg));
   return s;
 }
 

@@ -24,6 +24,8 @@ struct World {
 };
 // The map's walls and cabinets, plus its door when closed.
 World world_from_map(const map::Map& map, bool door_closed);
+// The map's walls and cabinets, plus door i when door_closed[i].
+World world_from_map(const map::Map& map, const std::vector<bool>& door_closed);
 // Adds an axis-aligned box (an unknown obstacle).
 void add_box(World& world, double x0, double y0, double x1, double y1);
 
@@ -41,6 +43,7 @@ struct Sample {
   localization::Estimate estimate;
   double error_xy = 0.0;
   double error_theta = 0.0;  // absolute, rad
+  double clearance = 0.0;    // m from the true pose to the nearest solid segment (scenario sanity)
 };
 
 // Robot + odometry simulation at 30 Hz. Odometry integrates the commanded twist scaled by

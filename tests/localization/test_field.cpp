@@ -13,7 +13,7 @@ namespace {
 struct Fixture {
   map::Map map = loctest::make_test_map();
   LocalizationParams params;
-  LikelihoodField field{map_static_segments(map), map_door_segments(map), map.bounds, map.start_area, params};
+  LikelihoodField field{map::static_segments(map), all_door_segments(map), map.bounds, map.start_area, params};
 };
 }  // namespace
 
@@ -58,7 +58,7 @@ TEST_CASE("field: free space is reachable from the start area and clear of stati
   CHECK_FALSE(f.field.is_free(5.0, 6.0));   // outside, beside the upper arm
   CHECK_FALSE(f.field.is_free(1.0, 0.05));  // closer than free_clearance to a wall
   // Every free cell is at least free_clearance from the static walls (cells are 2 cm).
-  const auto statics = map_static_segments(f.map);
+  const auto statics = map::static_segments(f.map);
   for (size_t i = 0; i < f.field.free_cells().size(); i += 97) {
     const Vec2 p = f.field.cell_corner(f.field.free_cells()[i]) + Vec2{0.01, 0.01};
     double best = 1e9;

@@ -15,7 +15,7 @@ struct Fixture {
   explicit Fixture(LocalizationParams p = {}) : params(p) {}
   map::Map map = loctest::make_test_map();
   LocalizationParams params;
-  LikelihoodField field{map_static_segments(map), map_door_segments(map), map.bounds, map.start_area, params};
+  LikelihoodField field{map::static_segments(map), all_door_segments(map), map.bounds, map.start_area, params};
   ParticleFilter filter{field, params, map.start_area};
 };
 

@@ -14,7 +14,7 @@ namespace {
 struct Fixture {
   map::Map map = loctest::make_test_map();
   LocalizationParams params;
-  LikelihoodField field{map_static_segments(map), map_door_segments(map), map.bounds, map.start_area, params};
+  LikelihoodField field{map::static_segments(map), all_door_segments(map), map.bounds, map.start_area, params};
   ScanRefiner refiner{field, params};
   std::vector<double> bx, by;
 

@@ -1,0 +1,147 @@
+// The shipped hospital map (maps/hospital.json) with this folder's ray caster: convergence from
+// the start area for several unknown headings, accuracy over a drive through the hallway and two
+// rooms with drifting odometry and a mix of open and closed doors, and a 2 m kidnapping along
+// the hallway (the hardest direction: the side walls still agree). The integrator's full-stack
+// run on the real simulator is the final check; this one pins the localizer alone.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <string>
+
+#include "sim_fixture.hpp"
+
+using namespace pp;
+using namespace pp::loctest;
+
+namespace {
+
+map::Map hospital() {
+  const auto m = map::load_map(std::string(PICOPILOT_SOURCE_DIR) + "/maps/hospital.json");
+  REQUIRE(m.ok());
+  return *m;
+}
+
+// Doors 1 (left room) and 8 (right room) must be open: the drive goes through them.
+const std::vector<bool> kDoorsClosed = {true, false, true, false, true, false, true, true, false, true};
+// Up the hallway, into the left room through door 1, into the right room through door 8, to the
+// top and back down to the start area.
+const std::vector<Vec2> kRoute = {{3.25, 0.15}, {2.9, 0.15},  {1.4, 0.15},  {2.9, 0.15},  {3.25, 0.15},
+                                  {3.25, 3.85}, {3.6, 3.85},  {4.9, 3.85},  {3.6, 3.85},  {3.25, 3.85},
+                                  {3.25, 6.0},  {3.25, -2.5}};
+
+struct Run {
+  std::vector<Sample> samples;
+  int converged_at = -1;
+  size_t route_done = 0;  // waypoints reached
+};
+
+Run drive_route(localization::Localizer& loc, Drive& drive, int spin_steps, int max_steps,
+                const std::function<void(int, Drive&)>& event = nullptr) {
+  Run r;
+  for (int k = 0; k < max_steps && r.route_done < kRoute.size(); ++k) {
+    if (event) event(k, drive);
+    Twist t;
+    if (k < spin_steps) {
+      t.w = 0.6;
+    } else {
+      if (norm(kRoute[r.route_done] - position(drive.truth())) < 0.08) ++r.route_done;
+      if (r.route_done >= kRoute.size()) break;
+      t = go_to(drive.truth(), kRoute[r.route_done], 0.45);
+    }
+    r.samples.push_back(drive.step(loc, t));
+    if (r.converged_at < 0 && r.samples.back().estimate.converged) r.converged_at = k;
+  }
+  return r;
+}
+
+int dishonest(const std::vector<Sample>& samples, int skip_from = -1, int skip_to = -1) {
+  int bad = 0;
+  for (const Sample& s : samples)
+    if (!(s.step >= skip_from && s.step < skip_to) && s.estimate.converged && s.error_xy >= 0.15) ++bad;
+  return bad;
+}
+
+double min_clearance(const std::vector<Sample>& samples) {
+  double c = 1e9;
+  for (const Sample& s : samples) c = std::min(c, s.clearance);
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("hospital: converges from the start area whatever the initial heading") {
+  const map::Map m = hospital();
+  for (const double heading : {-2.8, -1.2, 0.3, 1.6, 2.9}) {
+    localization::LocalizationParams p;
+    p.seed = static_cast<uint64_t>(100 + 10 * heading);
+    localization::Localizer loc(m, p);
+    Drive drive(world_from_map(m, kDoorsClosed), {3.1, -2.35, heading}, 0.02, -0.015, 0.01, 31);
+    const Run r = drive_route(loc, drive, 150, 150);
+    INFO("heading " << heading);
+    std::printf("[hospital start %.1f] converged after %d scans\n", heading, r.converged_at);
+    CHECK(r.converged_at >= 0);
+    CHECK(r.converged_at < 150);
+    CHECK(dishonest(r.samples) == 0);
+  }
+}
+
+TEST_CASE("hospital: accurate over the route with drifting odometry and mixed doors") {
+  const map::Map m = hospital();
+  localization::LocalizationParams p;
+  localization::Localizer loc(m, p);
+  World w = world_from_map(m, kDoorsClosed);
+  add_box(w, 5.6, 4.6, 6.0, 5.0);  // unknown boxes in the right room and the hallway's top end
+  add_box(w, 2.6, 6.2, 3.0, 6.6);
+  Drive drive(w, {3.4, -2.6, 2.0}, 0.02, -0.02, 0.015, 37);
+  const Run r = drive_route(loc, drive, 150, 30 * 240);
+  const Errors e = errors(r.samples, static_cast<size_t>(std::max(0, r.converged_at)));
+  std::printf("[hospital route] %zu scans, converged at %d: rmse_xy=%.4f m rmse_theta=%.3f deg max_xy=%.4f m\n",
+              r.samples.size(), r.converged_at, e.rmse_xy, e.rmse_theta * 180.0 / kPi, e.max_xy);
+  REQUIRE(r.route_done == kRoute.size());
+  REQUIRE(min_clearance(r.samples) > 0.15);
+  REQUIRE(r.converged_at >= 0);
+  CHECK(r.converged_at < 150);
+  CHECK(dishonest(r.samples) == 0);
+  int converged = 0;
+  for (const Sample& s : r.samples) converged += s.estimate.converged ? 1 : 0;
+  CHECK(converged == static_cast<int>(r.samples.size()) - r.converged_at);
+  CHECK(e.rmse_xy <= 0.03);
+  CHECK(e.rmse_theta <= 1.0 * kPi / 180.0);
+  CHECK(e.max_xy <= 0.10);
+}
+
+TEST_CASE("hospital: a 2 m kidnapping along the hallway is detected and recovered within 10 s") {
+  const map::Map m = hospital();
+  localization::LocalizationParams p;
+  localization::Localizer loc(m, p);
+  Drive drive(world_from_map(m, kDoorsClosed), {3.4, -2.6, 2.0}, 0.02, -0.02, 0.015, 41);
+  int kidnap_step = -1;
+  const Run r = drive_route(loc, drive, 150, 30 * 240, [&](int k, Drive& d) {
+    // On the hallway leg from y = 0.15 to 3.85, once past y = 1.2: 2 m further up.
+    const Pose2 t = d.truth();
+    if (kidnap_step < 0 && k > 600 && std::fabs(t.x - 3.25) < 0.05 && t.y > 1.2 && t.y < 1.6) {
+      kidnap_step = k;
+      d.teleport({t.x, t.y + 2.0, t.theta});
+    }
+  });
+  REQUIRE(kidnap_step > 0);
+  REQUIRE(r.samples[static_cast<size_t>(kidnap_step - 1)].estimate.converged);
+  int lost_at = -1, recovered_at = -1;
+  for (int k = kidnap_step; k < static_cast<int>(r.samples.size()); ++k) {
+    const Sample& s = r.samples[static_cast<size_t>(k)];
+    if (lost_at < 0 && !s.estimate.converged) lost_at = k;
+    if (lost_at >= 0 && recovered_at < 0 && s.estimate.converged) recovered_at = k;
+  }
+  std::printf("[hospital kidnap] at scan %d: lost after %d scans, converged again after %d scans (%.2f s)\n",
+              kidnap_step, lost_at - kidnap_step, recovered_at - kidnap_step, (recovered_at - kidnap_step) / 30.0);
+  REQUIRE(lost_at >= 0);
+  CHECK(lost_at - kidnap_step <= 30);
+  REQUIRE(recovered_at >= 0);
+  CHECK(recovered_at - kidnap_step <= 300);
+  CHECK(dishonest(r.samples, kidnap_step, lost_at) == 0);
+  const Errors e = errors(r.samples, static_cast<size_t>(recovered_at));
+  std::printf("[hospital kidnap] after recovery: rmse_xy=%.4f m rmse_theta=%.3f deg max_xy=%.4f m\n", e.rmse_xy,
+              e.rmse_theta * 180.0 / kPi, e.max_xy);
+  CHECK(e.rmse_xy <= 0.03);
+  CHECK(e.max_xy <= 0.10);
+}
