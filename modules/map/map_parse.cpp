@@ -145,9 +145,11 @@ class Parser {
         return fail(source_, sub, "must be an integer point index, not " +
                                       (v.is_number() ? "the number " + v.dump() : type_name(v)));
       }
-      const long long n = v.get<long long>();
-      if (n < 0 || n >= static_cast<long long>(points.size())) {
-        return fail(source_, sub, "point " + std::to_string(n) + " does not exist (points has 0.." +
+      // Compared unsigned first: a huge unsigned index would wrap in a signed read.
+      const bool too_big = v.is_number_unsigned() && v.get<unsigned long long>() >= points.size();
+      const long long n = too_big ? -1 : v.get<long long>();
+      if (too_big || n < 0 || n >= static_cast<long long>(points.size())) {
+        return fail(source_, sub, "point " + v.dump() + " does not exist (points has 0.." +
                                       std::to_string(points.size() - 1) + ")");
       }
       idx[k] = static_cast<int>(n);

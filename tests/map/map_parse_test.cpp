@@ -127,6 +127,10 @@ TEST_CASE("malformed maps are rejected naming key and index", "[map]") {
     CHECK(error_of(replace(good, "[[0, 1], [1, 2]", "[[-1, 1], [1, 2]")) ==
           "bad.json: key 'walls[0][0]': point -1 does not exist (points has 0..15)");
   }
+  SECTION("huge index") {
+    CHECK(error_of(replace(good, "[[0, 1], [1, 2]", "[[0, 18446744073709551615], [1, 2]")) ==
+          "bad.json: key 'walls[0][1]': point 18446744073709551615 does not exist (points has 0..15)");
+  }
   SECTION("fractional index") {
     CHECK(error_of(replace(good, "[[0, 1], [1, 2]", "[[0, 1.5], [1, 2]")) ==
           "bad.json: key 'walls[0][1]': must be an integer point index, not the number 1.5");
