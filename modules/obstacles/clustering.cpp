@@ -38,8 +38,10 @@ void cluster_points(const Vec2* points, uint32_t n, Vec2 sensor, double gap, uin
   out.dropped = 0;
   if (n == 0) return;
   uint32_t first = 0;
+  const double gap2 = gap * gap;
   for (uint32_t i = 1; i < n; ++i) {
-    if (norm(points[i] - points[i - 1]) > gap) {
+    const Vec2 step = points[i] - points[i - 1];
+    if (dot(step, step) > gap2) {
       close_cluster(points, first, i - first, sensor, min_points, out);
       first = i;
     }

@@ -16,6 +16,15 @@ bool inside_polygon(const std::vector<Segment>& sides, Vec2 p) noexcept {
   return in;
 }
 
+double squared_distance(Vec2 p, const Segment& s) noexcept {
+  const Vec2 d = s.b - s.a;
+  const double l2 = dot(d, d);
+  double t = l2 > 0.0 ? dot(p - s.a, d) / l2 : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  const Vec2 r = p - (s.a + t * d);
+  return dot(r, r);
+}
+
 bool segments_cross(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2) noexcept {
   const Vec2 d = p2 - p1, e = q2 - q1;
   const double den = cross(d, e);
@@ -86,28 +95,28 @@ void DoorMonitor::begin(Vec2 sensor) noexcept {
 
 bool DoorMonitor::observe(Vec2 point, double static_distance) noexcept {
   bool on_any_door = false;
-  const double tol = params_.tolerance;
+  const double tol = params_.tolerance, tol2 = tol * tol;
+  const Vec2 d = point - sensor_;
+  const double range2 = dot(d, d);
   for (std::size_t i = 0; i < doors_.size(); ++i) {
     const DoorGeometry& g = doors_[i];
-    bool on_door = false;
-    if (norm(point - g.centre) <= g.radius + tol) {
-      double d = tol + 1.0;
-      for (const Segment& s : g.outline) d = std::fmin(d, pp::distance(point, s));
-      on_door = d <= tol || inside_polygon(g.outline, point);
-    }
-    if (on_door) {
-      on_any_door = true;
-      // Where the door meets the walls, the points belong to the walls and say nothing of the door.
-      if (static_distance > tol) ++hits_[i];
-      continue;
+    const Vec2 from_centre = point - g.centre;
+    const double near_radius = g.radius + tol;
+    if (dot(from_centre, from_centre) <= near_radius * near_radius) {
+      double d2 = tol2 * 4.0;
+      for (const Segment& s : g.outline) d2 = std::fmin(d2, squared_distance(point, s));
+      if (d2 <= tol2 || inside_polygon(g.outline, point)) {
+        on_any_door = true;
+        // Where the door meets the walls, the points belong to the walls and say nothing of the door.
+        if (static_distance > tol) ++hits_[i];
+        continue;
+      }
     }
     // A beam to a point beyond the door that crosses the doorway: the doorway is open. Cheap
-    // rejection first: the beam must come within the door's radius of its centre.
-    const Vec2 d = point - sensor_;
-    const double l2 = dot(d, d);
-    double t = l2 > 0.0 ? dot(g.centre - sensor_, d) / l2 : 0.0;
-    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-    if (norm(sensor_ + t * d - g.centre) > g.radius) continue;
+    // rejection first: the beam must pass within the door's radius of its centre.
+    const Vec2 e = g.centre - sensor_;
+    const double c = cross(d, e);
+    if (c * c > g.radius * g.radius * range2) continue;
     if (segments_cross(sensor_, point, g.doorway.a, g.doorway.b)) ++passes_[i];
   }
   return on_any_door;

@@ -62,6 +62,8 @@ class DoorMonitor {
 
 // Whether p is inside the closed polygon given by its sides (even-odd rule).
 bool inside_polygon(const std::vector<Segment>& sides, Vec2 p) noexcept;
+// Squared distance from p to segment s (no square root, for per-point loops).
+double squared_distance(Vec2 p, const Segment& s) noexcept;
 // Whether segments p1-p2 and q1-q2 cross.
 bool segments_cross(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2) noexcept;
 

@@ -144,8 +144,10 @@ void ObstacleTracker::update(int64_t t_ns, const sensing::ScanPoints& pts, const
   // Points the map explains are dropped; the rest keep their scan order for clustering.
   doors_.begin(sensor);
   uint32_t n = 0;
+  const double rc = std::cos(robot_pose_map.theta), rs = std::sin(robot_pose_map.theta);
   for (uint32_t i = 0; i < n_pts; ++i) {
-    const Vec2 q = transform(robot_pose_map, pts.items[i].p);
+    const Vec2 p = pts.items[i].p;
+    const Vec2 q{robot_pose_map.x + rc * p.x - rs * p.y, robot_pose_map.y + rs * p.x + rc * p.y};
     bool inside = false;
     const double d = grid_.distance(q, &inside);
     if (!inside) {

@@ -17,12 +17,14 @@ void LineExtractor::extract(const ScanPoints& pts, Lines& out) noexcept {
 
   // Runs of consecutive points without a range discontinuity or a gap of missing beams.
   uint32_t run_first = 0;
+  const double break2 = params_.break_distance * params_.break_distance;
   for (uint32_t i = 1; i <= n; ++i) {
     bool breaks = i == n;
     if (!breaks) {
       const ScanPoint& p = pts.items[i - 1];
       const ScanPoint& q = pts.items[i];
-      breaks = q.beam - p.beam > params_.break_beams + 1 || norm(q.p - p.p) > params_.break_distance;
+      const Vec2 step = q.p - p.p;
+      breaks = q.beam - p.beam > params_.break_beams + 1 || dot(step, step) > break2;
     }
     if (breaks) {
       split_run(pts, run_first, i - 1);

@@ -14,7 +14,13 @@ BeamClass classify_beam(float range, double range_min, double range_max) noexcep
   return BeamClass::kValid;
 }
 
-ScanInterpreter::ScanInterpreter(const ScanParams& params) noexcept : params_(params) {}
+ScanInterpreter::ScanInterpreter(const ScanParams& params) noexcept : params_(params) {
+  for (uint32_t i = 0; i < msgs::LaserScan::kMaxBeams; ++i) {
+    const double angle = params_.angle_min + i * params_.angle_increment;
+    cos_[i] = std::cos(angle);
+    sin_[i] = std::sin(angle);
+  }
+}
 
 void ScanInterpreter::reset() noexcept {
   have_previous_ = false;
@@ -45,29 +51,35 @@ ScanCheck ScanInterpreter::interpret(const msgs::LaserScan& in, ScanPoints& out)
 
   const uint32_t beams = in.count < msgs::LaserScan::kMaxBeams ? in.count : msgs::LaserScan::kMaxBeams;
   const bool angles_finite = std::isfinite(in.angle_min) && std::isfinite(in.angle_increment);
+  const bool configured_angles = std::fabs(in.angle_min - params_.angle_min) < 1e-12 &&
+                                 std::fabs(in.angle_increment - params_.angle_increment) < 1e-15;
   out.stamp_ns = in.header.stamp_ns;
   out.beams = beams;
   out.count = 0;
   check.beams = beams;
   const Pose2& sensor = params_.sensor_pose;
+  const double sensor_c = std::cos(sensor.theta), sensor_s = std::sin(sensor.theta);
   for (uint32_t i = 0; i < beams; ++i) {
     const float r = in.ranges[i];
-    BeamClass c = classify_beam(r, params_.range_min, params_.range_max);
-    out.beam_class[i] = c;
-    switch (c) {
+    const BeamClass cls = classify_beam(r, params_.range_min, params_.range_max);
+    out.beam_class[i] = cls;
+    switch (cls) {
       case BeamClass::kValid: ++check.valid; break;
       case BeamClass::kBelowMin: ++check.below_min; break;
       case BeamClass::kAboveMax: ++check.above_max; break;
       case BeamClass::kNan: ++check.nan; break;
       case BeamClass::kInf: ++check.inf; break;
     }
-    if (c != BeamClass::kValid || !angles_finite) continue;
+    if (cls != BeamClass::kValid || !angles_finite) continue;
     const double angle = in.angle_min + i * in.angle_increment;
+    const double c = configured_angles ? cos_[i] : std::cos(angle);
+    const double s = configured_angles ? sin_[i] : std::sin(angle);
     ScanPoint& p = out.items[out.count++];
     p.range = r;
     p.angle = angle;
     p.beam = i;
-    p.p = transform(sensor, Vec2{r * std::cos(angle), r * std::sin(angle)});
+    const double x = r * c, y = r * s;
+    p.p = {sensor.x + sensor_c * x - sensor_s * y, sensor.y + sensor_s * x + sensor_c * y};
   }
 
   const double needed = params_.min_valid_fraction * static_cast<double>(beams);

@@ -81,6 +81,9 @@ class ScanInterpreter {
   uint32_t previous_count_ = 0;
   uint32_t identical_run_ = 0;
   float previous_ranges_[msgs::LaserScan::kMaxBeams] = {};
+  // Beam directions of the configured sensor, so a matching scan needs no trigonometry.
+  double cos_[msgs::LaserScan::kMaxBeams] = {};
+  double sin_[msgs::LaserScan::kMaxBeams] = {};
 };
 
 }  // namespace pp::sensing
