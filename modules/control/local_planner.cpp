@@ -1,0 +1,304 @@
+// Sampling, sweeping and scoring of the local planner, and the final-approach pose controller.
+#include "control/local_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pp::control {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPointDecimation = 0.02;  // m: consecutive points closer than this add nothing
+constexpr double kStopMargin = 0.05;       // s: extra time a trajectory must stay clear
+}  // namespace
+
+const char* to_string(LocalStatus status) noexcept {
+  switch (status) {
+    case LocalStatus::idle: return "idle";
+    case LocalStatus::following: return "following";
+    case LocalStatus::final_approach: return "final_approach";
+    case LocalStatus::arrived: return "arrived";
+    case LocalStatus::blocked: return "blocked";
+  }
+  return "?";
+}
+
+LocalPlanner::LocalPlanner(const LocalPlannerConfig& config) : config_(config) {}
+
+void LocalPlanner::set_path(const msgs::Path& path) noexcept {
+  tracker_.set(path);
+  have_progress_ = false;
+}
+
+void LocalPlanner::clear_path() noexcept {
+  tracker_.clear();
+  have_progress_ = false;
+}
+
+void LocalPlanner::reset() noexcept {
+  have_progress_ = false;
+  final_ = false;
+  arrived_ = false;
+  s_ = 0.0;
+}
+
+LocalPlanner::Sweep LocalPlanner::sweep(const Twist& v, double horizon) const noexcept {
+  const double vp = speed(v) + std::fabs(v.w) * config_.footprint.circumradius();
+  Sweep s{kInf, clear_now_};
+  if (vp < 1e-9) return s;
+  const double cap = config_.preferred_clearance;
+  const double d_min = config_.check_resolution;
+  double c = std::min(clear_now_, cap);
+  double t = 0.0;
+  // Conservative advancement: from clearance c no body point can come closer than the threshold
+  // within (c - threshold) / vp seconds; below threshold + d_min the trajectory counts as colliding.
+  for (int guard = 0; guard < 512; ++guard) {
+    if (c < threshold_ + d_min && t > 0.0) {
+      s.t_collide = t;
+      return s;
+    }
+    t += std::max(c - threshold_, d_min) / vp;
+    if (t > horizon) return s;
+    c = footprint_clearance(config_.footprint, integrate_twist(v, t), points_, n_points_, cap);
+    s.c_min = std::min(s.c_min, c);
+  }
+  return s;
+}
+
+bool LocalPlanner::admissible(const Twist& v, const Sweep& s, double dt) const noexcept {
+  // Braking both translation and rotation proportionally retraces the same arc: it covers the
+  // first dt + T/2 seconds of it, T the braking time.
+  const double t_brake = std::max(speed(v) / config_.limits.accel, std::fabs(v.w) / config_.limits.turn_accel);
+  return s.t_collide >= dt + 0.5 * t_brake + kStopMargin;
+}
+
+bool LocalPlanner::blind(const Twist& v) const noexcept {
+  return speed(v) > config_.blind_speed && std::fabs(std::atan2(v.vy, v.vx)) > config_.blind_angle;
+}
+
+double LocalPlanner::dynamic_cost(const Twist& v, double t) const noexcept {
+  double worst = 0.0;
+  const double rc = config_.footprint.circumradius();
+  for (uint32_t i = 0; i < n_dynamic_; ++i) {
+    const Dynamic& d = dynamic_[i];
+    for (int j = 1; j <= 4; ++j) {
+      const double tau = t * j / 4.0;
+      const Pose2 p = integrate_twist(v, tau);
+      const Vec2 o = d.p + tau * d.v;
+      const double gap = norm(o - position(p)) - d.r - rc;
+      worst = std::max(worst, (config_.dynamic_keep - gap) / config_.dynamic_keep);
+    }
+  }
+  return std::clamp(worst, 0.0, 1.0);
+}
+
+LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
+  LocalOutput out;
+  const double dt = (std::isfinite(in.dt) && in.dt > 0.0) ? in.dt : config_.period_s;
+  const Twist vel = (std::isfinite(in.velocity.vx) && std::isfinite(in.velocity.vy) && std::isfinite(in.velocity.w))
+                        ? in.velocity
+                        : Twist{};
+  const bool pose_ok = std::isfinite(in.pose.x) && std::isfinite(in.pose.y) && std::isfinite(in.pose.theta) &&
+                       std::isfinite(in.goal.x) && std::isfinite(in.goal.y) && std::isfinite(in.goal.theta);
+
+  // Points: finite, within reach of any trajectory plus the clearance that matters, decimated.
+  const double reach = config_.limits.max_speed * config_.horizon_s + config_.footprint.circumradius() +
+                       config_.preferred_clearance + 0.05;
+  n_points_ = 0;
+  Vec2 last{1e300, 1e300};
+  for (uint32_t i = 0; in.points && i < in.point_count && n_points_ < kMaxPoints; ++i) {
+    const Vec2 p = in.points[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    if (norm(p) > reach) continue;
+    if (norm(p - last) < kPointDecimation) continue;
+    points_[n_points_++] = p;
+    last = p;
+  }
+  clear_now_ = footprint_clearance(config_.footprint, Pose2{}, points_, n_points_, 1.0);
+  threshold_ = std::min(config_.stop_clearance, clear_now_ - 0.005);
+  out.clearance = clear_now_;
+
+  // Dynamic objects, in the robot frame.
+  n_dynamic_ = 0;
+  double nearest = kInf;
+  if (in.obstacles && pose_ok) {
+    const uint32_t n = std::min<uint32_t>(in.obstacles->count, msgs::Obstacles::kMaxObstacles);
+    const Pose2 inv = inverse(in.pose);
+    for (uint32_t i = 0; i < n; ++i) {
+      const msgs::Obstacle& o = in.obstacles->items[i];
+      if (!o.dynamic || !std::isfinite(o.x) || !std::isfinite(o.y)) continue;
+      Dynamic d;
+      d.p = transform(inv, {o.x, o.y});
+      d.v = std::isfinite(o.vx) && std::isfinite(o.vy) ? rotate({o.vx, o.vy}, -in.pose.theta) : Vec2{};
+      d.r = std::max(0.05, 0.5 * std::hypot(o.length, o.width));
+      if (norm(d.p) > 4.0) continue;
+      nearest = std::min(nearest, distance_to_footprint(config_.footprint, d.p) - d.r);
+      dynamic_[n_dynamic_++] = d;
+    }
+  }
+  out.nearest_dynamic = nearest;
+  out.speed_cap = nearest <= config_.dynamic_slow_radius ? std::min(config_.dynamic_speed_cap, config_.limits.max_speed)
+                                                         : config_.limits.max_speed;
+  if (!pose_ok) {
+    out.cmd = limit_twist({}, vel, dt, config_.limits, out.speed_cap);
+    out.status = LocalStatus::blocked;
+    return out;
+  }
+
+  const Vec2 pos = position(in.pose);
+  const double d_goal = norm(position(in.goal) - pos);
+  out.heading_error = wrap_angle(in.goal.theta - in.pose.theta);
+  double remaining = 0.0;
+  if (!tracker_.empty()) {
+    Projection pr = have_progress_ ? tracker_.project(pos, s_ - 0.3, s_ + 1.5) : tracker_.project(pos, 0.0, tracker_.length());
+    if (have_progress_ && pr.distance > 1.0) pr = tracker_.project(pos, 0.0, tracker_.length());
+    s_ = pr.s;
+    have_progress_ = true;
+    remaining = tracker_.length() - s_;
+    out.distance_to_goal = remaining + norm(position(in.goal) - tracker_.end());
+  } else {
+    out.distance_to_goal = d_goal;
+  }
+  out.progress = s_;
+
+  const bool path_done = tracker_.empty() || remaining <= 0.15;
+  const bool enter = (d_goal <= config_.final_approach_max && path_done) ||
+                     (d_goal <= config_.final_approach_radius && remaining <= config_.final_approach_radius + 0.2);
+  if (final_ && d_goal > config_.final_approach_max + 0.2) final_ = false;
+  if (!final_ && enter) final_ = true;
+  if (!final_) arrived_ = false;
+
+  if (final_) {
+    final_step(in, dt, out);
+  } else if (tracker_.empty()) {
+    out.cmd = limit_twist({}, vel, dt, config_.limits, out.speed_cap);
+    out.status = LocalStatus::idle;
+  } else {
+    follow_step(in, dt, out);
+  }
+  return out;
+}
+
+void LocalPlanner::final_step(const LocalInput& in, double dt, LocalOutput& out) noexcept {
+  const Twist vel = in.velocity;
+  const double tol_xy = in.tolerance_xy > 0.0 ? in.tolerance_xy : config_.tolerance_xy;
+  const double tol_th = in.tolerance_theta > 0.0 ? in.tolerance_theta : config_.tolerance_theta;
+  const Vec2 e_map = position(in.goal) - position(in.pose);
+  const double d = norm(e_map);
+  const double herr = out.heading_error;
+  // Arrival, with a little hysteresis so the status does not chatter at the tolerance's edge.
+  const double widen = arrived_ ? 2.0 : 1.0;
+  const bool still = speed(vel) <= config_.arrive_speed && std::fabs(vel.w) <= config_.arrive_turn;
+  if (d <= widen * tol_xy && std::fabs(herr) <= widen * tol_th && (still || arrived_)) {
+    arrived_ = true;
+    out.cmd = limit_twist({}, vel, dt, config_.limits, out.speed_cap);
+    out.status = LocalStatus::arrived;
+    return;
+  }
+  arrived_ = false;
+  const double a = config_.limits.accel, aw = config_.limits.turn_accel;
+  double v_mag = std::min({config_.final_speed, config_.final_gain * d, std::sqrt(2.0 * a * 0.6 * d)});
+  v_mag = std::min(v_mag, 0.05 + 1.5 * std::max(0.0, clear_now_ - config_.stop_clearance));  // slow near things
+  Twist desired;
+  if (d > 1e-9) {
+    const Vec2 dir = rotate((1.0 / d) * e_map, -in.pose.theta);
+    if (std::fabs(std::atan2(dir.y, dir.x)) > config_.blind_angle) v_mag = std::min(v_mag, config_.blind_speed);
+    desired.vx = v_mag * dir.x;
+    desired.vy = v_mag * dir.y;
+  }
+  const double w_mag = std::min({config_.final_turn, config_.final_turn_gain * std::fabs(herr),
+                                 std::sqrt(2.0 * aw * 0.6 * std::fabs(herr))});
+  desired.w = herr >= 0.0 ? w_mag : -w_mag;
+  out.status = LocalStatus::final_approach;
+  // The largest admissible fraction of the desired command (the goal may be close to a cabinet).
+  static constexpr double kScales[] = {1.0, 0.6, 0.3, 0.1};
+  for (double k : kScales) {
+    const Twist c = limit_twist({k * desired.vx, k * desired.vy, k * desired.w}, vel, dt, config_.limits, out.speed_cap);
+    ++out.samples;
+    if (admissible(c, sweep(c, config_.horizon_s), dt)) {
+      ++out.admissible;
+      out.cmd = c;
+      return;
+    }
+  }
+  out.cmd = limit_twist({}, vel, dt, config_.limits, out.speed_cap);
+  out.status = LocalStatus::blocked;
+}
+
+void LocalPlanner::follow_step(const LocalInput& in, double dt, LocalOutput& out) noexcept {
+  const Twist vel = in.velocity;
+  const MotionLimits& lim = config_.limits;
+  const Vec2 pos = position(in.pose);
+  const double a = lim.accel;
+  // Speed profile towards the goal so the final approach starts at a speed it can brake from.
+  const double cap = std::min(out.speed_cap, std::max(0.05, std::sqrt(2.0 * a * 0.7 * out.distance_to_goal)));
+  out.speed_cap = cap;
+
+  // Pursuit sample: towards the carrot, facing along the path.
+  const Vec2 carrot = tracker_.point_at(s_ + config_.lookahead);
+  const double heading_des = tracker_.heading_at(s_ + 0.5 * config_.lookahead);
+  Twist pursuit;
+  {
+    const Vec2 e = carrot - pos;
+    const double l = norm(e);
+    if (l > 1e-9) {
+      const Vec2 dir = rotate((1.0 / l) * e, -in.pose.theta);
+      pursuit.vx = cap * dir.x;
+      pursuit.vy = cap * dir.y;
+    }
+    pursuit.w = std::clamp(2.0 * wrap_angle(heading_des - in.pose.theta), -lim.max_turn, lim.max_turn);
+  }
+  const Twist pursuit_in_window = limit_twist(pursuit, vel, dt, lim, cap);
+
+  // Candidate set: translations {stay, 8 directions at full acceleration, pursuit} x rotations
+  // {w-, w, w+, pursuit's}, plus the full brake.
+  const double dv = a * dt, dw = lim.turn_accel * dt;
+  Vec2 trans[10];
+  int nt = 0;
+  trans[nt++] = {vel.vx, vel.vy};
+  for (int k = 0; k < 8; ++k) {
+    const double ang = k * kPi / 4.0;
+    trans[nt++] = {vel.vx + dv * std::cos(ang), vel.vy + dv * std::sin(ang)};
+  }
+  trans[nt++] = {pursuit_in_window.vx, pursuit_in_window.vy};
+  const double rots[4] = {vel.w - dw, vel.w, vel.w + dw, pursuit_in_window.w};
+
+  const double t_score = config_.score_horizon_s;
+  const double s_max = s_ + lim.max_speed * t_score + 0.5;
+  double best_cost = kInf;
+  Twist best = limit_twist({}, vel, dt, lim, cap);  // the brake, if nothing else is admissible
+  auto consider = [&](const Twist& raw) {
+    const Twist v = limit_twist(raw, vel, dt, lim, cap);
+    ++out.samples;
+    if (blind(v)) return;
+    const Sweep sw = sweep(v, config_.horizon_s);
+    if (!admissible(v, sw, dt)) return;
+    ++out.admissible;
+    const double t_end = std::min(t_score, sw.t_collide);
+    const Pose2 end = compose(in.pose, integrate_twist(v, t_end));
+    const Projection pr = tracker_.project(position(end), s_ - 0.2, s_max);
+    const double progress = (pr.s - s_) / (lim.max_speed * t_score);
+    const double path_d = pr.distance / config_.path_width;
+    const double heading = std::fabs(wrap_angle(end.theta - tracker_.heading_at(pr.s + 0.3))) / kPi;
+    const double clear = std::clamp((config_.preferred_clearance - sw.c_min) /
+                                        (config_.preferred_clearance - config_.stop_clearance), 0.0, 1.0);
+    const double collision = sw.t_collide < t_score ? 1.0 - sw.t_collide / t_score : 0.0;
+    const double slow = cap > 0.0 ? (cap - speed(v)) / cap : 0.0;
+    const double j = -config_.w_progress * progress + config_.w_path * path_d + config_.w_heading * heading +
+                     config_.w_clearance * clear + config_.w_dynamic * dynamic_cost(v, t_end) +
+                     config_.w_speed * slow + config_.w_collision * collision;
+    if (j < best_cost) {
+      best_cost = j;
+      best = v;
+    }
+  };
+  for (int i = 0; i < nt; ++i) {
+    for (double w : rots) consider({trans[i].x, trans[i].y, w});
+  }
+  consider({0.0, 0.0, 0.0});
+  out.cmd = best;
+  // Standing still away from the goal is being blocked, whatever else was admissible.
+  out.status = (speed(best) < 0.01 && std::fabs(best.w) < 0.05) ? LocalStatus::blocked : LocalStatus::following;
+}
+
+}  // namespace pp::control
