@@ -1,0 +1,61 @@
+// Drives through the exit corridor on its centre line (holonomic: translates along the corridor at
+// a fixed heading) and decides when the whole robot is through: far enough in (odometry) and past
+// the end of the side walls, or a hard maximum. Narrow corridors are passed sideways: the
+// footprint is 0.4 m wide but only 0.2 m deep, and a 0.5 m corridor leaves 5 cm a side head-on.
+#pragma once
+
+#include "core/geometry.hpp"
+#include "sensing/scan_points.hpp"
+#include "mission/twist.hpp"
+
+namespace pp::mission {
+
+struct CorridorParams {
+  double speed = 0.30;            // m/s along the corridor
+  double lateral_gain = 1.5;      // 1/s on the offset from the centre line
+  double max_lateral = 0.20;      // m/s
+  double heading_gain = 1.5;      // 1/s
+  double max_turn = 1.0;          // rad/s
+  double sideways_below_width = 0.80;  // m: narrower corridors are passed sideways
+  double min_travel = 3.6;        // m past the entrance before stopping (rule: more than 3 m)
+  double max_travel = 6.0;        // m: stop here even if the walls go on
+  double end_margin = 0.35;       // m: no wall this close ahead of/behind the centre = walls ended
+  double correction_gain = 0.3;   // share of each scan's wall evidence applied to the centre line
+  double front_stop = 0.30;       // m: something this close ahead stops forward motion
+};
+
+class CorridorDriver {
+ public:
+  explicit CorridorDriver(const CorridorParams& params = {}) : p_(params) {}
+
+  // entrance_mid and direction (unit, into the corridor) in the odometry frame. heading_offset is
+  // the robot heading relative to the corridor direction (0 head-on, +-pi/2 sideways).
+  void start(Vec2 entrance_mid, Vec2 direction, double width, double heading_offset) noexcept;
+  // Picks the heading offset for a corridor of `width` entered from `robot_heading` (odometry).
+  double heading_offset_for(double width, double corridor_heading, double robot_heading) const noexcept;
+
+  Twist step(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
+
+  bool finished() const noexcept { return finished_; }
+  bool walls_ended() const noexcept { return walls_ended_; }
+  double progress() const noexcept { return s_; }       // m past the entrance line
+  double offset() const noexcept { return t_; }         // m left of the centre line
+  double width() const noexcept { return width_; }
+  Pose2 axis() const noexcept;                            // odometry frame
+  const CorridorParams& params() const noexcept { return p_; }
+
+ private:
+  CorridorParams p_;
+  Vec2 origin_;
+  Vec2 dir_{1.0, 0.0};
+  double width_ = 1.0;
+  double heading_offset_ = 0.0;
+  double s_ = 0.0;
+  double t_ = 0.0;
+  bool seen_walls_ = false;
+  int ended_steps_ = 0;
+  bool walls_ended_ = false;
+  bool finished_ = false;
+};
+
+}  // namespace pp::mission

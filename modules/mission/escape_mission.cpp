@@ -1,0 +1,358 @@
+// The escape mission's phases (see escape_mission.hpp).
+#include "mission/escape_mission.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+
+namespace pp::mission {
+
+using msgs::MissionEventKind;
+
+namespace {
+
+constexpr std::size_t kCloudCapacity = 4096;
+
+// The mission takes whatever scan geometry arrives and never flags a still robot's scan as frozen.
+sensing::ScanParams scan_params() noexcept {
+  sensing::ScanParams p;
+  p.frozen_repeats = 0;
+  return p;
+}
+
+bool matches(const ExitEstimate& x, const ExitEstimate& y) noexcept {
+  return norm(x.mid - y.mid) < 0.4 && dot(x.direction, y.direction) > std::cos(0.5) &&
+         std::fabs(x.width - y.width) < 0.3;
+}
+
+void blend(ExitEstimate& x, const ExitEstimate& y, double alpha) noexcept {
+  x.a = (1.0 - alpha) * x.a + alpha * y.a;
+  x.b = (1.0 - alpha) * x.b + alpha * y.b;
+  x.mid = 0.5 * (x.a + x.b);
+  const Vec2 ab = x.a - x.b;
+  x.width = norm(ab);
+  if (x.width > 1e-6) {
+    const Vec2 u = (1.0 / x.width) * ab;  // b -> a points left of the direction of travel
+    Vec2 dir{u.y, -u.x};
+    if (dot(dir, x.direction) < 0.0) dir = -1.0 * dir;
+    x.direction = dir;
+  }
+  ++x.sightings;
+}
+
+double percentile(std::vector<double>& v, std::size_t n, double q) noexcept {
+  const std::size_t k = std::min(n - 1, static_cast<std::size_t>(q * static_cast<double>(n - 1)));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.begin() + static_cast<std::ptrdiff_t>(n));
+  return v[k];
+}
+
+}  // namespace
+
+Result<EscapeStrategy> parse_escape_strategy(const std::string& name) {
+  if (name == "gap" || name == "default") return EscapeStrategy::gap;
+  if (name == "wall-follow" || name == "wall_follow") return EscapeStrategy::wall_follow;
+  return Error{"--strategy: unknown value '" + name + "' (allowed: gap, wall-follow)"};
+}
+
+const char* to_string(EscapeStrategy s) noexcept {
+  return s == EscapeStrategy::gap ? "gap" : "wall-follow";
+}
+
+const char* to_string(EscapePhase p) noexcept {
+  switch (p) {
+    case EscapePhase::waiting_for_scan: return "waiting_for_scan";
+    case EscapePhase::searching: return "searching";
+    case EscapePhase::relocating: return "relocating";
+    case EscapePhase::approaching: return "approaching";
+    case EscapePhase::corridor: return "corridor";
+    case EscapePhase::wall_follow: return "wall_follow";
+    case EscapePhase::done: return "done";
+  }
+  return "?";
+}
+
+EscapeMission::EscapeMission(const EscapeConfig& config)
+    : cfg_(config),
+      detector_(config.gap),
+      driver_(config.corridor),
+      wall_follower_(config.wall_follow, config.corridor),
+      interpreter_(scan_params()),
+      cloud_(kCloudCapacity),
+      scratch_(kCloudCapacity) {}
+
+void EscapeMission::emit(MissionEventKind kind, const char* fmt, ...) noexcept {
+  va_list args;
+  va_start(args, fmt);
+  out_.events.add_v(kind, -1, now_ns_, ++event_seq_, fmt, args);
+  va_end(args);
+}
+
+void EscapeMission::enter(EscapePhase p) noexcept {
+  phase_ = p;
+  phase_since_ = now_;
+}
+
+const EscapeOutput& EscapeMission::step(int64_t now_ns, const msgs::LaserScan& scan,
+                                        const msgs::Odometry& odom) noexcept {
+  interpreter_.interpret(scan, points_);  // the mission judges only the points, not the flags
+  return step(now_ns, points_, Pose2{odom.x, odom.y, odom.theta});
+}
+
+const EscapeOutput& EscapeMission::step(int64_t now_ns, const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  now_ns_ = now_ns;
+  now_ = static_cast<double>(now_ns) * 1e-9;
+  out_.events.clear();
+  if (!started_) {
+    started_ = true;
+    start_time_ = now_;
+    phase_since_ = now_;
+    still_ref_ = odom;
+    still_since_ = now_;
+    emit(MissionEventKind::state, "[escape] strategy %s: finding the exit from the laser alone",
+         to_string(cfg_.strategy));
+  }
+  // A scan without a single return is open space (past the corridor's end), not a missing scan;
+  // only a scan with no beams at all means there is nothing to go on.
+  const bool have_scan = scan.beams > 0;
+
+  Twist cmd;
+  if (phase_ == EscapePhase::done) {
+    cmd = {};
+  } else if (!have_scan) {
+    if (no_scan_since_ < 0.0 || now_ - last_no_scan_report_ >= 10.0) {
+      if (no_scan_since_ < 0.0) no_scan_since_ = now_;
+      last_no_scan_report_ = now_;
+      emit(MissionEventKind::state, "[escape] no laser data for %.0f s: holding still",
+           now_ - no_scan_since_);
+    }
+    cmd = {};  // without a scan nothing may move
+  } else {
+    no_scan_since_ = -1.0;
+    if (phase_ == EscapePhase::waiting_for_scan) {
+      if (cfg_.strategy == EscapeStrategy::gap) {
+        start_search(odom);
+      } else {
+        wall_follower_.start(odom, now_);
+        enter(EscapePhase::wall_follow);
+        emit(MissionEventKind::state, "[escape] wall-follow phase %s: straight ahead until a wall",
+             to_string(WallFollowPhase::find_wall));
+      }
+    }
+    cmd = step_phase(scan, odom);
+    if (phase_ != EscapePhase::done) {
+      cmd = idle_guard(cmd, odom);
+      cmd = guard_clearance(scan, cmd, cfg_.clearance);
+    }
+  }
+  cmd = clip(cmd, cfg_.max_speed, cfg_.max_turn);
+  out_.twist = cmd;
+  out_.command = msgs::BaseCommand{};
+  out_.command.header.stamp_ns = now_ns_;
+  out_.command.vx = cmd.vx;
+  out_.command.vy = cmd.vy;
+  out_.command.w = cmd.w;
+  out_.command.source = msgs::CommandSource::mission;
+  out_.status = phase_ == EscapePhase::done ? MissionStatus::success : MissionStatus::running;
+  return out_;
+}
+
+void EscapeMission::start_search(const Pose2& odom) noexcept {
+  enter(EscapePhase::searching);
+  rotated_ = 0.0;
+  last_theta_ = odom.theta;
+  emit(MissionEventKind::state, "[escape] searching: looking for a gap in the wall, turning in place "
+       "(at most %.0f deg)", cfg_.search_angle * 180.0 / kPi);
+}
+
+void EscapeMission::start_relocate(const Pose2& odom) noexcept {
+  search_dir_ = -search_dir_;
+  Vec2 target = position(odom);
+  if (cloud_size_ >= 50) {
+    const std::size_t n = cloud_size_;
+    for (std::size_t i = 0; i < n; ++i) scratch_[i] = cloud_[i].x;
+    const double lo_x = percentile(scratch_, n, 0.05), hi_x = percentile(scratch_, n, 0.95);
+    for (std::size_t i = 0; i < n; ++i) scratch_[i] = cloud_[i].y;
+    const double lo_y = percentile(scratch_, n, 0.05), hi_y = percentile(scratch_, n, 0.95);
+    const Vec2 centre{0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y)};
+    const double ex = hi_x - lo_x, ey = hi_y - lo_y;
+    // Look again from the middle first, then from points around it.
+    const Vec2 offsets[5] = {{0, 0}, {0.25 * ex, 0}, {-0.25 * ex, 0}, {0, 0.25 * ey}, {0, -0.25 * ey}};
+    target = centre + offsets[relocations_ % 5];
+    const double m = 0.45;
+    target.x = (lo_x + m < hi_x - m) ? std::clamp(target.x, lo_x + m, hi_x - m) : centre.x;
+    target.y = (lo_y + m < hi_y - m) ? std::clamp(target.y, lo_y + m, hi_y - m) : centre.y;
+  }
+  ++relocations_;
+  relocate_target_ = target;
+  enter(EscapePhase::relocating);
+  emit(MissionEventKind::state,
+       "[escape] relocating: no exit seen in a full turn, moving to (%.2f, %.2f) near the room's middle "
+       "to look again (%d)",
+       target.x, target.y, relocations_);
+}
+
+void EscapeMission::start_approach(const Pose2& odom) noexcept {
+  const double corridor_heading = std::atan2(exit_.direction.y, exit_.direction.x);
+  heading_offset_ = driver_.heading_offset_for(exit_.width, corridor_heading, odom.theta);
+  const Vec2 e = exit_.mid - cfg_.pre_entrance * exit_.direction;
+  enter(EscapePhase::approaching);
+  emit(MissionEventKind::state,
+       "[escape] approaching: to (%.2f, %.2f) in front of the entrance, then %s (corridor %.2f m wide)",
+       e.x, e.y, heading_offset_ == 0.0 ? "head-on" : "sideways", exit_.width);
+}
+
+void EscapeMission::observe_gap(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  Gap g;
+  if (!detector_.find_exit(scan, g)) return;
+  ExitEstimate m;
+  m.a = transform(odom, g.a);
+  m.b = transform(odom, g.b);
+  m.mid = transform(odom, g.mid);
+  m.direction = rotate(g.direction, odom.theta);
+  m.width = g.width;
+  m.sightings = 1;
+  if (exit_known_) {
+    if (matches(exit_, m)) blend(exit_, m, 0.3);
+    return;
+  }
+  if (candidate_valid_ && matches(candidate_, m)) {
+    blend(candidate_, m, 0.5);
+  } else {
+    candidate_ = m;
+    candidate_valid_ = true;
+  }
+  if (candidate_.sightings >= cfg_.confirm_detections) {
+    exit_ = candidate_;
+    exit_known_ = true;
+    const Vec2 rel = rotate(exit_.mid - position(odom), -odom.theta);
+    emit(MissionEventKind::state,
+         "[escape] exit found: gap %.2f m wide, entrance %.2f m away at bearing %.2f rad", exit_.width,
+         norm(rel), std::atan2(rel.y, rel.x));
+  }
+}
+
+void EscapeMission::accumulate(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  for (uint32_t i = 0; i < scan.count; i += 8) {
+    cloud_[cloud_next_] = transform(odom, scan.items[i].p);
+    cloud_next_ = (cloud_next_ + 1) % cloud_.size();
+    cloud_size_ = std::min(cloud_size_ + 1, cloud_.size());
+  }
+}
+
+Twist EscapeMission::step_phase(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  switch (phase_) {
+    case EscapePhase::searching: {
+      observe_gap(scan, odom);
+      if (exit_known_) {
+        start_approach(odom);
+        return {};
+      }
+      accumulate(scan, odom);
+      rotated_ += std::fabs(wrap_angle(odom.theta - last_theta_));
+      last_theta_ = odom.theta;
+      max_search_rotation_ = std::max(max_search_rotation_, rotated_);
+      if (rotated_ >= cfg_.search_angle || now_ - phase_since_ > cfg_.search_timeout_s) {
+        start_relocate(odom);
+        return {};
+      }
+      return {0.0, 0.0, search_dir_ * cfg_.search_turn_rate};
+    }
+    case EscapePhase::relocating: {
+      observe_gap(scan, odom);
+      if (exit_known_) {
+        start_approach(odom);
+        return {};
+      }
+      const Vec2 e = rotate(relocate_target_ - position(odom), -odom.theta);
+      const double d = norm(e);
+      if (d < 0.10 || now_ - phase_since_ > cfg_.relocate_timeout_s) {
+        start_search(odom);
+        return {};
+      }
+      const double v = std::min(cfg_.relocate_speed, 1.0 * d);
+      return {v * e.x / d, v * e.y / d, 0.0};
+    }
+    case EscapePhase::approaching: {
+      observe_gap(scan, odom);
+      const Vec2 target = exit_.mid - cfg_.pre_entrance * exit_.direction;
+      const double want = wrap_angle(std::atan2(exit_.direction.y, exit_.direction.x) + heading_offset_);
+      const Vec2 e = rotate(target - position(odom), -odom.theta);
+      const double d = norm(e);
+      const double herr = wrap_angle(want - odom.theta);
+      if (d < cfg_.approach_tolerance && std::fabs(herr) < cfg_.approach_heading_tolerance) {
+        driver_.start(exit_.mid, exit_.direction, exit_.width, heading_offset_);
+        enter(EscapePhase::corridor);
+        emit(MissionEventKind::state, "[escape] corridor: following the centre line (%.2f m wide, %s)",
+             exit_.width, heading_offset_ == 0.0 ? "head-on" : "sideways");
+        return driver_.step(scan, odom);
+      }
+      if (now_ - phase_since_ > cfg_.approach_timeout_s) {
+        emit(MissionEventKind::state, "[escape] could not reach the entrance in %.0f s: looking again",
+             cfg_.approach_timeout_s);
+        exit_known_ = false;
+        candidate_valid_ = false;
+        start_search(odom);
+        return {};
+      }
+      double v = std::min(cfg_.approach_speed, 1.2 * d);
+      if (std::fabs(herr) > 0.6) v *= 0.3;  // turn mostly first when far off the heading
+      Twist t;
+      if (d > 1e-6) {
+        t.vx = v * e.x / d;
+        t.vy = v * e.y / d;
+      }
+      t.w = std::clamp(1.5 * herr, -cfg_.max_turn, cfg_.max_turn);
+      return t;
+    }
+    case EscapePhase::corridor: {
+      const Twist t = driver_.step(scan, odom);
+      if (driver_.finished()) {
+        enter(EscapePhase::done);
+        emit(MissionEventKind::success, "[escape] escaped: %.2f m into the corridor%s, stopped after %.1f s",
+             driver_.progress(), driver_.walls_ended() ? " (walls ended)" : "", now_ - start_time_);
+        return {};
+      }
+      return t;
+    }
+    case EscapePhase::wall_follow: {
+      const Twist t = wall_follower_.step(scan, odom, now_, now_ns_, event_seq_, out_.events);
+      if (wall_follower_.phase() == WallFollowPhase::done) {
+        enter(EscapePhase::done);
+        emit(MissionEventKind::success, "[escape] escaped (wall-follow): %.2f m into the corridor, "
+             "stopped after %.1f s", wall_follower_.driver().progress(), now_ - start_time_);
+        return {};
+      }
+      if (wall_follower_.phase() == WallFollowPhase::gave_up) {
+        emit(MissionEventKind::state, "[escape] wall-follow found no exit: falling back to the gap strategy");
+        start_search(odom);
+        return {};
+      }
+      return t;
+    }
+    case EscapePhase::waiting_for_scan:
+    case EscapePhase::done:
+      return {};
+  }
+  return {};
+}
+
+Twist EscapeMission::idle_guard(Twist cmd, const Pose2& odom) noexcept {
+  if (norm(position(odom) - position(still_ref_)) > 0.03 ||
+      std::fabs(wrap_angle(odom.theta - still_ref_.theta)) > 0.05) {
+    still_ref_ = odom;
+    still_since_ = now_;
+  }
+  if (std::hypot(cmd.vx, cmd.vy) > 0.02) last_motion_ = cmd;
+  if (idle_move_until_ > now_) return idle_move_;
+  if (now_ - still_since_ < cfg_.idle_limit_s) return cmd;
+  // Back along the last translation (the way just travelled is free), else a slow turn.
+  const double v = std::hypot(last_motion_.vx, last_motion_.vy);
+  idle_move_ = v > 0.01 ? Twist{-0.08 * last_motion_.vx / v, -0.08 * last_motion_.vy / v, 0.0}
+                        : Twist{0.0, 0.0, 0.3};
+  idle_move_until_ = now_ + 1.0;
+  emit(MissionEventKind::state, "[escape] no motion for %.0f s: small safe move", now_ - still_since_);
+  still_since_ = now_;
+  return idle_move_;
+}
+
+}  // namespace pp::mission

@@ -1,0 +1,254 @@
+// The bounded six-phase wall follower (see wall_follower.hpp).
+#include "mission/wall_follower.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace pp::mission {
+
+const char* to_string(WallFollowPhase p) noexcept {
+  switch (p) {
+    case WallFollowPhase::find_wall: return "1 find wall";
+    case WallFollowPhase::align_wall: return "2 align with the wall";
+    case WallFollowPhase::follow_wall: return "3 follow the wall";
+    case WallFollowPhase::turn_corner: return "3 turn at the corner";
+    case WallFollowPhase::pass_exit: return "4 pass the opening";
+    case WallFollowPhase::centre_exit: return "4 centre on the opening";
+    case WallFollowPhase::align_exit: return "4 align with the exit";
+    case WallFollowPhase::corridor: return "5 drive the corridor";
+    case WallFollowPhase::done: return "6 stopped past the corridor";
+    case WallFollowPhase::gave_up: return "no exit found";
+  }
+  return "?";
+}
+
+namespace {
+
+// Smallest valid range among beams within half_width of `centre` (rad); 1e9 when all are free.
+double min_range_in(const sensing::ScanPoints& scan, double centre, double half_width) noexcept {
+  double m = 1e9;
+  for (uint32_t i = 0; i < scan.count; ++i) {
+    const sensing::ScanPoint& sp = scan.items[i];
+    if (std::fabs(wrap_angle(sp.angle - centre)) > half_width) continue;
+    m = std::min(m, sp.range);
+  }
+  return m;
+}
+
+// Line y = a + b x through the points beside the robot on its right.
+bool fit_right_wall(const sensing::ScanPoints& scan, double& a, double& b) noexcept {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (uint32_t i = 0; i < scan.count; ++i) {
+    const Vec2 p = scan.items[i].p;
+    if (p.y > -0.05 || p.y < -1.2 || p.x < -0.3 || p.x > 0.4) continue;
+    n += 1;
+    sx += p.x;
+    sy += p.y;
+    sxx += p.x * p.x;
+    sxy += p.x * p.y;
+  }
+  if (n < 8) return false;
+  const double den = n * sxx - sx * sx;
+  if (std::fabs(den) < 1e-9) return false;
+  b = (n * sxy - sx * sy) / den;
+  a = (sy - b * sx) / n;
+  return true;
+}
+
+}  // namespace
+
+// The narrow cone is exit_cone_beams beams wide around straight ahead; missing beams are free.
+bool WallFollower::cone_free(const sensing::ScanPoints& scan) const noexcept {
+  if (scan.beams == 0) return false;
+  const double half = 0.5 * p_.exit_cone_beams * p_.beam_increment;
+  for (uint32_t i = 0; i < scan.count; ++i) {
+    const sensing::ScanPoint& sp = scan.items[i];
+    if (std::fabs(sp.angle) <= half && sp.range < p_.exit_free_range) return false;
+  }
+  return true;
+}
+
+void WallFollower::start(const Pose2& odom, double now_s) noexcept {
+  follow_since_ = now_s;
+  max_rotation_ = 0.0;
+  enter(WallFollowPhase::find_wall, odom, now_s);
+}
+
+void WallFollower::enter(WallFollowPhase p, const Pose2& odom, double now_s) noexcept {
+  phase_ = p;
+  phase_since_ = now_s;
+  phase_pose_ = odom;
+  rotated_ = 0.0;
+  last_theta_ = odom.theta;
+  free_seen_ = false;
+  facing_middle_ = false;
+}
+
+Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, double now_s, int64_t now_ns,
+                         uint64_t& seq, EventList& events) noexcept {
+  rotated_ += std::fabs(wrap_angle(odom.theta - last_theta_));
+  last_theta_ = odom.theta;
+  const double in_phase = now_s - phase_since_;
+  auto say = [&](WallFollowPhase next, const char* why) {
+    enter(next, odom, now_s);
+    events.add(msgs::MissionEventKind::state, -1, now_ns, ++seq, "[escape] wall-follow phase %s: %s",
+               to_string(next), why);
+  };
+  if (phase_ == WallFollowPhase::align_wall || phase_ == WallFollowPhase::turn_corner ||
+      phase_ == WallFollowPhase::align_exit)
+    max_rotation_ = std::max(max_rotation_, rotated_);
+  if (phase_ != WallFollowPhase::corridor && phase_ != WallFollowPhase::done &&
+      phase_ != WallFollowPhase::gave_up && now_s - follow_since_ > p_.follow_timeout_s) {
+    say(WallFollowPhase::gave_up, "no exit found in time, falling back");
+    return {};
+  }
+
+  Twist cmd;
+  switch (phase_) {
+    case WallFollowPhase::find_wall: {
+      if (min_range_in(scan, 0.0, p_.front_half_cone) < p_.detect_distance) {
+        say(WallFollowPhase::align_wall, "wall ahead, turning to put it on the right");
+        return {};
+      }
+      if (in_phase > p_.find_wall_timeout_s) {
+        say(WallFollowPhase::align_wall, "no wall ahead in time, aligning with the nearest one");
+        return {};
+      }
+      cmd.vx = p_.speed;
+      return cmd;
+    }
+    case WallFollowPhase::align_wall: {
+      double best = 1e9, bearing = 0.0;
+      for (uint32_t i = 0; i < scan.count; ++i)
+        if (scan.items[i].range < best) {
+          best = scan.items[i].range;
+          bearing = scan.items[i].angle;
+        }
+      const double err = wrap_angle(bearing + kPi / 2);
+      if (std::fabs(err) < 0.05) {
+        say(WallFollowPhase::follow_wall, "parallel to the wall, following it");
+        return {};
+      }
+      if (rotated_ > kPi + 0.3 || in_phase > p_.max_turn_s) {
+        say(WallFollowPhase::follow_wall, "rotation bound reached, following anyway");
+        return {};
+      }
+      cmd.w = std::clamp(1.5 * err, -p_.turn_rate, p_.turn_rate);
+      return cmd;
+    }
+    case WallFollowPhase::follow_wall: {
+      if (min_range_in(scan, 0.0, p_.front_half_cone) < p_.detect_distance) {
+        say(WallFollowPhase::turn_corner, "wall ahead: corner");
+        return {};
+      }
+      if (in_phase > 0.5 &&
+          min_range_in(scan, -kPi / 2, p_.side_half_cone) > p_.wall_distance + p_.exit_free_extra) {
+        hold_heading_ = odom.theta;
+        say(WallFollowPhase::pass_exit, "no wall on the right: an opening");
+        return {};
+      }
+      cmd.vx = p_.speed;
+      double a = 0.0, b = 0.0;
+      if (fit_right_wall(scan, a, b)) {
+        const double dist = -a / std::sqrt(1.0 + b * b);
+        cmd.vy = std::clamp(-1.0 * (dist - p_.wall_distance), -0.15, 0.15);
+        cmd.w = std::clamp(1.5 * std::atan(b), -p_.turn_rate, p_.turn_rate);
+      }
+      return cmd;
+    }
+    case WallFollowPhase::turn_corner: {
+      if (rotated_ >= kPi / 2 - 0.1 && min_range_in(scan, 0.0, p_.front_half_cone) > p_.detect_distance + 0.1) {
+        say(WallFollowPhase::follow_wall, "turned the corner, following the new wall");
+        return {};
+      }
+      if (rotated_ > kPi / 2 + 0.6 || in_phase > p_.max_turn_s) {
+        say(WallFollowPhase::follow_wall, "rotation bound reached, following anyway");
+        return {};
+      }
+      cmd.w = p_.turn_rate;
+      return cmd;
+    }
+    case WallFollowPhase::pass_exit: {
+      const double travel = dot(position(odom) - position(phase_pose_), Vec2{std::cos(hold_heading_), std::sin(hold_heading_)});
+      const bool wall_again = min_range_in(scan, -kPi / 2, p_.side_half_cone) < p_.wall_distance + 0.5;
+      const bool blocked = min_range_in(scan, 0.0, p_.front_half_cone) < p_.detect_distance;
+      if (wall_again || blocked) {
+        pass_travel_ = travel;
+        exit_width_ = travel + 2.0 * p_.wall_distance * std::tan(p_.side_half_cone);
+        char why[96];
+        std::snprintf(why, sizeof(why), "opening about %.2f m wide, backing up to its middle", exit_width_);
+        say(WallFollowPhase::centre_exit, why);
+        return {};
+      }
+      if (travel > p_.max_pass_distance || in_phase > 20.0) {
+        say(WallFollowPhase::follow_wall, "opening too wide for the exit, following on");
+        return {};
+      }
+      cmd.vx = 0.15;
+      cmd.w = std::clamp(1.5 * wrap_angle(hold_heading_ - odom.theta), -p_.turn_rate, p_.turn_rate);
+      return cmd;
+    }
+    case WallFollowPhase::centre_exit: {
+      const double back = -dot(position(odom) - position(phase_pose_), Vec2{std::cos(hold_heading_), std::sin(hold_heading_)});
+      if (back >= 0.5 * pass_travel_ || in_phase > 15.0) {
+        say(WallFollowPhase::align_exit, "turning right into the exit (narrow cone, bounded)");
+        return {};
+      }
+      cmd.vx = -0.15;
+      cmd.w = std::clamp(1.5 * wrap_angle(hold_heading_ - odom.theta), -p_.turn_rate, p_.turn_rate);
+      return cmd;
+    }
+    case WallFollowPhase::align_exit: {
+      if (facing_middle_) {
+        const double err = wrap_angle(middle_heading_ - odom.theta);
+        if (std::fabs(err) < 0.03 || in_phase > p_.max_turn_s) {
+          const Vec2 h{std::cos(odom.theta), std::sin(odom.theta)};
+          driver_.start(position(odom) + p_.wall_distance * h, h, exit_width_,
+                        driver_.heading_offset_for(exit_width_, odom.theta, odom.theta));
+          say(WallFollowPhase::corridor, "facing the exit, driving the corridor's centre line");
+          return {};
+        }
+        cmd.w = std::clamp(1.5 * err, -p_.turn_rate, p_.turn_rate);
+        return cmd;
+      }
+      const bool free = cone_free(scan);
+      if (free) {
+        if (!free_seen_) free_from_ = rotated_;
+        free_seen_ = true;
+        free_to_ = rotated_;
+      }
+      const bool bound = rotated_ > kPi / 2 + 0.8 || in_phase > p_.max_turn_s;
+      if (free_seen_ && (!free || bound)) {
+        // Face the middle of the free interval (turning right: headings decrease).
+        middle_heading_ = wrap_angle(phase_pose_.theta - 0.5 * (free_from_ + free_to_));
+        facing_middle_ = true;
+        phase_since_ = now_s;
+        return {};
+      }
+      if (bound) {
+        say(WallFollowPhase::align_wall, "no free cone within the rotation bound, back to the wall");
+        return {};
+      }
+      cmd.w = -0.5 * p_.turn_rate;
+      return cmd;
+    }
+    case WallFollowPhase::corridor: {
+      cmd = driver_.step(scan, odom);
+      if (driver_.finished()) {
+        char why[96];
+        std::snprintf(why, sizeof(why), "%.2f m into the corridor%s", driver_.progress(),
+                      driver_.walls_ended() ? ", walls ended" : "");
+        say(WallFollowPhase::done, why);
+        return {};
+      }
+      return cmd;
+    }
+    case WallFollowPhase::done:
+    case WallFollowPhase::gave_up:
+      return {};
+  }
+  return {};
+}
+
+}  // namespace pp::mission

@@ -1,0 +1,109 @@
+// Corridor centre-line following and the stop rule, closed loop in a straight corridor along +x
+// whose entrance is the gap in a room wall at x = 0.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "mini_world.hpp"
+#include "mission/corridor_driver.hpp"
+#include "sensing/scan_interpreter.hpp"
+
+using namespace pp;
+using namespace pp::mission;
+using namespace pp::mission::test;
+
+namespace {
+
+Walls corridor(double width, double length) {
+  const double hw = 0.5 * width;
+  return {{{0, -3}, {0, -hw}}, {{0, hw}, {0, 3}}, {{0, -hw}, {length, -hw}}, {{0, hw}, {length, hw}}};
+}
+
+struct Run {
+  Pose2 end;
+  double min_clearance = 1e9;
+  double max_offset_after_1m5 = 0.0;   // true |y| once 1.5 m in
+  double max_heading_error_after_1m5 = 0.0;
+  bool finished = false;
+  double progress = 0.0;
+};
+
+Run drive(double width, double length, Pose2 start, Vec2 believed_mid, double believed_angle,
+          double heading_offset, double noise = 0.0) {
+  const Walls walls = corridor(width, length);
+  CorridorDriver driver;
+  driver.start(believed_mid, Vec2{std::cos(believed_angle), std::sin(believed_angle)}, width, heading_offset);
+  sensing::ScanInterpreter interpreter;
+  sensing::ScanPoints points;
+  Run run;
+  Pose2 pose = start;
+  const double dt = 0.05;
+  for (int k = 0; k < 1000 && !driver.finished(); ++k) {
+    msgs::LaserScan scan = cast_scan(walls, pose, noise, k + 1);
+    scan.header.stamp_ns = (k + 1) * 50'000'000LL;
+    interpreter.interpret(scan, points);
+    const Twist t = clip(driver.step(points, pose), 0.5, 1.2);
+    pose = integrate(pose, t, dt);
+    run.min_clearance = std::min(run.min_clearance, clearance(walls, pose));
+    if (pose.x > 1.5) {
+      run.max_offset_after_1m5 = std::max(run.max_offset_after_1m5, std::fabs(pose.y));
+      run.max_heading_error_after_1m5 =
+          std::max(run.max_heading_error_after_1m5, std::fabs(wrap_angle(pose.theta - heading_offset)));
+    }
+  }
+  run.end = pose;
+  run.finished = driver.finished();
+  run.progress = driver.progress();
+  return run;
+}
+
+}  // namespace
+
+TEST_CASE("corridor: a wrong believed centre line is corrected from the side walls") {
+  // Start 8 cm off the line, believed line 5 cm off and 0.03 rad askew.
+  const Run run = drive(1.0, 4.0, Pose2{-0.3, 0.08, 0.0}, Vec2{0.0, 0.05}, 0.03, 0.0, 0.01);
+  REQUIRE(run.finished);
+  CHECK(run.max_offset_after_1m5 < 0.02);
+  CHECK(run.max_heading_error_after_1m5 < 0.03);
+  CHECK(run.min_clearance > 0.2);
+}
+
+TEST_CASE("corridor: stops once the walls have ended behind the whole robot") {
+  const Run run = drive(1.0, 4.0, Pose2{-0.3, 0.0, 0.0}, Vec2{0.0, 0.0}, 0.0, 0.0);
+  REQUIRE(run.finished);
+  // The walls end at 4.0 m. Head-on, the laser (+-2 rad) sees a wall 0.5 m to the side only down
+  // to 0.23 m behind the centre, so the stop comes at about 4.0 + 0.23 m: the rear (0.1 m behind
+  // the centre) is then past the walls' end.
+  CHECK(run.end.x - 0.10 > 4.0);
+  CHECK(run.end.x > 4.23);
+  CHECK(run.end.x < 4.30);
+}
+
+TEST_CASE("corridor: a short corridor still means at least min_travel") {
+  const Run run = drive(1.0, 3.0, Pose2{-0.3, 0.0, 0.0}, Vec2{0.0, 0.0}, 0.0, 0.0);
+  REQUIRE(run.finished);
+  CHECK(run.end.x >= 3.6);
+  CHECK(run.end.x < 3.65);
+}
+
+TEST_CASE("corridor: walls that go on stop the robot at max_travel") {
+  const Run run = drive(1.0, 12.0, Pose2{-0.3, 0.0, 0.0}, Vec2{0.0, 0.0}, 0.0, 0.0);
+  REQUIRE(run.finished);
+  CHECK(run.end.x >= 6.0);
+  CHECK(run.end.x < 6.05);
+}
+
+TEST_CASE("corridor: a 0.5 m corridor is passed sideways with 10 cm to spare") {
+  CorridorDriver d;
+  CHECK(d.heading_offset_for(0.5, 0.0, 0.2) == Approx(kPi / 2));
+  CHECK(d.heading_offset_for(0.5, 0.0, -0.2) == Approx(-kPi / 2));
+  CHECK(d.heading_offset_for(1.0, 0.0, 2.0) == 0.0);
+  for (double side : {kPi / 2, -kPi / 2}) {
+    const Run run = drive(0.5, 4.0, Pose2{-0.4, 0.03, side}, Vec2{0.0, 0.02}, 0.0, side, 0.01);
+    REQUIRE(run.finished);
+    CHECK(run.min_clearance > 0.10);
+    CHECK(run.max_offset_after_1m5 < 0.02);
+    CHECK(run.end.x > 4.35);
+  }
+}
