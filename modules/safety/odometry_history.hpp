@@ -11,9 +11,9 @@
 namespace pp::safety {
 
 struct OdometryJumpLimits {
-  double speed = 2.0;      // m/s
+  double speed = 1.0;      // m/s
   double distance = 0.02;  // m on top of speed * dt
-  double turn_rate = 6.0;  // rad/s
+  double turn_rate = 3.0;  // rad/s
   double angle = 0.1;      // rad on top of turn_rate * dt
 };
 

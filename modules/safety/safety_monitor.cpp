@@ -52,7 +52,8 @@ bool SafetyMonitor::fresh(int64_t stamp_ns, int64_t now_ns, double max_age) cons
 }
 
 void SafetyMonitor::on_scan(const msgs::LaserScan& scan) noexcept {
-  if (have_scan_ && scan.header.stamp_ns <= scan_stamp_ns_) return;  // repeated or out of order
+  // The same sample delivered again (a node polling a latest-value topic) is not a new scan.
+  if (have_scan_ && scan.header.stamp_ns == scan_stamp_ns_ && scan.header.seq == scan_seq_) return;
   have_scan_ = true;
   scan_stamp_ns_ = scan.header.stamp_ns;
   scan_seq_ = scan.header.seq;
@@ -93,8 +94,7 @@ void SafetyMonitor::on_odometry(const msgs::Odometry& odometry) noexcept {
 }
 
 void SafetyMonitor::on_request(const msgs::BaseCommand& request) noexcept {
-  if (have_request_ && request.header.stamp_ns < request_.header.stamp_ns) return;
-  have_request_ = true;
+  have_request_ = true;  // the latest arrival wins: one bad stamp must not lock out the ones after it
   request_ = request;
   const bool finite = std::isfinite(request.vx) && std::isfinite(request.vy) && std::isfinite(request.w);
   request_valid_ = finite && std::hypot(request.vx, request.vy) <= params_.absurd_factor * params_.max_speed &&
@@ -102,7 +102,6 @@ void SafetyMonitor::on_request(const msgs::BaseCommand& request) noexcept {
 }
 
 void SafetyMonitor::on_obstacles(const msgs::Obstacles& obstacles) noexcept {
-  if (have_obstacles_ && obstacles.header.stamp_ns < obstacles_stamp_ns_) return;
   have_obstacles_ = true;
   obstacles_stamp_ns_ = obstacles.header.stamp_ns;
   bool near = false;
@@ -118,7 +117,6 @@ void SafetyMonitor::on_health(const msgs::ThreadHealth& health) noexcept {
   for (std::size_t i = 0; i < watched_count_; ++i) {
     Watched& w = watched_[i];
     if (std::strncmp(w.name, health.name, kThreadNameSize) != 0) continue;
-    if (w.seen && health.header.stamp_ns < w.stamp_ns) return;
     w.seen = true;
     w.stamp_ns = health.header.stamp_ns;
     w.misses.update(health.header.stamp_ns, health.deadline_misses);

@@ -50,9 +50,9 @@ struct SafetyParams {
   double deadline_window = 1.0;      // s
   uint32_t frozen_scan_limit = 2;    // more than this many identical successors of a scan: frozen
   double min_valid_fraction = 0.8;   // of the beams; fewer valid: scan invalid
-  double odom_jump_speed = 2.0;      // m/s: faster apparent motion between two odometry samples is a jump
+  double odom_jump_speed = 1.0;      // m/s: faster apparent motion between two odometry samples is a jump
   double odom_jump_distance = 0.02;  // m allowed on top of odom_jump_speed * dt
-  double odom_jump_turn_rate = 6.0;  // rad/s
+  double odom_jump_turn_rate = 3.0;  // rad/s
   double odom_jump_angle = 0.1;      // rad allowed on top of odom_jump_turn_rate * dt
   double recovery_hold = 0.5;        // s a fault must stay clear before the robot may move again
   uint32_t latching_faults = 0;      // reason_bit()s of faults that never recover (until clear_latched)

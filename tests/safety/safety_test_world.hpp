@@ -59,20 +59,23 @@ struct World {
   bool freeze_scan = false;      // repeat the last scan under new stamps
   double nan_fraction = 0.0;     // fraction of beams turned to NaN
   uint64_t control_misses = 0;   // reported deadline misses of "control"
-  Pose2 odometry_offset;         // added to the reported odometry (jump injection)
-  bool dynamic_obstacle = false;  // one dynamic obstacle at dynamic_distance
-  double dynamic_distance = 0.5;
+  Pose2 odometry_offset;         // added to each reported odometry component (jump injection)
+  bool obstacle_present = false;  // one obstacle reported at obstacle_distance
+  bool obstacle_dynamic = true;
+  double obstacle_distance = 0.5;
 
   // Record.
   double min_clearance = std::numeric_limits<double>::infinity();
   double max_speed_seen = 0.0;
   double max_turn_seen = 0.0;
+  double max_decel = 0.0;  // m/s^2, largest speed drop between two monitor steps over their time apart
+  int64_t last_step_ns = -1;
   msgs::SafetyStatus status;
   msgs::BaseCommand command;
   msgs::LaserScan scan;
   uint64_t seq = 0;
+  static constexpr int64_t kSensorPeriod = 1000000000LL / 30;
   int64_t next_sensor = 0;
-  int sensor_index = 0;
 
   explicit World(const SafetyParams& p = SafetyParams{}) : params(p), monitor(p) {}
 
@@ -130,10 +133,9 @@ struct World {
       msgs::Odometry o;
       o.header.stamp_ns = now;
       o.header.seq = ++seq;
-      const Pose2 reported = compose(odometry_offset, pose);
-      o.x = reported.x;
-      o.y = reported.y;
-      o.theta = reported.theta;
+      o.x = pose.x + odometry_offset.x;
+      o.y = pose.y + odometry_offset.y;
+      o.theta = wrap_angle(pose.theta + odometry_offset.theta);
       monitor.on_odometry(o);
     }
   }
@@ -152,10 +154,10 @@ struct World {
     if (send_obstacles) {
       msgs::Obstacles obs;
       obs.header.stamp_ns = now;
-      if (dynamic_obstacle) {
+      if (obstacle_present) {
         obs.count = 1;
-        obs.items[0].dynamic = true;
-        obs.items[0].distance = dynamic_distance;
+        obs.items[0].dynamic = obstacle_dynamic;
+        obs.items[0].distance = obstacle_distance;
       }
       monitor.on_obstacles(obs);
     }
@@ -172,8 +174,13 @@ struct World {
   }
 
   void step_monitor() {
+    const double before = speed();
     command = monitor.step(now, status);
     velocity = {command.vx, command.vy, command.w};
+    if (last_step_ns >= 0 && now > last_step_ns) {
+      max_decel = std::max(max_decel, (before - speed()) / ((now - last_step_ns) * 1e-9));
+    }
+    last_step_ns = now;
     max_speed_seen = std::max(max_speed_seen, std::hypot(velocity.vx, velocity.vy));
     max_turn_seen = std::max(max_turn_seen, std::fabs(velocity.w));
   }
@@ -185,8 +192,8 @@ struct World {
       bool woke = false;
       if (now >= next_sensor) {
         send_sensors();
-        ++sensor_index;
-        next_sensor = static_cast<int64_t>(sensor_index) * 1000000000LL / 30;
+        next_sensor += kSensorPeriod;
+        if (next_sensor <= now) next_sensor = now + kSensorPeriod;
         woke = send_scans;
       }
       if (now % (10 * kMs) == 0) {
@@ -198,6 +205,16 @@ struct World {
       now += kMs;
       min_clearance = std::min(min_clearance, true_clearance());
     }
+  }
+
+  // One exact 10 ms cycle with every input fresh (sensors at 100 Hz here), for exact per-cycle values.
+  void cycle() {
+    now += 10 * kMs;
+    send_sensors();
+    send_control();
+    step_monitor();
+    pose = compose(pose, pose_after(velocity, 0.01));
+    min_clearance = std::min(min_clearance, true_clearance());
   }
 
   double speed() const { return std::hypot(velocity.vx, velocity.vy); }
