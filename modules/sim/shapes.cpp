@@ -9,8 +9,6 @@
 namespace pp::sim {
 namespace {
 
-Vec2 to_local(const Pose2& pose, Vec2 p) noexcept { return rotate(p - position(pose), -pose.theta); }
-
 double local_point_distance(const LocalBox& b, Vec2 p) noexcept {
   const double dx = std::max({b.min_x - p.x, 0.0, p.x - b.max_x});
   const double dy = std::max({b.min_y - p.y, 0.0, p.y - b.max_y});
@@ -92,16 +90,32 @@ double bounding_radius(const LocalBox& b) noexcept {
   return std::hypot(x, y);
 }
 
+PlacedBox::PlacedBox(const Pose2& p, const LocalBox& b) noexcept
+    : pose(p), box(b), c(std::cos(p.theta)), s(std::sin(p.theta)) {}
+
 double box_point_distance(const Pose2& pose, const LocalBox& box, Vec2 p) noexcept {
-  return local_point_distance(box, to_local(pose, p));
+  const PlacedBox b(pose, box);
+  return local_point_distance(box, b.to_local(p));
+}
+
+double box_segment_distance(const PlacedBox& b, const Segment& s) noexcept {
+  return local_segment_distance(b.box, b.to_local(s.a), b.to_local(s.b));
+}
+
+bool box_overlaps_segment(const PlacedBox& b, const Segment& s) noexcept {
+  return local_segment_overlaps(b.box, b.to_local(s.a), b.to_local(s.b));
+}
+
+bool box_overlaps_disc(const PlacedBox& b, const Disc& d) noexcept {
+  return local_point_distance(b.box, b.to_local(d.centre)) <= d.radius;
 }
 
 double box_segment_distance(const Pose2& pose, const LocalBox& box, const Segment& s) noexcept {
-  return local_segment_distance(box, to_local(pose, s.a), to_local(pose, s.b));
+  return box_segment_distance(PlacedBox(pose, box), s);
 }
 
 bool box_overlaps_segment(const Pose2& pose, const LocalBox& box, const Segment& s) noexcept {
-  return local_segment_overlaps(box, to_local(pose, s.a), to_local(pose, s.b));
+  return box_overlaps_segment(PlacedBox(pose, box), s);
 }
 
 bool box_overlaps_rect(const Pose2& pose, const LocalBox& box, const Rect& r) noexcept {
@@ -120,7 +134,7 @@ double box_disc_distance(const Pose2& pose, const LocalBox& box, const Disc& d) 
 }
 
 bool box_overlaps_disc(const Pose2& pose, const LocalBox& box, const Disc& d) noexcept {
-  return box_point_distance(pose, box, d.centre) <= d.radius;
+  return box_overlaps_disc(PlacedBox(pose, box), d);
 }
 
 }  // namespace pp::sim

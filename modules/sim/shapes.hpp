@@ -30,6 +30,18 @@ struct Disc {
   double radius = 0.2;
 };
 
+// A box placed at a pose with its rotation computed once, for many tests against one pose.
+struct PlacedBox {
+  PlacedBox(const Pose2& pose, const LocalBox& box) noexcept;
+  Vec2 to_local(Vec2 p) const noexcept {
+    const double dx = p.x - pose.x, dy = p.y - pose.y;
+    return {c * dx + s * dy, -s * dx + c * dy};
+  }
+  Pose2 pose;
+  LocalBox box;
+  double c = 1.0, s = 0.0;
+};
+
 // Corners of `box` placed at `pose`, counter-clockwise from (min_x, min_y).
 std::array<Vec2, 4> corners(const Pose2& pose, const LocalBox& box) noexcept;
 std::array<Vec2, 4> corners(const Rect& rect) noexcept;
@@ -46,6 +58,10 @@ double box_rect_distance(const Pose2& pose, const LocalBox& box, const Rect& r) 
 double box_disc_distance(const Pose2& pose, const LocalBox& box, const Disc& d) noexcept;
 
 bool box_overlaps_segment(const Pose2& pose, const LocalBox& box, const Segment& s) noexcept;
+// The same with the rotation precomputed.
+double box_segment_distance(const PlacedBox& box, const Segment& s) noexcept;
+bool box_overlaps_segment(const PlacedBox& box, const Segment& s) noexcept;
+bool box_overlaps_disc(const PlacedBox& box, const Disc& d) noexcept;
 bool box_overlaps_rect(const Pose2& pose, const LocalBox& box, const Rect& r) noexcept;
 bool box_overlaps_disc(const Pose2& pose, const LocalBox& box, const Disc& d) noexcept;
 

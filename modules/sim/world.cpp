@@ -264,7 +264,7 @@ void World::step(int64_t dt_ns) noexcept {
     if (blocked(pose_, next)) {
       // Stop at contact: the largest part of this substep that adds no new overlap.
       double lo = 0.0, hi = 1.0;
-      for (int k = 0; k < 30; ++k) {
+      for (int k = 0; k < 16; ++k) {  // 2^-16 of a substep: well under a micrometre
         const double mid = 0.5 * (lo + hi);
         if (blocked(pose_, integrate(pose_, truth, mid * dt))) hi = mid;
         else lo = mid;
@@ -354,24 +354,25 @@ bool World::blocked(const Pose2& from, const Pose2& to) const noexcept {
   bool hit = false;
   const Vec2 lo{std::min(from.x, to.x) - r, std::min(from.y, to.y) - r};
   const Vec2 hi{std::max(from.x, to.x) + r, std::max(from.y, to.y) + r};
+  const PlacedBox pf(from, fp), pt(to, fp);
   const auto& segs = grid_.segments();
   grid_.for_each_near(lo, hi, [&](int i) {
-    if (!hit && box_overlaps_segment(to, fp, segs[static_cast<size_t>(i)]) &&
-        !box_overlaps_segment(from, fp, segs[static_cast<size_t>(i)]))
+    if (!hit && box_overlaps_segment(pt, segs[static_cast<size_t>(i)]) &&
+        !box_overlaps_segment(pf, segs[static_cast<size_t>(i)]))
       hit = true;
   });
   if (hit) return true;
   for (const Door& d : doors_) {
-    if (!d.closed) continue;
+    if (!d.closed || norm(d.centre - position(to)) > d.radius + r) continue;
     for (const Segment& s : d.sides)
-      if (box_overlaps_segment(to, fp, s) && !box_overlaps_segment(from, fp, s)) return true;
+      if (box_overlaps_segment(pt, s) && !box_overlaps_segment(pf, s)) return true;
   }
   for (const BoxState& b : boxes_)
     if (b.present && box_overlaps_rect(to, fp, b.rect) && !box_overlaps_rect(from, fp, b.rect)) return true;
   for (const ActorState& a : actor_states_)
     if (box_overlaps_rect(to, fp, a.rect) && !box_overlaps_rect(from, fp, a.rect)) return true;
   for (const PersonState& q : people_states_)
-    if (q.present && box_overlaps_disc(to, fp, q.disc) && !box_overlaps_disc(from, fp, q.disc)) return true;
+    if (q.present && box_overlaps_disc(pt, q.disc) && !box_overlaps_disc(pf, q.disc)) return true;
   return false;
 }
 
@@ -379,22 +380,23 @@ bool World::overlaps_anything(const Pose2& pose) const noexcept {
   const LocalBox& fp = kFootprint;
   const double r = bounding_radius(fp);
   bool hit = false;
+  const PlacedBox placed(pose, fp);
   const auto& segs = grid_.segments();
   grid_.for_each_near({pose.x - r, pose.y - r}, {pose.x + r, pose.y + r}, [&](int i) {
-    if (!hit && box_overlaps_segment(pose, fp, segs[static_cast<size_t>(i)])) hit = true;
+    if (!hit && box_overlaps_segment(placed, segs[static_cast<size_t>(i)])) hit = true;
   });
   if (hit) return true;
   for (const Door& d : doors_) {
-    if (!d.closed) continue;
+    if (!d.closed || norm(d.centre - position(pose)) > d.radius + r) continue;
     for (const Segment& s : d.sides)
-      if (box_overlaps_segment(pose, fp, s)) return true;
+      if (box_overlaps_segment(placed, s)) return true;
   }
   for (const BoxState& b : boxes_)
     if (b.present && box_overlaps_rect(pose, fp, b.rect)) return true;
   for (const ActorState& a : actor_states_)
     if (box_overlaps_rect(pose, fp, a.rect)) return true;
   for (const PersonState& q : people_states_)
-    if (q.present && box_overlaps_disc(pose, fp, q.disc)) return true;
+    if (q.present && box_overlaps_disc(placed, q.disc)) return true;
   return false;
 }
 
@@ -402,6 +404,7 @@ Nearest World::nearest_at(const Pose2& pose) const noexcept {
   const LocalBox& fp = kFootprint;
   const double r = bounding_radius(fp);
   const Vec2 c = position(pose);
+  const PlacedBox placed(pose, fp);
   Nearest best;
   const auto consider = [&](double d, ObstacleKind kind, int index) {
     if (d < best.distance) best = Nearest{d, kind, index};
@@ -410,12 +413,12 @@ Nearest World::nearest_at(const Pose2& pose) const noexcept {
   for (size_t i = 0; i < segs.size(); ++i) {
     // The centre's distance minus the footprint radius bounds the footprint's distance from below.
     if (distance(c, segs[i]) - r >= best.distance) continue;
-    consider(box_segment_distance(pose, fp, segs[i]), ObstacleKind::wall, static_cast<int>(i));
+    consider(box_segment_distance(placed, segs[i]), ObstacleKind::wall, static_cast<int>(i));
   }
   for (size_t i = 0; i < doors_.size(); ++i) {
-    if (!doors_[i].closed) continue;
+    if (!doors_[i].closed || norm(doors_[i].centre - c) - doors_[i].radius - r >= best.distance) continue;
     for (const Segment& s : doors_[i].sides)
-      consider(box_segment_distance(pose, fp, s), ObstacleKind::door, static_cast<int>(i));
+      consider(box_segment_distance(placed, s), ObstacleKind::door, static_cast<int>(i));
   }
   for (size_t i = 0; i < boxes_.size(); ++i)
     if (boxes_[i].present) consider(box_rect_distance(pose, fp, boxes_[i].rect), ObstacleKind::box, static_cast<int>(i));

@@ -61,7 +61,7 @@ TEST_CASE("rotating next to a wall stops when a corner touches it", "[sim][conta
   CHECK(w.clearance() < 1e-6);
 }
 
-TEST_CASE("an actor moving into the robot is a contact; the robot can leave", "[sim][contact]") {
+TEST_CASE("an actor moving into the robot is a contact and the robot can leave", "[sim][contact]") {
   scenario::Scenario sc = drive_scenario({0.0, 0.0, 0.0});
   scenario::Actor a;
   a.init_pose = {0.0, 1.0, 0.0};

@@ -48,7 +48,7 @@ TEST_CASE("without wheel factors odometry equals the truth relative to the start
   CHECK(odom.vx == w.base_twist().vx);
 }
 
-TEST_CASE("odometry angle stays in (-pi, pi]", "[sim][odometry]") {
+TEST_CASE("odometry angle stays wrapped to -pi exclusive, pi inclusive", "[sim][odometry]") {
   World w = make_world(empty_map(), drive_scenario({0.0, 0.0, 3.0}));
   msgs::Odometry odom;
   for (int k = 0; k < 300; ++k) {

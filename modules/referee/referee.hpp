@@ -1,0 +1,95 @@
+// The referee: judges a run from ground truth only, never from the controller's belief. The bus
+// node feeds it the true pose and twist, the footprint's clearance and the contact flag from the
+// simulator, the robot's announcements, and (for statistics only) the localization estimate.
+//
+// Rules (pico-facts.md, issue 3):
+// - collision: a rising edge of (collision || clearance_m <= 0); every run fails on one.
+// - idle ("no sensible movement"): translational speed < 0.02 m/s and |w| < 0.05 rad/s; the
+//   longest continuous idle interval, from the first idle sample to the last, counted until the
+//   mission is done. More than 30 s (course rule) fails the run.
+// - escape: success once all four footprint corners are strictly on the far side of the finish
+//   line (the infinite line through finish_line; far = not the side the first observed pose is on)
+//   within time_limit_s and without collision.
+// - hospital: every announcement must be the next requested cabinet, with the robot centre in
+//   that cabinet's visit square (boundary included) and its heading within 10 degrees of facing
+//   the cabinet (facing = -outward); success when all requested cabinets were accepted in order,
+//   nothing else was announced, within time_limit_s, without collision and idle <= 30 s.
+// - drive: success = no collision.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "map/map.hpp"
+#include "referee/report.hpp"
+#include "scenario/scenario.hpp"
+
+namespace pp::referee {
+
+constexpr double kIdleSpeed = 0.02;        // m/s
+constexpr double kIdleTurnRate = 0.05;     // rad/s
+constexpr double kMaxIdleS = 30.0;         // course rule
+constexpr double kFacingToleranceRad = 10.0 * kPi / 180.0;
+
+class Referee {
+ public:
+  Referee(const map::Map& map, const scenario::Scenario& scenario);
+
+  // One sample of the truth: pose (map frame), twist (robot frame), the footprint's minimum
+  // clearance and whether it touched anything since the previous sample. No allocation.
+  void observe(int64_t t_ns, const Pose2& truth, double vx, double vy, double w, double clearance_m,
+               bool collision) noexcept;
+  // The robot announced `cabinet` (-1 when the text names none); truth = true pose at that moment.
+  void announce(int64_t t_ns, int cabinet, const Pose2& truth, const std::string& text);
+  // The localization's estimate at t_ns against the truth at the same moment. No allocation.
+  void estimate(int64_t t_ns, const Pose2& truth, const Pose2& estimate, bool converged) noexcept;
+
+  // Wall time of the run as the runner measured it; otherwise report() uses the time since
+  // construction.
+  void set_wall_time_s(double seconds) noexcept { wall_time_s_ = seconds; }
+
+  Report report() const;
+
+ private:
+  bool mission_done() const noexcept { return mission_done_t_ == mission_done_t_; }  // not NaN
+  bool escaped(const Pose2& truth) const noexcept;
+
+  scenario::Mission mission_;
+  std::vector<int> requested_;
+  std::vector<map::Cabinet> cabinets_;
+  bool has_finish_ = false;
+  Segment finish_{};
+  double time_limit_s_;
+  std::chrono::steady_clock::time_point started_;
+  double wall_time_s_ = -1.0;
+
+  bool observed_ = false;
+  double start_side_ = 1.0;
+  double sim_time_s_ = 0.0;
+  bool in_contact_ = false;
+  int collisions_ = 0;
+  double first_collision_t_ = NAN;
+  double min_clearance_ = INFINITY;
+  double max_speed_ = 0.0, max_turn_ = 0.0;
+  bool idle_ = false;
+  double idle_since_ = 0.0;
+  double longest_idle_ = 0.0;
+  double mission_done_t_ = NAN;
+
+  std::vector<Visit> visits_;
+  size_t next_cabinet_ = 0;
+
+  LocalizationStats loc_;
+  double loc_sum_sq_ = 0.0, loc_sum_sq_heading_ = 0.0;
+};
+
+// The referee's own visit geometry, from the front segment (shape.sides[0]) and `outward`:
+// p is in the square of side front_length in front of the front (boundary included).
+bool in_square(const map::Cabinet& cabinet, Vec2 p) noexcept;
+// Heading error to facing the cabinet (heading atan2(-outward)), wrapped to (-pi, pi].
+double facing_error(const map::Cabinet& cabinet, const Pose2& truth) noexcept;
+
+}  // namespace pp::referee
