@@ -41,29 +41,75 @@ LikelihoodField::LikelihoodField(const std::vector<Segment>& static_segments,
                                  const std::vector<Segment>& door_segments, const map::Bounds& bounds_in,
                                  const std::optional<map::Polygon>& start_area, const LocalizationParams& params)
     : resolution_(params.field_resolution), inv_resolution_(1.0 / params.field_resolution) {
-  segments_ = static_segments;
-  segments_.insert(segments_.end(), door_segments.begin(), door_segments.end());
-
   map::Bounds bounds = bounds_in;
   if (!(bounds.max_x > bounds.min_x && bounds.max_y > bounds.min_y)) {
     // Bounds not filled in (maps built in code): take them from the segments.
     bounds = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
               std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
-    for (const Segment& s : segments_) {
-      for (const Vec2& p : {s.a, s.b}) {
-        bounds.min_x = std::min(bounds.min_x, p.x);
-        bounds.min_y = std::min(bounds.min_y, p.y);
-        bounds.max_x = std::max(bounds.max_x, p.x);
-        bounds.max_y = std::max(bounds.max_y, p.y);
+    for (const std::vector<Segment>* list : {&static_segments, &door_segments}) {
+      for (const Segment& s : *list) {
+        for (const Vec2& p : {s.a, s.b}) {
+          bounds.min_x = std::min(bounds.min_x, p.x);
+          bounds.min_y = std::min(bounds.min_y, p.y);
+          bounds.max_x = std::max(bounds.max_x, p.x);
+          bounds.max_y = std::max(bounds.max_y, p.y);
+        }
       }
     }
-    if (segments_.empty()) bounds = {0.0, 0.0, 1.0, 1.0};
+    if (static_segments.empty() && door_segments.empty()) bounds = {0.0, 0.0, 1.0, 1.0};
   }
   origin_x_ = bounds.min_x - params.field_padding;
   origin_y_ = bounds.min_y - params.field_padding;
   cols_ = static_cast<int>(std::ceil((bounds.max_x + params.field_padding - origin_x_) * inv_resolution_)) + 1;
   rows_ = static_cast<int>(std::ceil((bounds.max_y + params.field_padding - origin_y_) * inv_resolution_)) + 1;
   const size_t n = static_cast<size_t>(rows_) * static_cast<size_t>(cols_);
+
+  // Static walls raster (doors may be open, so they neither block the flood fill nor the rays),
+  // and the space reachable from the start area: 4-connected flood fill.
+  cv::Mat static_img(rows_, cols_, CV_8U, cv::Scalar(255));
+  draw_segments(static_img, static_segments, origin_x_, origin_y_, resolution_);
+  wall_mask_.assign(n, 0);
+  for (size_t i = 0; i < n; ++i) wall_mask_[i] = static_img.data[i] == 0 ? 1 : 0;
+  cv::Mat static_dist;
+  cv::distanceTransform(static_img, static_dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  bool flooded = false;
+  if (start_area && !start_area->sides.empty()) {
+    Vec2 seed{0.0, 0.0};
+    for (const Segment& s : start_area->sides) seed = seed + s.a;
+    seed = (1.0 / static_cast<double>(start_area->sides.size())) * seed;
+    const int seed_cell = cell(seed.x, seed.y);
+    if (seed_cell >= 0 && static_img.data[seed_cell] == 255) {
+      cv::floodFill(static_img, cv::Point(seed_cell % cols_, seed_cell / cols_), cv::Scalar(128), nullptr,
+                    cv::Scalar(0), cv::Scalar(0), 4);
+      flooded = true;
+    }
+  }
+
+  // Only faces that border reachable space can ever be hit: the outer face of an outer wall, or
+  // a cabinet side flush with a wall, would otherwise let a pose shifted by the wall's thickness
+  // explain the scan as well as the true one.
+  segments_.clear();
+  const auto reachable = [&](Vec2 p) {
+    const int c = cell(p.x, p.y);
+    return c >= 0 && static_img.data[c] == 128;
+  };
+  const double offset = 3.0 * resolution_;
+  for (const Segment& s : static_segments) {
+    const double len = length(s);
+    bool visible = !flooded;
+    if (!visible && len > 0.0) {
+      const Vec2 u = (1.0 / len) * (s.b - s.a);
+      const Vec2 nrm{-u.y, u.x};
+      const int samples = std::max(2, static_cast<int>(len / resolution_));
+      for (int k = 0; k <= samples && !visible; ++k) {
+        const Vec2 p = s.a + (len * k / samples) * u;
+        visible = reachable(p + offset * nrm) || reachable(p - offset * nrm);
+      }
+    }
+    if (visible) segments_.push_back(s);
+  }
+  visible_static_ = segments_.size();
+  segments_.insert(segments_.end(), door_segments.begin(), door_segments.end());
 
   // Exact distances within the band, with the index of the nearest segment.
   std::vector<float> best(n, std::numeric_limits<float>::infinity());
@@ -89,7 +135,7 @@ LikelihoodField::LikelihoodField(const std::vector<Segment>& static_segments,
     }
   }
 
-  // Beyond the band: OpenCV's (approximate) Euclidean distance transform of the rasterised map.
+  // Beyond the band: OpenCV's (approximate) Euclidean distance transform of the rasterised faces.
   cv::Mat all_img(rows_, cols_, CV_8U, cv::Scalar(255));
   draw_segments(all_img, segments_, origin_x_, origin_y_, resolution_);
   cv::Mat all_dist;
@@ -104,25 +150,7 @@ LikelihoodField::LikelihoodField(const std::vector<Segment>& static_segments,
     }
   }
 
-  // Free space: static walls only (doors may be open), 4-connected flood fill from the start area.
-  cv::Mat static_img(rows_, cols_, CV_8U, cv::Scalar(255));
-  draw_segments(static_img, static_segments, origin_x_, origin_y_, resolution_);
-  wall_mask_.assign(n, 0);
-  for (size_t i = 0; i < n; ++i) wall_mask_[i] = static_img.data[i] == 0 ? 1 : 0;
-  cv::Mat static_dist;
-  cv::distanceTransform(static_img, static_dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  bool flooded = false;
-  if (start_area && !start_area->sides.empty()) {
-    Vec2 seed{0.0, 0.0};
-    for (const Segment& s : start_area->sides) seed = seed + s.a;
-    seed = (1.0 / static_cast<double>(start_area->sides.size())) * seed;
-    const int seed_cell = cell(seed.x, seed.y);
-    if (seed_cell >= 0 && static_img.data[seed_cell] == 255) {
-      cv::floodFill(static_img, cv::Point(seed_cell % cols_, seed_cell / cols_), cv::Scalar(128), nullptr,
-                    cv::Scalar(0), cv::Scalar(0), 4);
-      flooded = true;
-    }
-  }
+  // Free space: reachable and clear of static walls, within the map's bounds.
   free_mask_.assign(n, 0);
   const double clearance_px = params.free_clearance * inv_resolution_;
   for (int r = 0; r < rows_; ++r) {
@@ -133,8 +161,8 @@ LikelihoodField::LikelihoodField(const std::vector<Segment>& static_segments,
     for (int c = 0; c < cols_; ++c) {
       const double x = origin_x_ + (c + 0.5) * resolution_;
       if (x < bounds.min_x || x > bounds.max_x) continue;
-      const bool reachable = flooded ? img_row[c] == 128 : img_row[c] != 0;
-      if (reachable && dist_row[c] >= clearance_px) {
+      const bool ok = flooded ? img_row[c] == 128 : img_row[c] != 0;
+      if (ok && dist_row[c] >= clearance_px) {
         const size_t i = static_cast<size_t>(r) * cols_ + c;
         free_mask_[i] = 1;
         free_cells_.push_back(static_cast<int32_t>(i));
@@ -143,11 +171,11 @@ LikelihoodField::LikelihoodField(const std::vector<Segment>& static_segments,
   }
 }
 
-bool LikelihoodField::crosses_wall(Vec2 from, Vec2 to) const noexcept {
+int LikelihoodField::first_wall_cell(Vec2 from, Vec2 to) const noexcept {
   // Amanatides-Woo grid traversal in cell units.
   double fx = (from.x - origin_x_) * inv_resolution_, fy = (from.y - origin_y_) * inv_resolution_;
   const double tx = (to.x - origin_x_) * inv_resolution_, ty = (to.y - origin_y_) * inv_resolution_;
-  if (!(fx >= 0.0 && fy >= 0.0 && fx < cols_ && fy < rows_)) return false;
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < cols_ && fy < rows_)) return -1;
   int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
   const int ex = static_cast<int>(std::floor(tx)), ey = static_cast<int>(std::floor(ty));
   const double dx = tx - fx, dy = ty - fy;
@@ -158,20 +186,21 @@ bool LikelihoodField::crosses_wall(Vec2 from, Vec2 to) const noexcept {
   double ny = dy != 0.0 ? (sy > 0 ? (cy + 1 - fy) : (fy - cy)) * ddy : inf;
   const int max_steps = std::abs(ex - cx) + std::abs(ey - cy) + 1;
   for (int step = 0; step <= max_steps; ++step) {
-    if (cx < 0 || cy < 0 || cx >= cols_ || cy >= rows_) return false;
-    if (wall_mask_[static_cast<size_t>(cy) * cols_ + cx]) return true;
-    if (cx == ex && cy == ey) return false;
+    if (cx < 0 || cy < 0 || cx >= cols_ || cy >= rows_) return -1;
+    const int c = cy * cols_ + cx;
+    if (wall_mask_[static_cast<size_t>(c)]) return c;
+    if (cx == ex && cy == ey) return -1;
     if (nx < ny) {
-      if (nx > 1.0) return false;
+      if (nx > 1.0) return -1;
       nx += ddx;
       cx += sx;
     } else {
-      if (ny > 1.0) return false;
+      if (ny > 1.0) return -1;
       ny += ddy;
       cy += sy;
     }
   }
-  return false;
+  return -1;
 }
 
 bool LikelihoodField::exact_distance(Vec2 p, double& dist, Vec2& closest) const noexcept {

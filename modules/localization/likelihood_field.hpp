@@ -2,6 +2,8 @@
 // segment (walls, cabinets and doors, since a door may be closed) and that segment's index, so a
 // point can be scored by table look-up (filter) or by its exact distance to the segment
 // (refinement); plus the free cells where the robot can stand, for uniform sampling.
+// Static segments enter the field only if reachable space borders them: walls ~0.2 m thick are
+// drawn as two faces, and the far face can never be hit from inside.
 //
 // Doors: the field measures the distance to the nearest of static segments and door segments.
 // A closed door then explains the beams that hit it, and an open door costs nothing either: the
@@ -60,13 +62,19 @@ class LikelihoodField {
 
   const std::vector<Segment>& segments() const noexcept { return segments_; }
 
-  // True when the straight line from `from` to `to` crosses a static wall cell (doors excluded:
-  // they may be open). Walks every cell the line touches (4-connected), so it cannot slip
-  // diagonally through a rasterised wall. Points outside the field end the walk (no crossing).
-  bool crosses_wall(Vec2 from, Vec2 to) const noexcept;
+  // The first static wall cell (doors excluded: they may be open) on the straight line from
+  // `from` to `to`, or -1. Walks every cell the line touches (4-connected), so it cannot slip
+  // diagonally through a rasterised wall. Leaving the field ends the walk (-1).
+  int first_wall_cell(Vec2 from, Vec2 to) const noexcept;
+  bool crosses_wall(Vec2 from, Vec2 to) const noexcept { return first_wall_cell(from, to) >= 0; }
+  // Index into segments() of the visible face nearest to the cell (within the band), or -1.
+  int nearest_segment(int cell) const noexcept { return nearest_[static_cast<size_t>(cell)]; }
+  // Static faces kept in the field (those bordering reachable space); doors follow them.
+  size_t visible_static_segments() const noexcept { return visible_static_; }
 
  private:
-  std::vector<Segment> segments_;  // static first, then doors
+  std::vector<Segment> segments_;  // visible static faces first, then doors
+  size_t visible_static_ = 0;
   double origin_x_ = 0.0, origin_y_ = 0.0, resolution_ = 0.02, inv_resolution_ = 50.0;
   int rows_ = 0, cols_ = 0;
   std::vector<uint16_t> distance_mm_;

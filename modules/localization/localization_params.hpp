@@ -73,10 +73,10 @@ struct LocalizationParams {
   int min_valid_beams = 30;            // fewer valid beams: the scan is not used
   // Negative information: at the right pose no beam passes through a static wall.
   int see_through_beams = 100;         // beams checked per scan
-  double see_through_margin = 0.10;    // m short of the beam's end where the check stops
+  double see_through_margin = 0.05;    // m short of the beam's end where the check stops
   double see_through_converged = 0.03; // fraction allowed to converge
   double see_through_lost = 0.15;      // fraction that counts as a bad scan when converged
-  int stuck_count = 30;                // scans a tight cloud may be rejected before a global restart
+  int stuck_count = 30;                // scans a tight cloud may fail the convergence gate before a global restart
 
   Pose2 laser_offset{};  // laser pose in the robot frame (PICO: at the base centre)
   uint64_t seed = 1;

@@ -190,9 +190,10 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
       bad_scans_ = 0;
       stuck_scans_ = 0;
     }
-    // A tight cloud that the scan plainly contradicts is a wrong mode: the true pose lost its
-    // particles, and only a fresh global spread can bring them back.
-    const bool rejected = tight && (match_ < params_.agreement_lost || through > params_.see_through_lost);
+    // A tight cloud that keeps failing the gate is taken for a wrong mode (the true pose lost its
+    // particles, and only a fresh global spread can bring them back). Heavy clutter can make a
+    // right cloud fail too; the restart then costs time, not correctness.
+    const bool rejected = tight && (match_ < params_.agreement_converged || through > params_.see_through_converged);
     stuck_scans_ = rejected ? stuck_scans_ + 1 : 0;
     if (stuck_scans_ >= params_.stuck_count) {
       ++stats_.stuck_restarts;
@@ -238,6 +239,7 @@ double Localizer::see_through(const Pose2& pose, int n) const noexcept {
   const Vec2 laser{params_.laser_offset.x, params_.laser_offset.y};
   const Vec2 origin = transform(pose, laser);
   const double stride = static_cast<double>(n) / want;
+  const double agreement_mm = params_.agreement_distance * 1000.0;
   int checked = 0, crossing = 0;
   for (int k = 0; k < want; ++k) {
     const int i = std::min(n - 1, static_cast<int>((k + 0.5) * stride));
@@ -245,9 +247,18 @@ double Localizer::see_through(const Pose2& pose, int n) const noexcept {
     const double range = norm(b - laser);
     const double stop = range - params_.see_through_margin;
     if (stop <= 0.0) continue;
-    const Vec2 end = transform(pose, laser + (stop / range) * (b - laser));
     ++checked;
-    if (field_.crosses_wall(origin, end)) ++crossing;
+    const Vec2 end = transform(pose, laser + (stop / range) * (b - laser));
+    const int wall = field_.first_wall_cell(origin, end);
+    if (wall < 0) continue;
+    // A shallow beam along a wall grazes that wall's raster before its end: not a crossing when
+    // the beam ends on the map near the same face it touched. Ending off the map, or on another
+    // face (the far side of a wall), is one.
+    const Vec2 tip = transform(pose, b);
+    const int cell = field_.cell(tip.x, tip.y);
+    const bool explained = cell >= 0 && field_.distance_mm(cell) <= agreement_mm;
+    if (explained && field_.nearest_segment(cell) == field_.nearest_segment(wall)) continue;
+    ++crossing;
   }
   return checked > 0 ? static_cast<double>(crossing) / checked : 0.0;
 }

@@ -49,7 +49,7 @@ struct LocalizerStats {
   uint64_t global_relocalizations = 0;
   uint64_t stuck_restarts = 0;     // tight cloud the scan kept rejecting: global restart
   double last_injection = 0.0;     // fraction injected at the last resampling
-  double last_see_through = 0.0;   // fraction of checked beams crossing a static wall
+  double last_see_through = 0.0;   // fraction of checked beams ending off the map beyond a static wall
 };
 
 class Localizer {

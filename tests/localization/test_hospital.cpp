@@ -145,3 +145,19 @@ TEST_CASE("hospital: a 2 m kidnapping along the hallway is detected and recovere
   CHECK(e.rmse_xy <= 0.03);
   CHECK(e.max_xy <= 0.10);
 }
+
+TEST_CASE("hospital: the far face of a thick wall is not in the field") {
+  const map::Map m = hospital();
+  localization::LocalizationParams p;
+  localization::LikelihoodField field(map::static_segments(m), localization::all_door_segments(m), m.bounds,
+                                      m.start_area, p);
+  // The top wall is 0.2 m thick: inner face y = 6.5 (hallway side), outer face y = 6.7.
+  double d;
+  Vec2 q;
+  REQUIRE(field.exact_distance({3.25, 6.68}, d, q));
+  CHECK(d == Approx(0.18).margin(1e-9));
+  CHECK(q.y == Approx(6.5).margin(1e-12));
+  // The outer rectangle's four sides at least are dropped; every inner face is kept.
+  CHECK(field.visible_static_segments() <= map::static_segments(m).size() - 4);
+  CHECK(field.visible_static_segments() > map::static_segments(m).size() / 2);
+}

@@ -216,3 +216,20 @@ TEST_CASE("stress: nonsense scans (the robot driven through boxes) never yield a
   CHECK(loc.stats().lost_events >= 3);
   CHECK(converged > static_cast<int>(r.samples.size()) / 2);
 }
+
+TEST_CASE("started outside the start area: the wrong prior is not believed, a global restart finds the pose") {
+  const map::Map m = make_test_map();
+  localization::LocalizationParams p;
+  localization::Localizer loc(m, p);
+  // Far from the start area (0.8..1.8, 0.8..1.8): no particle can be near the truth at first.
+  Drive drive(world_from_map(m, true), {4.6, 3.0, 1.0}, 0.015, -0.02, 0.01, 23);
+  const RunResult r = run(loc, drive, 300, 600);
+  std::printf("[wrong prior] converged after %d scans, stuck restarts %lu\n", r.converged_at,
+              static_cast<unsigned long>(loc.stats().stuck_restarts));
+  CHECK(dishonest_samples(r.samples) == 0);
+  CHECK(loc.stats().stuck_restarts >= 1);
+  REQUIRE(r.converged_at >= 0);
+  CHECK(r.converged_at < 300);
+  CHECK(r.samples.back().estimate.converged);
+  CHECK(r.samples.back().error_xy < 0.01);
+}
