@@ -1,0 +1,12 @@
+# nodes: the thin bindings of each module to its bus topics and its rt task. Modules know nothing
+# of iceoryx or threads; everything that does lives here or in rt/.
+add_library(picopilot_nodes STATIC
+  localization_node.cpp
+  obstacle_node.cpp
+  safety_node.cpp
+  sensing_node.cpp
+  sim_node.cpp
+  teleop_node.cpp)
+target_link_libraries(picopilot_nodes PUBLIC
+  picopilot_rt picopilot_sim picopilot_referee picopilot_record picopilot_sensing
+  picopilot_localization picopilot_obstacles picopilot_safety picopilot_map picopilot_scenario)

@@ -1,0 +1,197 @@
+// SimNode: two tasks around one sim::World. The base task (100 Hz) applies the latest base command,
+// advances the world and feeds the referee; the sensor task (30 Hz) publishes scans and odometry.
+// The world's clock starts at 0 at the first step; bus stamps are on the executor's clock.
+#include "nodes/sim_node.hpp"
+
+#include <cstdio>
+#include <mutex>
+
+#include "msgs/topics.hpp"
+
+namespace pp::nodes {
+
+struct SimNode::Impl {
+  Impl(rt::Bus& bus, const map::Map& map, const scenario::Scenario& scenario, sim::World w,
+       SimNodeOptions opts)
+      : options(std::move(opts)),
+        world(std::move(w)),
+        referee(map, scenario),
+        scan_pub(bus, topics::kBaseScan),
+        odom_pub(bus, topics::kBaseOdom),
+        truth_pub(bus, topics::kGroundTruth),
+        command_sub(bus, topics::kBaseCommand),
+        pose_sub(bus, topics::kPose),
+        event_sub(bus, topics::kMissionEvent, rt::QueueKind::queued, 64) {
+    if (options.record) recorder = std::make_unique<record::Recorder>(map, *options.record);
+  }
+
+  // World time for executor time `now` (the first call fixes the origin).
+  int64_t world_time(rt::Nanos now) {
+    if (!started) {
+      origin = now;
+      started = true;
+    }
+    return now - origin;
+  }
+
+  void step_base(rt::Nanos now) noexcept;
+  void step_sensors(rt::Nanos now) noexcept;
+  void record_frame(double t);
+
+  SimNodeOptions options;
+  sim::World world;
+  referee::Referee referee;
+  std::unique_ptr<record::Recorder> recorder;
+  rt::Publisher<msgs::LaserScan> scan_pub;
+  rt::Publisher<msgs::Odometry> odom_pub;
+  rt::Publisher<msgs::GroundTruth> truth_pub;
+  rt::Subscriber<msgs::BaseCommand> command_sub;
+  rt::Subscriber<msgs::PoseEstimate> pose_sub;
+  rt::Subscriber<msgs::MissionEvent> event_sub;
+
+  mutable std::mutex mutex;  // the two tasks run on two threads in real time
+  bool started = false;
+  rt::Nanos origin = 0;
+  double next_record_t = 0.0;
+  std::vector<Vec2> scan_world;
+  msgs::LaserScan last_scan{};
+  bool have_scan = false;
+};
+
+void SimNode::Impl::step_base(rt::Nanos now) noexcept {
+  std::lock_guard<std::mutex> lock(mutex);
+  const int64_t t = world_time(now);
+  if (command_sub.update()) {
+    const msgs::BaseCommand& c = *command_sub.latest();
+    world.command(c.vx, c.vy, c.w, t);
+  }
+  world.advance_to(t);
+  const Pose2 truth = world.pose();
+  const sim::Twist twist = world.twist();
+  referee.observe(t, truth, twist.vx, twist.vy, twist.w, world.clearance(), world.consume_contact());
+
+  if (pose_sub.update()) {
+    const msgs::PoseEstimate& e = *pose_sub.latest();
+    referee.estimate(t, truth, Pose2{e.x, e.y, e.theta}, e.converged);
+  }
+  // Announcements are judged against the true pose at the moment they are heard.
+  event_sub.drain([&](const msgs::MissionEvent& event) {
+    if (event.kind != msgs::MissionEventKind::announcement) return;
+    if (options.print_speech) std::printf("Pico says: %s\n", event.text);
+    referee.announce(t, event.cabinet, truth, event.text);
+    if (recorder) {
+      const referee::Report r = referee.report();
+      const bool ok = !r.visits.empty() && r.visits.back().accepted;
+      recorder->add_visit(record::Visit{event.cabinet, t * 1e-9, truth, ok});
+    }
+  });
+
+  msgs::GroundTruth gt{};
+  world.ground_truth(gt);
+  gt.header.stamp_ns = now;
+  truth_pub.publish(gt);
+
+  if (recorder && t * 1e-9 >= next_record_t) {
+    next_record_t += options.record_period_s;
+    record_frame(t * 1e-9);
+  }
+}
+
+void SimNode::Impl::step_sensors(rt::Nanos now) noexcept {
+  std::lock_guard<std::mutex> lock(mutex);
+  const int64_t t = world_time(now);
+  msgs::LaserScan scan{};
+  if (world.scan(t, scan)) {
+    scan.header.stamp_ns = now;
+    scan_pub.publish(scan);
+    last_scan = scan;
+    have_scan = true;
+  }
+  msgs::Odometry odom{};
+  world.odometry(t, odom);
+  odom.header.stamp_ns = now;
+  odom_pub.publish(odom);
+}
+
+void SimNode::Impl::record_frame(double t) {
+  record::Frame f;
+  f.t = t;
+  f.truth = world.pose();
+  if (const msgs::PoseEstimate* e = pose_sub.latest(); e && e->converged) {
+    f.estimate = Pose2{e->x, e->y, e->theta};
+  }
+  if (have_scan) {
+    record::scan_to_world(last_scan.ranges, last_scan.count, last_scan.angle_min,
+                          last_scan.angle_increment, last_scan.range_min, last_scan.range_max,
+                          f.truth, f.scan_world);
+  }
+  for (int d = 0; d < world.door_count(); ++d) f.doors_closed.push_back(world.door_closed(d));
+  for (const sim::BoxState& b : world.boxes()) {
+    if (b.present) f.boxes.push_back({b.rect.pose, b.rect.length, b.rect.width});
+  }
+  for (const sim::ActorState& a : world.actors()) {
+    f.actors.push_back({a.rect.pose, a.rect.length, a.rect.width});
+  }
+  for (const sim::PersonState& p : world.people()) {
+    if (p.present) f.people.push_back({p.disc.centre, p.disc.radius});
+  }
+  recorder->add_frame(f);
+}
+
+namespace {
+
+// Binds one of Impl's step functions to an rt task.
+class SimTask final : public rt::Task {
+ public:
+  using Body = void (SimNode::Impl::*)(rt::Nanos) noexcept;
+  SimTask(rt::TaskSpec spec, SimNode::Impl& impl, Body body)
+      : rt::Task(std::move(spec)), impl_(impl), body_(body) {}
+  void step(rt::Nanos now) noexcept override { (impl_.*body_)(now); }
+
+ private:
+  SimNode::Impl& impl_;
+  Body body_;
+};
+
+}  // namespace
+
+SimNode::SimNode(rt::Bus& bus, const map::Map& map, const scenario::Scenario& scenario,
+                 sim::World world, SimNodeOptions options)
+    : impl_(std::make_unique<Impl>(bus, map, scenario, std::move(world), std::move(options))) {
+  base_ = std::make_unique<SimTask>(impl_->options.base, *impl_, &Impl::step_base);
+  sensors_ = std::make_unique<SimTask>(impl_->options.sensors, *impl_, &Impl::step_sensors);
+}
+
+SimNode::~SimNode() {
+  if (impl_->recorder) impl_->recorder->finish();
+}
+
+rt::Task& SimNode::base_task() { return *base_; }
+rt::Task& SimNode::sensor_task() { return *sensors_; }
+
+double SimNode::sim_time_s() const noexcept {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->world.now() * 1e-9;
+}
+
+referee::Report SimNode::report() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->referee.report();
+}
+
+void SimNode::set_wall_time_s(double seconds) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->referee.set_wall_time_s(seconds);
+}
+
+Result<std::string> SimNode::write_png(const std::string& path, const std::string& result) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->recorder) return Error{"write_png: the run was not recorded"};
+  impl_->record_frame(impl_->world.now() * 1e-9);
+  impl_->recorder->finish();
+  return impl_->recorder->write_png(path, result);
+}
+
+const sim::World& SimNode::world() const noexcept { return impl_->world; }
+
+}  // namespace pp::nodes

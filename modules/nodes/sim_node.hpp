@@ -1,0 +1,53 @@
+// The simulator as the robot's base on the bus: publishes base/scan, base/odom and sim/truth, obeys
+// base/cmd (the safety monitor's output), and lets the referee judge the run from ground truth
+// (announcements from mission/event, the belief from localization/pose, for statistics only).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "map/map.hpp"
+#include "record/recorder.hpp"
+#include "referee/referee.hpp"
+#include "rt/bus.hpp"
+#include "rt/task.hpp"
+#include "scenario/scenario.hpp"
+#include "sim/world.hpp"
+
+namespace pp::nodes {
+
+struct SimNodeOptions {
+  rt::TaskSpec base{"sim.base", rt::from_millis(10), rt::from_millis(10), 80};
+  rt::TaskSpec sensors{"sim.sensors", rt::kNanosPerSecond / 30, rt::from_millis(20), 79};
+  std::optional<record::Options> record;  // pictures of the run
+  double record_period_s = 0.1;           // one recorder frame per this much simulated time
+  bool print_speech = true;               // "Pico says: ..." for every announcement
+};
+
+class SimNode {
+ public:
+  SimNode(rt::Bus& bus, const map::Map& map, const scenario::Scenario& scenario, sim::World world,
+          SimNodeOptions options);
+  ~SimNode();
+
+  rt::Task& base_task();
+  rt::Task& sensor_task();
+
+  // World time (s) since the node's first step.
+  double sim_time_s() const noexcept;
+  referee::Report report() const;
+  void set_wall_time_s(double seconds);
+  // Writes the run's PNG (if recording) with `result` as the picture's second title line.
+  Result<std::string> write_png(const std::string& path, const std::string& result);
+  const sim::World& world() const noexcept;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<rt::Task> base_;
+  std::unique_ptr<rt::Task> sensors_;
+};
+
+}  // namespace pp::nodes

@@ -1,0 +1,31 @@
+// Teleoperation: a constant velocity request on the normal command path (control/cmd -> safety ->
+// base) for a given time, then zero. Used by `picopilot drive` and the safety tests.
+#pragma once
+
+#include "rt/bus.hpp"
+#include "rt/task.hpp"
+
+namespace pp::nodes {
+
+struct TeleopCommand {
+  double vx = 0.0;
+  double vy = 0.0;
+  double w = 0.0;
+  double duration_s = 0.0;  // after this, zero is requested
+};
+
+class TeleopNode final : public rt::Task {
+ public:
+  TeleopNode(rt::Bus& bus, rt::TaskSpec spec, TeleopCommand command);
+  void step(rt::Nanos now) noexcept override;
+  // True once the duration is over.
+  bool done() const noexcept { return done_; }
+
+ private:
+  rt::Publisher<msgs::BaseCommand> pub_;
+  TeleopCommand command_;
+  rt::Nanos start_ = -1;
+  bool done_ = false;
+};
+
+}  // namespace pp::nodes
