@@ -117,7 +117,9 @@ void SafetyMonitor::on_health(const msgs::ThreadHealth& health) noexcept {
   for (std::size_t i = 0; i < watched_count_; ++i) {
     Watched& w = watched_[i];
     if (std::strncmp(w.name, health.name, kThreadNameSize) != 0) continue;
+    if (!w.seen || health.cycles != w.cycles) w.progress_stamp_ns = health.header.stamp_ns;
     w.seen = true;
+    w.cycles = health.cycles;
     w.stamp_ns = health.header.stamp_ns;
     w.misses.update(health.header.stamp_ns, health.deadline_misses);
     return;
@@ -139,7 +141,10 @@ uint32_t SafetyMonitor::evaluate_faults(int64_t now) noexcept {
   const int64_t window = to_ns(params_.deadline_window);
   for (std::size_t i = 0; i < watched_count_; ++i) {
     const Watched& w = watched_[i];
-    if (!w.seen || !fresh(w.stamp_ns, now, params_.heartbeat_max_age)) missed = true;
+    if (!w.seen || !fresh(w.stamp_ns, now, params_.heartbeat_max_age) ||
+        !fresh(w.progress_stamp_ns, now, params_.heartbeat_max_age)) {
+      missed = true;
+    }
     if (w.misses.misses_within(now, window) > params_.max_deadline_misses) misses = true;
   }
   set(SafetyReason::heartbeat_missed, missed);
@@ -176,12 +181,14 @@ Twist SafetyMonitor::limit_request(const Twist& request, int64_t now, RequestSca
   return scaled(request, std::min({k.speed, k.dynamic, k.unseen}));
 }
 
-Twist SafetyMonitor::limit_acceleration(const Twist& target, double dt, uint32_t& limits) const noexcept {
+Twist SafetyMonitor::limit_acceleration(const Twist& target, double dt, bool fault, uint32_t& limits) const noexcept {
   const Twist& last = last_output_;
   const double dvx = target.vx - last.vx, dvy = target.vy - last.vy, dw = target.w - last.w;
   // Braking (a change against the current motion) may use the higher deceleration.
-  const double a_v = dvx * last.vx + dvy * last.vy < 0.0 ? params_.max_brake : params_.max_accel;
-  const double a_w = dw * last.w < 0.0 ? params_.max_angular_brake : params_.max_angular_accel;
+  const double brake = fault ? params_.fault_brake : params_.max_brake;
+  const double angular_brake = fault ? params_.fault_angular_brake : params_.max_angular_brake;
+  const double a_v = dvx * last.vx + dvy * last.vy < 0.0 ? brake : params_.max_accel;
+  const double a_w = dw * last.w < 0.0 ? angular_brake : params_.max_angular_accel;
   const double needed = std::max(std::hypot(dvx, dvy) / a_v, std::fabs(dw) / a_w);
   if (needed <= dt) return target;
   limits |= reason_bit(SafetyReason::accel_limit);
@@ -259,7 +266,7 @@ msgs::BaseCommand SafetyMonitor::step(int64_t now, msgs::SafetyStatus& status) n
   uint32_t limits = 0;
   if (k.speed < 1.0) limits |= reason_bit(SafetyReason::speed_limit);
   if (k.dynamic < 1.0) limits |= reason_bit(SafetyReason::dynamic_near);
-  const Twist ramped = limit_acceleration(target, dt, limits);
+  const Twist ramped = limit_acceleration(target, dt, stop, limits);
   double clearance = kInf;
   uint32_t swept = 0;
   Twist out = limit_clearance(ramped, now, swept, clearance);

@@ -47,10 +47,14 @@ class SafetyMonitor {
  private:
   static constexpr std::size_t kReasons = static_cast<std::size_t>(msgs::SafetyReason::deadline_misses) + 1;
 
+  // A watched thread, as seen through its heartbeats. The heartbeats may come from a separate health
+  // publisher that keeps sending for a stalled thread, so life is judged by its cycle count moving on.
   struct Watched {
     char name[kThreadNameSize] = {};
     bool seen = false;
-    int64_t stamp_ns = 0;
+    int64_t stamp_ns = 0;           // latest heartbeat
+    int64_t progress_stamp_ns = 0;  // latest heartbeat whose cycle count had changed
+    uint64_t cycles = 0;
     MissWindow misses;
   };
 
@@ -64,7 +68,7 @@ class SafetyMonitor {
   bool fresh(int64_t stamp_ns, int64_t now_ns, double max_age) const noexcept;
   uint32_t evaluate_faults(int64_t now_ns) noexcept;
   Twist limit_request(const Twist& request, int64_t now_ns, RequestScales& scales) const noexcept;
-  Twist limit_acceleration(const Twist& target, double dt, uint32_t& limits) const noexcept;
+  Twist limit_acceleration(const Twist& target, double dt, bool fault, uint32_t& limits) const noexcept;
   Twist limit_clearance(const Twist& command, int64_t now_ns, uint32_t& limits, double& clearance) noexcept;
   SafeScale sweep(const Twist& command, const Pose2& start, const StopModel& stop) noexcept;
 

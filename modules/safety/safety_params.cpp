@@ -35,6 +35,8 @@ Result<SafetyParams> validate_safety_params(const SafetyParams& p) {
   check(e, "max_brake", p.max_brake, 1e-3, kBig);
   check(e, "max_angular_accel", p.max_angular_accel, 1e-3, kBig);
   check(e, "max_angular_brake", p.max_angular_brake, 1e-3, kBig);
+  check(e, "fault_brake", p.fault_brake, p.max_brake, kBig);
+  check(e, "fault_angular_brake", p.fault_angular_brake, p.max_angular_brake, kBig);
   check(e, "dynamic_speed", p.dynamic_speed, 0.0, robot::kMaxSpeedNearDynamic);
   check(e, "dynamic_radius", p.dynamic_radius, robot::kDynamicRadius, kBig);
   check(e, "obstacles_max_age", p.obstacles_max_age, 1e-3, kBig);

@@ -23,6 +23,8 @@ struct SafetyParams {
   double max_brake = 2.0;            // m/s^2 while slowing down; also the deceleration the sweep assumes
   double max_angular_accel = 3.0;    // rad/s^2 while speeding up
   double max_angular_brake = 6.0;    // rad/s^2 while slowing down; also assumed by the sweep
+  double fault_brake = 2.0;          // m/s^2 of the stop ramp after a fault (>= max_brake)
+  double fault_angular_brake = 6.0;  // rad/s^2 of the stop ramp after a fault (>= max_angular_brake)
   double dynamic_speed = 0.3;        // m/s while a dynamic obstacle is within dynamic_radius
   double dynamic_radius = 0.8;       // m, from the robot centre (msgs::Obstacle::distance)
   double obstacles_max_age = 0.25;   // s; older (or none yet): assume a dynamic obstacle is near
@@ -44,7 +46,8 @@ struct SafetyParams {
   double scan_max_age = 2.0 / 30.0;  // s: 2 laser periods
   double odom_max_age = 0.1;         // s: 3 odometry periods
   double command_max_age = 0.2;      // s
-  double heartbeat_max_age = 0.25;   // s
+  double heartbeat_max_age = 0.25;   // s without a heartbeat, or without the thread's cycle count moving;
+                                     // must exceed the health publishing period plus the thread's period
   std::vector<std::string> watched_threads{"control", "localization"};  // at most kMaxWatched
   uint32_t max_deadline_misses = 3;  // more than this many within deadline_window: fault (< 64)
   double deadline_window = 1.0;      // s

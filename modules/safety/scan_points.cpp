@@ -32,7 +32,8 @@ ScanSummary ScanPoints::convert(const msgs::LaserScan& scan, const Footprint& fo
   const double rmin = scan.range_min, rmax = scan.range_max;
   summary.well_formed = scan.count > 0 && scan.count <= msgs::LaserScan::kMaxBeams &&
                         std::isfinite(scan.angle_min) && std::isfinite(scan.angle_increment) &&
-                        std::fabs(scan.angle_min) < 10.0 && std::fabs(scan.angle_increment) < 1.0 &&
+                        std::fabs(scan.angle_min) <= 2.0 * kPi &&
+                        std::fabs(scan.angle_increment) * (scan.count - 1.0) <= 2.0 * kPi + 1e-9 &&
                         std::isfinite(rmin) && std::isfinite(rmax) && rmin >= 0.0 && rmax > rmin;
   if (!summary.well_formed) return summary;
   update_directions(scan);

@@ -56,6 +56,8 @@ struct World {
   bool send_requests = true;
   bool send_obstacles = true;
   bool send_control_heartbeat = true;
+  bool control_stalled = false;  // heartbeats keep coming (from a health publisher) but cycles stop
+  uint64_t control_cycles = 0;
   bool freeze_scan = false;      // repeat the last scan under new stamps
   double nan_fraction = 0.0;     // fraction of beams turned to NaN
   uint64_t control_misses = 0;   // reported deadline misses of "control"
@@ -74,8 +76,10 @@ struct World {
   msgs::BaseCommand command;
   msgs::LaserScan scan;
   uint64_t seq = 0;
-  static constexpr int64_t kSensorPeriod = 1000000000LL / 30;
-  int64_t next_sensor = 0;
+  int64_t scan_period = 1000000000LL / 30;
+  int64_t odometry_period = 1000000000LL / 30;
+  int64_t next_scan = 0;
+  int64_t next_odometry = 0;
 
   explicit World(const SafetyParams& p = SafetyParams{}) : params(p), monitor(p) {}
 
@@ -124,20 +128,26 @@ struct World {
     }
   }
 
+  void send_scan() {
+    if (!send_scans) return;
+    make_scan();
+    monitor.on_scan(scan);
+  }
+
+  void send_odometry_sample() {
+    if (!send_odometry) return;
+    msgs::Odometry o;
+    o.header.stamp_ns = now;
+    o.header.seq = ++seq;
+    o.x = pose.x + odometry_offset.x;
+    o.y = pose.y + odometry_offset.y;
+    o.theta = wrap_angle(pose.theta + odometry_offset.theta);
+    monitor.on_odometry(o);
+  }
+
   void send_sensors() {
-    if (send_scans) {
-      make_scan();
-      monitor.on_scan(scan);
-    }
-    if (send_odometry) {
-      msgs::Odometry o;
-      o.header.stamp_ns = now;
-      o.header.seq = ++seq;
-      o.x = pose.x + odometry_offset.x;
-      o.y = pose.y + odometry_offset.y;
-      o.theta = wrap_angle(pose.theta + odometry_offset.theta);
-      monitor.on_odometry(o);
-    }
+    send_scan();
+    send_odometry_sample();
   }
 
   void send_control() {
@@ -165,10 +175,13 @@ struct World {
     h.header.stamp_ns = now;
     if (send_control_heartbeat) {
       msgs::copy_text(h.name, "control");
+      if (!control_stalled) ++control_cycles;
+      h.cycles = control_cycles;
       h.deadline_misses = control_misses;
       monitor.on_health(h);
     }
     msgs::copy_text(h.name, "localization");
+    h.cycles = static_cast<uint64_t>(now / kMs);
     h.deadline_misses = 0;
     monitor.on_health(h);
   }
@@ -185,15 +198,21 @@ struct World {
     max_turn_seen = std::max(max_turn_seen, std::fabs(velocity.w));
   }
 
-  // Runs for `seconds`: sensors at 30 Hz (each also wakes the monitor), the 100 Hz cycle, 1 ms motion steps.
+  // Runs for `seconds`: laser and odometry at their periods (each scan also wakes the monitor), the 100 Hz
+  // cycle, 1 ms motion steps.
   void run(double seconds) {
     const int64_t end = now + static_cast<int64_t>(std::llround(seconds * 1e9));
     while (now < end) {
       bool woke = false;
-      if (now >= next_sensor) {
-        send_sensors();
-        next_sensor += kSensorPeriod;
-        if (next_sensor <= now) next_sensor = now + kSensorPeriod;
+      if (now >= next_odometry) {
+        send_odometry_sample();
+        next_odometry += odometry_period;
+        if (next_odometry <= now) next_odometry = now + odometry_period;
+      }
+      if (now >= next_scan) {
+        send_scan();
+        next_scan += scan_period;
+        if (next_scan <= now) next_scan = now + scan_period;
         woke = send_scans;
       }
       if (now % (10 * kMs) == 0) {

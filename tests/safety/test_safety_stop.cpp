@@ -43,6 +43,37 @@ TEST_CASE("straight into a wall at 0.5 m/s: stops between 5 and 15 cm", "[safety
   INFO("final clearance " << w.true_clearance());
 }
 
+TEST_CASE("a slow laser, with and without motion compensation: still between 5 and 15 cm", "[safety][stop]") {
+  // 10 Hz scans, odometry at 100 Hz. With compensation the scan is moved to the present by odometry;
+  // without it, the scan's age counts as reaction time. Both must stop safely and not timidly.
+  for (bool compensate : {true, false}) {
+    SafetyParams p;
+    p.scan_max_age = 0.2;
+    p.compensate_motion = compensate;
+    World w(p);
+    w.scan_period = 100 * kMs;
+    w.odometry_period = 10 * kMs;
+    w.walls = room(-3.0, -3.0, 1.6, 3.0);
+    approach(w, {0.5, 0.0, 0.0}, 8.0);
+    INFO("compensate " << compensate << " final clearance " << w.true_clearance());
+    check_stopped_at_wall(w);
+  }
+  // Turning next to a wall with the slow laser: the rectangle's corners still stop short.
+  for (bool compensate : {true, false}) {
+    SafetyParams p;
+    p.scan_max_age = 0.2;
+    p.compensate_motion = compensate;
+    World w(p);
+    w.scan_period = 100 * kMs;
+    w.odometry_period = 10 * kMs;
+    w.walls = room(-3.0, -3.0, 3.0, 0.27);
+    approach(w, {0.0, 0.0, 1.2}, 3.0);
+    INFO("compensate " << compensate);
+    CHECK(w.min_clearance >= 0.05);
+    CHECK(w.pose.theta > 0.05);
+  }
+}
+
 TEST_CASE("sideways into a wall at 0.5 m/s: stops between 5 and 15 cm", "[safety][stop]") {
   World w;
   w.walls = room(-3.0, -3.0, 3.0, 1.7);  // left wall 1.5 m from the left edge

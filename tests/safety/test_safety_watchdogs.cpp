@@ -222,6 +222,23 @@ TEST_CASE("invalid request: NaN stops the robot until valid requests return", "[
   check_recovery(w, SafetyReason::command_invalid);
 }
 
+TEST_CASE("the stop ramp after a fault can be configured steeper than normal braking", "[safety][watchdog]") {
+  SafetyParams p;
+  p.fault_brake = 5.0;  // 0.5 m/s -> 0 in 0.1 s
+  World w = cruising(p);
+  w.send_requests = false;
+  const Stop s = watch_stop(w, SafetyReason::command_stale);
+  CHECK(s.max_decel <= 5.0 + 1e-6);
+  CHECK(s.max_decel >= 5.0 - 1e-6);
+  CHECK(s.stopped_after - s.detected_after <= 0.1 + 0.011);
+  // Normal braking (a request to slow down) still uses max_brake.
+  World n = cruising(p);
+  n.request = {};
+  n.max_decel = 0.0;
+  n.run(0.5);
+  CHECK(n.max_decel <= 2.0 + 1e-6);
+}
+
 TEST_CASE("missed heartbeat of a watched thread stops the robot", "[safety][watchdog]") {
   World w = cruising();
   w.send_control_heartbeat = false;  // control still sends requests, but its thread health is silent
@@ -230,6 +247,13 @@ TEST_CASE("missed heartbeat of a watched thread stops the robot", "[safety][watc
   w.send_control_heartbeat = true;
   w.run(0.01);
   check_recovery(w, SafetyReason::heartbeat_missed);
+  // A stalled thread whose heartbeats still come (from the health publisher): its cycle count stops.
+  World st = cruising();
+  st.control_stalled = true;
+  check_safe_stop(watch_stop(st, SafetyReason::heartbeat_missed), 0.25 + 0.02);
+  st.control_stalled = false;
+  st.run(0.01);
+  check_recovery(st, SafetyReason::heartbeat_missed);
   // Threads that are not watched do not matter.
   SafetyParams p;
   p.watched_threads = {"localization"};
