@@ -8,6 +8,24 @@
 // backwards). All randomness comes from one std::mt19937_64 seeded by scenario.seed, split at
 // construction into independent streams (start pose, laser noise, wheel factors, odometry noise,
 // faults), so for example calling scan() more often does not change the wheel factors.
+//
+// Scenario faults the world injects, active for t in [from_s, to_s] (both inclusive), and what
+// their magnitude means:
+//   laser_dropout    scan() returns false: no new scan.
+//   frozen_scan      scan() repeats the last delivered ranges (bit for bit) with a new stamp and seq.
+//   bad_ranges       round(magnitude * beams) distinct beams (all when magnitude <= 0 or >= 1),
+//                    drawn from the seed, become NaN, +inf, 0, NaN, ... in turn.
+//   odom_jump        at from_s the odometry pose jumps `magnitude` m along its own heading, once,
+//                    and stays offset.
+//   wheel_slip       the true motion is scaled by (1 - magnitude); odometry reports the command.
+//   person_in_front  at from_s a standing person (radius person_in_front_radius_m) appears with a
+//                    gap of 0.3 m (magnitude if > 0) between it and the footprint, along the
+//                    direction of travel (the heading when slower than 0.05 m/s); gone after to_s,
+//                    or never gone when to_s <= from_s.
+//   box_in_path      the same with a 0.4 x 0.4 m box (box_in_path_size_m), gap 0.6 m (magnitude if
+//                    > 0), aligned with the direction of travel.
+// controller_stall, controller_kill, absurd_command and clock_jump belong to other layers and are
+// ignored here (a non-finite command is still treated as a stop and counted).
 #pragma once
 
 #include <array>
