@@ -485,7 +485,7 @@ void World::cast_scan(float* ranges) noexcept {
     }
     for (const Disc& q : dyn_discs_) best = std::min(best, ray_disc(o, d, q.centre, q.radius));
     const double noise = sigma > 0.0 ? sigma * rng_laser_.normal() : 0.0;
-    ranges[i] = best <= range_max ? static_cast<float>(best + noise) : no_return;
+    ranges[i] = best <= range_max ? static_cast<float>(std::max(0.0, best + noise)) : no_return;  // never negative
   }
 }
 
