@@ -10,8 +10,8 @@ namespace pp::safety {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kMaxSamples = 4096;    // bounds the work of one sweep whatever the inputs
-constexpr int kBisections = 20;
+constexpr int kMaxSamples = 1024;  // bounds the work of one sweep whatever the inputs
+constexpr int kBisections = 14;    // refines the first violation to 1/16384 of a sample step
 constexpr double kThresholdSlack = 1e-9;  // m: rounding, so the start pose itself is always clear
 
 // A pose prepared for mapping many points into its frame.

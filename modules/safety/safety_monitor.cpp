@@ -217,6 +217,11 @@ Twist SafetyMonitor::limit_clearance(const Twist& command, int64_t now, uint32_t
   // Where the robot is now relative to where the scan was taken, and how long it may have moved unseen.
   Pose2 start{};
   double unseen = (now - pts.stamp_ns()) * 1e-9;
+  // The last good scan justifies a fault's stop ramp, which is over by then; older sight justifies nothing.
+  if (unseen > params_.max_sight_age) {
+    if (!is_zero(command)) limits |= reason_bit(SafetyReason::clearance);
+    return {};
+  }
   Pose2 at_scan;
   if (params_.compensate_motion && have_odometry_ && fresh(odometry_stamp_ns_, now, params_.odom_max_age) &&
       odometry_.pose_at(pts.stamp_ns(), at_scan)) {

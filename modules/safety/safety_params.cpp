@@ -50,6 +50,7 @@ Result<SafetyParams> validate_safety_params(const SafetyParams& p) {
   check(e, "sweep_resolution", p.sweep_resolution, 1e-4, 0.05);
   check(e, "min_scale", p.min_scale, 0.0, 0.5);
   check(e, "self_hit_depth", p.self_hit_depth, 0.0, 1.0);
+  check(e, "max_sight_age", p.max_sight_age, p.scan_max_age, 10.0);
   check(e, "actuation_delay", p.actuation_delay, 0.0, 1.0);
   check(e, "cycle_period", p.cycle_period, 1e-4, 0.1);
   check(e, "scan_max_age", p.scan_max_age, 1e-3, 10.0);

@@ -40,6 +40,8 @@ struct SafetyParams {
   bool compensate_motion = true;     // move the scan to the present with odometry (else: scan age as reaction)
   double actuation_delay = 0.0;      // s: added to the reaction time (base latency)
   bool rotate_when_blocked = true;   // blocked twist: try its rotation alone, then its translation alone
+  double max_sight_age = 0.5;        // s: points older than this allow no motion at all (a fault's stop
+                                     // ramp, after the scan went bad, must be over by then)
 
   // Watchdogs (ages are against the message header stamps).
   double cycle_period = 0.01;        // s, the monitor's timer period

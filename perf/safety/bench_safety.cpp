@@ -101,6 +101,8 @@ void run(const Scenario& sc, int iterations) {
     obstacles.header = {now, ++seq};
     control.header = {now, ++seq};
     localization.header = {now, ++seq};
+    ++control.cycles;  // alive: the cycle counts move on
+    ++localization.cycles;
     monitor.on_odometry(odom);
     monitor.on_request(request);
     monitor.on_obstacles(obstacles);

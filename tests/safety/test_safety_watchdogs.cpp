@@ -108,6 +108,19 @@ TEST_CASE("laser dropout: scan older than 2 periods stops the robot, then it rec
   check_recovery(w, SafetyReason::scan_stale);
 }
 
+TEST_CASE("sight older than max_sight_age allows no motion at all", "[safety][watchdog]") {
+  SafetyParams p;
+  p.max_sight_age = 0.1;
+  p.scan_max_age = 0.1;
+  World w = cruising(p);
+  const int64_t last_scan = w.next_scan - w.scan_period;
+  w.send_scans = false;
+  while (w.speed() > 0.0 && w.now < last_scan + 1'000'000'000LL) w.run(0.001);
+  // Stopped by the cut (from well above zero: the 2 m/s^2 ramp alone would take 0.25 s).
+  CHECK(w.now - last_scan <= 100'000'000LL + 11'000'000LL);
+  CHECK(w.max_decel > 10.0);
+}
+
 TEST_CASE("no sight near a wall: the stop ramp never drives into what was last seen", "[safety][watchdog]") {
   World w;
   w.walls = room(-4.5, -4.5, 1.0, 4.5);
