@@ -8,8 +8,9 @@ namespace pp::control {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPointDecimation = 0.02;  // m: consecutive points closer than this add nothing
+constexpr double kPointDecimation = 0.01;  // m: consecutive points closer than this add little (error <= 5 mm)
 constexpr double kStopMargin = 0.05;       // s: extra time a trajectory must stay clear
+constexpr double kFineStep = 0.003;        // m of body motion between samples while admissibility is at stake
 }  // namespace
 
 const char* to_string(LocalStatus status) noexcept {
@@ -42,34 +43,46 @@ void LocalPlanner::reset() noexcept {
   s_ = 0.0;
 }
 
-LocalPlanner::Sweep LocalPlanner::sweep(const Twist& v, double horizon) const noexcept {
+LocalPlanner::Sweep LocalPlanner::sweep(const Twist& v, double horizon, double need, double dt) const noexcept {
   const double vp = speed(v) + std::fabs(v.w) * config_.footprint.circumradius();
   Sweep s{kInf, clear_now_};
   if (vp < 1e-9) return s;
   const double cap = config_.preferred_clearance;
-  const double d_min = config_.check_resolution;
+  // Only points the body can come within cap of during the horizon matter (points_ is sorted by range).
+  const double reach = speed(v) * horizon + config_.footprint.circumradius() + cap;
+  const uint32_t n = static_cast<uint32_t>(std::upper_bound(ranges_, ranges_ + n_points_, reach) - ranges_);
+  // Conservative advancement: from clearance c no body point can come closer than the threshold
+  // within (c - threshold) / vp seconds. Until `need` (what admissibility depends on) the step is
+  // never more than kFineStep of body motion, so a contact between samples is missed by at most
+  // that; after it, steps are coarser and a trajectory within check_resolution counts as colliding.
   double c = std::min(clear_now_, cap);
   double t = 0.0;
-  // Conservative advancement: from clearance c no body point can come closer than the threshold
-  // within (c - threshold) / vp seconds; below threshold + d_min the trajectory counts as colliding.
-  for (int guard = 0; guard < 512; ++guard) {
-    if (c < threshold_ + d_min && t > 0.0) {
+  for (int guard = 0; guard < 400; ++guard) {
+    const bool fine = t < need;
+    const double floor = fine ? kFineStep : config_.check_resolution;
+    if (t > 0.0 && (fine ? c < threshold_ : c < threshold_ + config_.check_resolution)) {
       s.t_collide = t;
       return s;
     }
-    t += std::max(c - threshold_, d_min) / vp;
+    // Fine steps also never skip the next cycle's pose: the pose actually reached must not be closer.
+    t += fine && c - threshold_ < kFineStep ? std::min(kFineStep / vp, dt) : std::max(c - threshold_, floor) / vp;
     if (t > horizon) return s;
-    c = footprint_clearance(config_.footprint, integrate_twist(v, t), points_, n_points_, cap);
+    c = footprint_clearance(config_.footprint, integrate_twist(v, t), points_, n, cap);
     s.c_min = std::min(s.c_min, c);
   }
+  s.t_collide = t;  // too many steps: treat the rest as blocked
   return s;
 }
 
-bool LocalPlanner::admissible(const Twist& v, const Sweep& s, double dt) const noexcept {
+double LocalPlanner::need_time(const Twist& v, double dt) const noexcept {
   // Braking both translation and rotation proportionally retraces the same arc: it covers the
   // first dt + T/2 seconds of it, T the braking time.
   const double t_brake = std::max(speed(v) / config_.limits.accel, std::fabs(v.w) / config_.limits.turn_accel);
-  return s.t_collide >= dt + 0.5 * t_brake + kStopMargin;
+  return dt + 0.5 * t_brake + kStopMargin;
+}
+
+bool LocalPlanner::admissible(const Twist& v, const Sweep& s, double dt) const noexcept {
+  return s.t_collide >= need_time(v, dt);
 }
 
 bool LocalPlanner::blind(const Twist& v) const noexcept {
@@ -92,6 +105,21 @@ double LocalPlanner::dynamic_cost(const Twist& v, double t) const noexcept {
   return std::clamp(worst, 0.0, 1.0);
 }
 
+double LocalPlanner::wanted_heading(double s, double goal_theta, double goal_gap) const noexcept {
+  // Along the path, face along it (the laser looks ahead); over the last heading_blend metres turn
+  // smoothly towards the goal's heading, where there is room to turn.
+  const double tangent = tracker_.heading_at(s + 0.3);
+  const double left = tracker_.length() - s + goal_gap;
+  if (left >= config_.heading_blend || config_.heading_blend <= 0.0) return tangent;
+  const double x = std::clamp(1.0 - left / config_.heading_blend, 0.0, 1.0);
+  const double alpha = x * x * (3.0 - 2.0 * x);
+  return wrap_angle(tangent + alpha * wrap_angle(goal_theta - tangent));
+}
+
+double LocalPlanner::wrapped_pursuit_heading(double goal_theta, double goal_gap) const noexcept {
+  return wanted_heading(s_ + 0.5 * config_.lookahead - 0.3, goal_theta, goal_gap);
+}
+
 LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
   LocalOutput out;
   const double dt = (std::isfinite(in.dt) && in.dt > 0.0) ? in.dt : config_.period_s;
@@ -104,18 +132,28 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
   // Points: finite, within reach of any trajectory plus the clearance that matters, decimated.
   const double reach = config_.limits.max_speed * config_.horizon_s + config_.footprint.circumradius() +
                        config_.preferred_clearance + 0.05;
-  n_points_ = 0;
+  uint32_t n = 0;
   Vec2 last{1e300, 1e300};
-  for (uint32_t i = 0; in.points && i < in.point_count && n_points_ < kMaxPoints; ++i) {
+  for (uint32_t i = 0; in.points && i < in.point_count && n < kMaxPoints; ++i) {
     const Vec2 p = in.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-    if (norm(p) > reach) continue;
+    const double r = norm(p);
+    if (r > reach) continue;
     if (norm(p - last) < kPointDecimation) continue;
-    points_[n_points_++] = p;
+    order_[n] = {r, p};
+    ++n;
     last = p;
   }
+  std::sort(order_, order_ + n, [](const RangedPoint& a, const RangedPoint& b) { return a.range < b.range; });
+  for (uint32_t i = 0; i < n; ++i) {
+    points_[i] = order_[i].p;
+    ranges_[i] = order_[i].range;
+  }
+  n_points_ = n;
   clear_now_ = footprint_clearance(config_.footprint, Pose2{}, points_, n_points_, 1.0);
-  threshold_ = std::min(config_.stop_clearance, clear_now_ - 0.005);
+  // Already closer than the stop clearance (pushed, or a person stepped close): only motions that
+  // do not bring the body any closer are allowed.
+  threshold_ = std::min(config_.stop_clearance, clear_now_);
   out.clearance = clear_now_;
 
   // Dynamic objects, in the robot frame.
@@ -210,12 +248,16 @@ void LocalPlanner::final_step(const LocalInput& in, double dt, LocalOutput& out)
                                  std::sqrt(2.0 * aw * 0.6 * std::fabs(herr))});
   desired.w = herr >= 0.0 ? w_mag : -w_mag;
   out.status = LocalStatus::final_approach;
-  // The largest admissible fraction of the desired command (the goal may be close to a cabinet).
-  static constexpr double kScales[] = {1.0, 0.6, 0.3, 0.1};
-  for (double k : kScales) {
-    const Twist c = limit_twist({k * desired.vx, k * desired.vy, k * desired.w}, vel, dt, config_.limits, out.speed_cap);
+  // The first admissible of: the command, its translation alone (reaching the goal often frees the
+  // turn), its rotation alone, then smaller fractions of it (the goal may be close to a cabinet).
+  const Twist candidates[6] = {desired, {desired.vx, desired.vy, 0.0}, {0.0, 0.0, desired.w},
+                               {0.6 * desired.vx, 0.6 * desired.vy, 0.6 * desired.w},
+                               {0.3 * desired.vx, 0.3 * desired.vy, 0.3 * desired.w},
+                               {0.1 * desired.vx, 0.1 * desired.vy, 0.1 * desired.w}};
+  for (const Twist& k : candidates) {
+    const Twist c = limit_twist(k, vel, dt, config_.limits, out.speed_cap);
     ++out.samples;
-    if (admissible(c, sweep(c, config_.horizon_s), dt)) {
+    if (admissible(c, sweep(c, config_.horizon_s, need_time(c, dt), dt), dt)) {
       ++out.admissible;
       out.cmd = c;
       return;
@@ -236,7 +278,8 @@ void LocalPlanner::follow_step(const LocalInput& in, double dt, LocalOutput& out
 
   // Pursuit sample: towards the carrot, facing along the path.
   const Vec2 carrot = tracker_.point_at(s_ + config_.lookahead);
-  const double heading_des = tracker_.heading_at(s_ + 0.5 * config_.lookahead);
+  const double goal_gap = norm(position(in.goal) - tracker_.end());
+  const double heading_des = wrapped_pursuit_heading(in.goal.theta, goal_gap);
   Twist pursuit;
   {
     const Vec2 e = carrot - pos;
@@ -271,7 +314,7 @@ void LocalPlanner::follow_step(const LocalInput& in, double dt, LocalOutput& out
     const Twist v = limit_twist(raw, vel, dt, lim, cap);
     ++out.samples;
     if (blind(v)) return;
-    const Sweep sw = sweep(v, config_.horizon_s);
+    const Sweep sw = sweep(v, config_.horizon_s, need_time(v, dt), dt);
     if (!admissible(v, sw, dt)) return;
     ++out.admissible;
     const double t_end = std::min(t_score, sw.t_collide);
@@ -279,7 +322,7 @@ void LocalPlanner::follow_step(const LocalInput& in, double dt, LocalOutput& out
     const Projection pr = tracker_.project(position(end), s_ - 0.2, s_max);
     const double progress = (pr.s - s_) / (lim.max_speed * t_score);
     const double path_d = pr.distance / config_.path_width;
-    const double heading = std::fabs(wrap_angle(end.theta - tracker_.heading_at(pr.s + 0.3))) / kPi;
+    const double heading = std::fabs(wrap_angle(end.theta - wanted_heading(pr.s, in.goal.theta, goal_gap))) / kPi;
     const double clear = std::clamp((config_.preferred_clearance - sw.c_min) /
                                         (config_.preferred_clearance - config_.stop_clearance), 0.0, 1.0);
     const double collision = sw.t_collide < t_score ? 1.0 - sw.t_collide / t_score : 0.0;

@@ -29,7 +29,7 @@ struct LocalPlannerConfig {
   // The body is never planned closer than this to a laser point: the 5 cm rule plus 1 cm of laser
   // noise. The sweep is conservative by up to check_resolution more.
   double stop_clearance = 0.06;
-  double check_resolution = 0.01;  // m
+  double check_resolution = 0.01;  // m: sweep step beyond what admissibility needs
   double preferred_clearance = 0.20;
   // Speed is capped to dynamic_speed_cap while a dynamic object's edge is within this distance of the
   // footprint (0.8 m rule + margin for reaction).
@@ -38,6 +38,7 @@ struct LocalPlannerConfig {
   double dynamic_keep = robot::kDynamicRadius;  // preferred footprint-to-object distance
   double lookahead = 0.6;          // m along the path for the pursuit sample and heading
   double path_width = 0.3;         // normalises the distance-to-path cost
+  double heading_blend = 1.0;      // m before the goal: the wanted heading becomes the goal's
   double blind_angle = 1.75;       // rad: translating faster than blind_speed beyond this is refused
   double blind_speed = 0.1;        //   (the laser sees +-2 rad; behind the robot is blind)
   // Final approach: when the goal is this close and the path nearly done, or the path done and the
@@ -118,10 +119,17 @@ class LocalPlanner {
     Vec2 v;
     double r;
   };
-  Sweep sweep(const Twist& v, double horizon) const noexcept;
+  struct RangedPoint {
+    double range;
+    Vec2 p;
+  };
+  Sweep sweep(const Twist& v, double horizon, double need, double dt) const noexcept;
+  double need_time(const Twist& v, double dt) const noexcept;
   bool admissible(const Twist& v, const Sweep& s, double dt) const noexcept;
   bool blind(const Twist& v) const noexcept;
   double dynamic_cost(const Twist& v, double t) const noexcept;
+  double wanted_heading(double s, double goal_theta, double goal_gap) const noexcept;
+  double wrapped_pursuit_heading(double goal_theta, double goal_gap) const noexcept;
   void final_step(const LocalInput& in, double dt, LocalOutput& out) noexcept;
   void follow_step(const LocalInput& in, double dt, LocalOutput& out) noexcept;
 
@@ -134,7 +142,9 @@ class LocalPlanner {
   double clear_now_ = 0.0;
   double threshold_ = 0.0;  // sweep threshold this cycle: stop_clearance, or less if already closer
   uint32_t n_points_ = 0;
-  Vec2 points_[kMaxPoints];
+  Vec2 points_[kMaxPoints];        // sorted by range
+  double ranges_[kMaxPoints];
+  RangedPoint order_[kMaxPoints];
   uint32_t n_dynamic_ = 0;
   Dynamic dynamic_[msgs::Obstacles::kMaxObstacles];
 };

@@ -107,6 +107,27 @@ int Costmap::add_door(const std::vector<Segment>& outline) {
       return true;
     });
   }
+  // The long axis through the centroid, spanning the outline: a beam crossing it went through the
+  // doorway.
+  Vec2 mean;
+  for (const Segment& s : outline) mean = mean + s.a;
+  mean = (1.0 / outline.size()) * mean;
+  double sxx = 0.0, syy = 0.0, sxy = 0.0;
+  for (const Segment& s : outline) {
+    const Vec2 q = s.a - mean;
+    sxx += q.x * q.x;
+    syy += q.y * q.y;
+    sxy += q.x * q.y;
+  }
+  const double angle = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+  const Vec2 u{std::cos(angle), std::sin(angle)};
+  double lo_t = 0.0, hi_t = 0.0;
+  for (const Segment& s : outline) {
+    const double t = dot(s.a - mean, u);
+    lo_t = std::min(lo_t, t);
+    hi_t = std::max(hi_t, t);
+  }
+  door.axis = {mean + lo_t * u, mean + hi_t * u};
   return id;
 }
 
@@ -143,25 +164,29 @@ int Costmap::door_near(Vec2 p, double radius) const noexcept {
   return best;
 }
 
-void Costmap::clear_ray(Vec2 from, Vec2 to, int skip_index, int beam) noexcept {
-  int crossed[4];
-  int n_crossed = 0;
+void Costmap::clear_ray(Vec2 from, Vec2 to, int skip_index) noexcept {
   trace_line(spec_, from, to, [&](int r, int c, double) {
     if (!in_grid(spec_, r, c)) return false;  // the grid never re-enters once left
     const int i = cell_index(spec_, r, c);
-    if (i == skip_index) return true;
-    expiry_[i] = -std::numeric_limits<double>::infinity();
-    const int d = door_id_[i];
-    if (d >= 0 && n_crossed < 4 && doors_[d].last_beam != beam) {
-      doors_[d].last_beam = beam;
-      crossed[n_crossed++] = d;
-    }
+    if (i != skip_index) expiry_[i] = -std::numeric_limits<double>::infinity();
     return true;
   });
-  // A beam that ends in a door it entered hit that door; it did not pass it.
-  const int end_door = skip_index >= 0 ? door_id_[skip_index] : -1;
-  for (int k = 0; k < n_crossed; ++k) {
-    if (crossed[k] != end_door) ++doors_[crossed[k]].passes;
+}
+
+namespace {
+bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+}  // namespace
+
+void Costmap::count_passes(Vec2 from, Vec2 to, int hit_door) noexcept {
+  // A beam passes a door when it crosses the door's long axis (a beam grazing along its face does not).
+  for (int d = 0; d < door_count(); ++d) {
+    if (d == hit_door) continue;
+    const Door& door = doors_[d];
+    if (segments_cross(from, to, door.axis.a, door.axis.b)) ++doors_[d].passes;
   }
 }
 
@@ -170,8 +195,8 @@ void Costmap::mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, do
   for (Door& d : doors_) {
     d.hits = 0;
     d.passes = 0;
-    d.last_beam = -1;
   }
+  const bool doors = config_.infer_doors && !doors_.empty();
   const Vec2 origin = position(laser_pose);
   const uint32_t n = std::min<uint32_t>(scan.count, msgs::LaserScan::kMaxBeams);
   const double margin = spec_.resolution;  // keep the cell just before the endpoint
@@ -181,22 +206,28 @@ void Costmap::mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, do
     const float range = scan.ranges[i];
     const bool valid = finite_range(range) && range >= scan.range_min && range <= scan.range_max;
     if (!valid) {
-      if (config_.clear_on_no_return) clear_ray(origin, origin + config_.clear_range * dir, -1, static_cast<int>(i));
+      if (config_.clear_on_no_return) {
+        clear_ray(origin, origin + config_.clear_range * dir, -1);
+        if (doors) count_passes(origin, origin + config_.clear_range * dir, -1);
+      }
       continue;
     }
     const Vec2 end = origin + static_cast<double>(range) * dir;
     const Cell ec = world_to_cell(spec_, end);
     const int end_index = in_grid(spec_, ec.row, ec.col) ? cell_index(spec_, ec.row, ec.col) : -1;
     const double clear_to = std::min<double>(range - margin, config_.clear_range);
-    if (clear_to > 0.0) clear_ray(origin, origin + clear_to * dir, end_index, static_cast<int>(i));
-    if (end_index < 0 || range > config_.mark_range) continue;
-    const int d = door_id_[end_index];
-    if (d >= 0) ++doors_[d].hits;
-    if (static_dist_[end_index] > config_.static_explained_radius) {
-      expiry_[end_index] = std::max(expiry_[end_index], now_s + config_.obstacle_decay_s);
+    if (clear_to > 0.0) clear_ray(origin, origin + clear_to * dir, end_index);
+    // Returns the map explains (walls, door jambs) are neither obstacles nor evidence of a closed door.
+    const bool explained = end_index < 0 || static_dist_[end_index] <= config_.static_explained_radius;
+    const int hit_door = (!explained && range <= config_.mark_range) ? door_id_[end_index] : -1;
+    if (doors) {
+      if (hit_door >= 0) ++doors_[hit_door].hits;
+      if (clear_to > 0.0) count_passes(origin, origin + clear_to * dir, hit_door);
     }
+    if (explained || range > config_.mark_range) continue;
+    expiry_[end_index] = std::max(expiry_[end_index], now_s + config_.obstacle_decay_s);
   }
-  if (!config_.infer_doors) return;
+  if (!doors) return;
   for (Door& d : doors_) {
     if (d.hits >= config_.door_min_beams && d.hits >= 2 * d.passes) d.closed = true;
     else if (d.passes >= config_.door_min_beams && d.passes >= 2 * d.hits) d.closed = false;

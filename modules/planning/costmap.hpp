@@ -45,8 +45,8 @@ struct CostmapConfig {
   // An endpoint this close to a static cell is the known map itself, not an obstacle (localization
   // noise would otherwise narrow every corridor by a cell).
   double static_explained_radius = 0.10;
-  // Door state from the laser: per scan, this many beams ending in a door with at least twice as
-  // many as pass through it closes the door; the converse opens it.
+  // Door state from the laser: per scan, this many beams ending in a door (away from its jambs) with
+  // at least twice as many as pass through its doorway closes the door; the converse opens it.
   bool infer_doors = true;
   int door_min_beams = 4;
 };
@@ -104,13 +104,14 @@ class Costmap {
   struct Door {
     bool closed = false;
     int cells = 0;
-    int hits = 0;     // beams ending in the door during the current scan
-    int passes = 0;   // beams crossing it
-    int last_beam = -1;
+    int hits = 0;     // beams ending in the door during the current scan (not on its jambs)
+    int passes = 0;   // beams crossing its long axis
+    Segment axis;     // the doorway's long axis
   };
   void init();
   void refresh_static() noexcept;
-  void clear_ray(Vec2 from, Vec2 to, int skip_index, int beam) noexcept;
+  void clear_ray(Vec2 from, Vec2 to, int skip_index) noexcept;
+  void count_passes(Vec2 from, Vec2 to, int hit_door) noexcept;
   void mark_box(double cx, double cy, double half_x, double half_y, double until_s) noexcept;
   uint8_t cost_from_clearance(double d) const noexcept;
 
