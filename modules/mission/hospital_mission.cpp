@@ -1,6 +1,7 @@
 // The hospital state machine (see hospital_mission.hpp for the states and the contract).
 #include "mission/hospital_mission.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -130,6 +131,7 @@ void HospitalMission::new_hold_goal() noexcept {
 void HospitalMission::start_cabinet(const char* why) noexcept {
   route_attempts_ = 0;
   repositions_ = 0;
+  turning_ = false;
   nudges_done_ = 0;
   nudges_exhausted_ = false;
   new_target_goal();
@@ -269,14 +271,14 @@ void HospitalMission::step_navigating(const HospitalInput& in) noexcept {
       enter(HospitalState::aligning);
       window_start_ = now_;
       front_ok_steps_ = 0;
+      turning_ = false;
       emit_state("arrived: checking the visit square, the heading and the cabinet front");
       return;
     case NavState::no_route:
       ++route_attempts_;
       new_hold_goal();
       enter(HospitalState::waiting_for_route);
-      emit_state("no route (attempt %d): the planner finds no path (door closed or way blocked?); "
-                 "holding %.1f s, then replanning",
+      emit_state("no route (attempt %d): the planner finds no path (door closed?); retrying in %.1f s",
                  route_attempts_, cfg_.route_retry_s);
       return;
     case NavState::blocked:
@@ -324,19 +326,50 @@ void HospitalMission::announce() noexcept {
 
 void HospitalMission::step_aligning(const HospitalInput& in) noexcept {
   if (check_lost(in)) return;
+  if (idle_move_until_ > now_) {  // never confirm while an idle move turns the robot
+    front_ok_steps_ = 0;
+    window_start_ = now_;
+    return;
+  }
   double herr = 0.0;
   if (!in_square_and_facing(in.pose, &herr)) {
     front_ok_steps_ = 0;
     window_start_ = now_;
-    if (now_ - state_since_ >= cfg_.settle_s) {
-      ++repositions_;
-      const bool in_square = map::in_visit_square(cabinets_[index_], Vec2{in.pose.x, in.pose.y});
-      new_target_goal();
-      enter(HospitalState::navigating);
-      emit_state("%s by the pose estimate (heading error %.2f rad): repositioning (attempt %d)",
-                 in_square ? "not facing the cabinet" : "not in the visit square", herr, repositions_);
+    const bool in_square = map::in_visit_square(cabinets_[index_], Vec2{in.pose.x, in.pose.y});
+    // In the square but navigation keeps arriving off the heading: hold navigation and turn in
+    // place (bounded).
+    if (in_square && repositions_ >= cfg_.turn_after_repositions) {
+      if (!turning_) {
+        turning_ = true;
+        turn_since_ = now_;
+        new_hold_goal();
+        emit_state("in the square but %.2f rad off the heading: turning in place to face the cabinet", herr);
+      }
+      if (now_ - turn_since_ < cfg_.turn_timeout_s) {
+        command(std::clamp(-cfg_.turn_gain * herr, -cfg_.turn_rate, cfg_.turn_rate));
+        return;
+      }
+    } else if (now_ - state_since_ < cfg_.settle_s) {
+      return;
     }
+    turning_ = false;
+    ++repositions_;
+    new_target_goal();
+    enter(HospitalState::navigating);
+    emit_state("%s by the pose estimate (heading error %.2f rad): repositioning (attempt %d)",
+               in_square ? "not facing the cabinet" : "not in the visit square", herr, repositions_);
     return;
+  }
+  // Once turning, finish the turn to the goal's tolerance, not just to "facing".
+  if (turning_) {
+    if (std::fabs(herr) > cfg_.goal_tolerance_theta && now_ - turn_since_ < cfg_.turn_timeout_s) {
+      command(std::clamp(-cfg_.turn_gain * herr, -cfg_.turn_rate, cfg_.turn_rate));
+      front_ok_steps_ = 0;
+      window_start_ = now_;
+      return;
+    }
+    turning_ = false;
+    command(0.0);
   }
   if (in.front_check) {
     if (++front_ok_steps_ >= cfg_.front_confirm_steps) {
@@ -360,43 +393,42 @@ void HospitalMission::step_aligning(const HospitalInput& in) noexcept {
   new_hold_goal();
   enter(HospitalState::nudging);
   emit_state("front check failed for %.1f s: nudging (1/%d)", cfg_.front_window_s, cfg_.max_nudges);
+  step_nudging(in);  // the first nudge starts turning in this very step
 }
 
 void HospitalMission::step_nudging(const HospitalInput& in) noexcept {
   if (check_lost(in)) return;
   const int n = cfg_.max_nudges;
-  const int k = nudges_done_;
-  // Pattern +1, -2, +2, ..., -/+1 units: it ends where it began.
-  const double units = (k == 0 || k == n - 1) ? 1.0 : 2.0;
-  const double dir = (k % 2 == 0) ? 1.0 : -1.0;
-  const double turn_s = units * cfg_.nudge_s;
-  const double t = now_ - nudge_start_;
-  if (t < turn_s) {
-    command(dir * cfg_.nudge_turn_rate);
+  // Pattern +1, -2, +2, ..., -/+1 units: it ends where it began. Each nudge turns from the step
+  // it starts in until the first step at or after its turn time, so the turns cancel exactly at a
+  // steady step rate.
+  auto turn_time = [&](int k) { return ((k == 0 || k == n - 1) ? 1.0 : 2.0) * cfg_.nudge_s; };
+  double t = now_ - nudge_start_;
+  if (t >= turn_time(nudges_done_) + cfg_.nudge_pause_s) {
+    ++nudges_done_;
+    front_ok_steps_ = 0;
+    if (nudges_done_ >= n) {
+      nudges_exhausted_ = true;
+      new_target_goal();
+      enter(HospitalState::navigating);
+      emit_state("front check still failing after %d nudges: back to the target pose (%.2f, %.2f, %.2f)",
+                 n, goal_.x, goal_.y, goal_.theta);
+      return;
+    }
+    nudge_start_ = now_;
+    t = 0.0;
+    emit_state("front check failed: nudging (%d/%d)", nudges_done_ + 1, n);
+  }
+  if (t < turn_time(nudges_done_)) {
+    command((nudges_done_ % 2 == 0 ? 1.0 : -1.0) * cfg_.nudge_turn_rate);
     return;
   }
   command(0.0);
   if (in.front_check && in_square_and_facing(in.pose, nullptr)) {
-    if (++front_ok_steps_ >= cfg_.front_confirm_steps) {
-      announce();
-      return;
-    }
+    if (++front_ok_steps_ >= cfg_.front_confirm_steps) announce();
   } else {
     front_ok_steps_ = 0;
   }
-  if (t < turn_s + cfg_.nudge_pause_s) return;
-  ++nudges_done_;
-  front_ok_steps_ = 0;
-  if (nudges_done_ >= n) {
-    nudges_exhausted_ = true;
-    new_target_goal();
-    enter(HospitalState::navigating);
-    emit_state("front check still failing after %d nudges: back to the target pose (%.2f, %.2f, %.2f)",
-               n, goal_.x, goal_.y, goal_.theta);
-    return;
-  }
-  nudge_start_ = now_;
-  emit_state("front check failed: nudging (%d/%d)", nudges_done_ + 1, n);
 }
 
 void HospitalMission::step_announcing(const HospitalInput& in) noexcept {

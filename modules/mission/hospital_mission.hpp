@@ -44,6 +44,10 @@ struct HospitalConfig {
   double goal_tolerance_theta = 0.05;  // rad
   double facing_tolerance = 0.12;   // rad: "facing" by the pose estimate (rule: 10 deg)
   double settle_s = 2.0;            // after arrived: time to be in the square and facing
+  int turn_after_repositions = 2;   // in the square but off the heading after this many: turn
+  double turn_gain = 1.0;           // 1/s on the heading error while turning to face
+  double turn_rate = 0.3;           // rad/s at most
+  double turn_timeout_s = 6.0;      // then reposition again
   int front_confirm_steps = 3;      // consecutive front checks needed
   double front_window_s = 1.5;      // time for the front check before a nudge
   int max_nudges = 3;               // nudge pattern +a, -2a, +a (ends where it began)
@@ -153,6 +157,8 @@ class HospitalMission {
   double blocked_since_ = -1.0;
   int route_attempts_ = 0;
   int repositions_ = 0;
+  bool turning_ = false;
+  double turn_since_ = 0.0;
 
   // Alignment.
   int front_ok_steps_ = 0;

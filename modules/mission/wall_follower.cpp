@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mission/corridor_fit.hpp"
+
 namespace pp::mission {
 
 const char* to_string(WallFollowPhase p) noexcept {
@@ -36,24 +38,29 @@ double min_range_in(const sensing::ScanPoints& scan, double centre, double half_
   return m;
 }
 
-// Line y = a + b x through the points beside the robot on its right.
-bool fit_right_wall(const sensing::ScanPoints& scan, double& a, double& b) noexcept {
-  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (uint32_t i = 0; i < scan.count; ++i) {
-    const Vec2 p = scan.items[i].p;
-    if (p.y > -0.05 || p.y < -1.2 || p.x < -0.3 || p.x > 0.4) continue;
-    n += 1;
-    sx += p.x;
-    sy += p.y;
-    sxx += p.x * p.x;
-    sxy += p.x * p.y;
+// The wall beside the robot on its right: the nearest extracted line running roughly along the
+// robot's x axis that spans the robot's side. Lines seen through an opening (the corridor's side
+// walls) run across and are ignored. distance > 0, angle = the wall's direction in the robot frame.
+bool right_wall(const sensing::Lines& lines, double& distance, double& angle) noexcept {
+  bool found = false;
+  for (uint32_t i = 0; i < lines.count; ++i) {
+    const sensing::Line& l = lines.items[i];
+    Vec2 d = l.b - l.a;
+    if (d.x < 0.0) d = -1.0 * d;
+    const double a = std::atan2(d.y, d.x);
+    if (std::fabs(a) > 0.6) continue;
+    if (std::max(l.a.x, l.b.x) < -0.1 || std::min(l.a.x, l.b.x) > 0.2) continue;
+    // Offset of the line at x = 0 (negative: on the right).
+    const double y0 = l.a.y + (0.0 - l.a.x) * (d.x > 1e-9 ? d.y / d.x : 0.0);
+    if (y0 > -0.05 || y0 < -1.5) continue;
+    const double dist = -y0 * std::cos(a);
+    if (!found || dist < distance) {
+      distance = dist;
+      angle = a;
+      found = true;
+    }
   }
-  if (n < 8) return false;
-  const double den = n * sxx - sx * sx;
-  if (std::fabs(den) < 1e-9) return false;
-  b = (n * sxy - sx * sy) / den;
-  a = (sy - b * sx) / n;
-  return true;
+  return found;
 }
 
 }  // namespace
@@ -82,7 +89,39 @@ void WallFollower::enter(WallFollowPhase p, const Pose2& odom, double now_s) noe
   rotated_ = 0.0;
   last_theta_ = odom.theta;
   free_seen_ = false;
+  blocked_seen_ = false;
   facing_middle_ = false;
+}
+
+bool WallFollower::enter_corridor_if_in_one(const sensing::ScanPoints& scan, const Pose2& odom,
+                                            double right, double angle, double now_s, int64_t now_ns,
+                                            uint64_t& seq, EventList& events) noexcept {
+  // Walls close on both sides, the way ahead open, and both walls going on ahead (looking back into
+  // the room from inside the corridor they end): this is the corridor. A corridor flush with the
+  // room's corner continues the followed wall, and driving straight may enter one head-on.
+  if (right < 0.0) right = min_range_in(scan, -kPi / 2, p_.side_half_cone);
+  const double left = min_range_in(scan, kPi / 2, p_.side_half_cone);
+  const double width = right + left;
+  if (left >= p_.corridor_max_width || width >= p_.corridor_max_width ||
+      min_range_in(scan, 0.0, p_.front_half_cone) <= p_.exit_free_range)
+    return false;
+  CorridorWindow w;
+  w.half_width = 0.5 * width;
+  w.band = 0.15;
+  w.s_min = 0.8;
+  w.s_max = 2.0;
+  w.s_ref = 0.0;
+  const CorridorFit ahead = fit_corridor(scan, Pose2{0.0, 0.5 * (left - right), angle}, w);
+  if (!ahead.left() || !ahead.right()) return false;
+  const Vec2 h{std::cos(odom.theta), std::sin(odom.theta)};
+  const Vec2 left_dir{-h.y, h.x};
+  driver_.start(position(odom) + (0.5 * (left - right)) * left_dir, h, width,
+                driver_.heading_offset_for(width, odom.theta, odom.theta));
+  enter(WallFollowPhase::corridor, odom, now_s);
+  events.add(msgs::MissionEventKind::state, -1, now_ns, ++seq,
+             "[escape] wall-follow phase %s: walls on both sides (%.2f m apart): in the corridor",
+             to_string(WallFollowPhase::corridor), width);
+  return true;
 }
 
 Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, double now_s, int64_t now_ns,
@@ -107,6 +146,8 @@ Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, dou
   Twist cmd;
   switch (phase_) {
     case WallFollowPhase::find_wall: {
+      // Driving straight may take the robot into the corridor itself.
+      if (enter_corridor_if_in_one(scan, odom, -1.0, 0.0, now_s, now_ns, seq, events)) return {};
       if (min_range_in(scan, 0.0, p_.front_half_cone) < p_.detect_distance) {
         say(WallFollowPhase::align_wall, "wall ahead, turning to put it on the right");
         return {};
@@ -142,6 +183,12 @@ Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, dou
         say(WallFollowPhase::turn_corner, "wall ahead: corner");
         return {};
       }
+      extractor_.extract(scan, lines_);
+      double dist = 0.0, angle = 0.0;
+      const bool wall = right_wall(lines_, dist, angle);
+      if (wall) last_wall_distance_ = dist;
+      if (in_phase > 0.5 && enter_corridor_if_in_one(scan, odom, wall ? dist : -1.0, angle, now_s, now_ns, seq, events))
+        return {};
       if (in_phase > 0.5 &&
           min_range_in(scan, -kPi / 2, p_.side_half_cone) > p_.wall_distance + p_.exit_free_extra) {
         hold_heading_ = odom.theta;
@@ -149,11 +196,9 @@ Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, dou
         return {};
       }
       cmd.vx = p_.speed;
-      double a = 0.0, b = 0.0;
-      if (fit_right_wall(scan, a, b)) {
-        const double dist = -a / std::sqrt(1.0 + b * b);
+      if (wall) {
         cmd.vy = std::clamp(-1.0 * (dist - p_.wall_distance), -0.15, 0.15);
-        cmd.w = std::clamp(1.5 * std::atan(b), -p_.turn_rate, p_.turn_rate);
+        cmd.w = std::clamp(1.5 * angle, -p_.turn_rate, p_.turn_rate);
       }
       return cmd;
     }
@@ -204,7 +249,7 @@ Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, dou
         const double err = wrap_angle(middle_heading_ - odom.theta);
         if (std::fabs(err) < 0.03 || in_phase > p_.max_turn_s) {
           const Vec2 h{std::cos(odom.theta), std::sin(odom.theta)};
-          driver_.start(position(odom) + p_.wall_distance * h, h, exit_width_,
+          driver_.start(position(odom) + last_wall_distance_ * h, h, exit_width_,
                         driver_.heading_offset_for(exit_width_, odom.theta, odom.theta));
           say(WallFollowPhase::corridor, "facing the exit, driving the corridor's centre line");
           return {};
@@ -212,8 +257,12 @@ Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, dou
         cmd.w = std::clamp(1.5 * err, -p_.turn_rate, p_.turn_rate);
         return cmd;
       }
+      // Turning right from along the wall, the cone first looks down the room (free), then at the
+      // wall beside the exit (blocked), then into the exit (free): only a free interval after a
+      // blocked one is the exit.
       const bool free = cone_free(scan);
-      if (free) {
+      if (!free) blocked_seen_ = true;
+      if (free && blocked_seen_) {
         if (!free_seen_) free_from_ = rotated_;
         free_seen_ = true;
         free_to_ = rotated_;

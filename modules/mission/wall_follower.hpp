@@ -10,6 +10,8 @@
 #include "core/geometry.hpp"
 #include "mission/corridor_driver.hpp"
 #include "mission/event_list.hpp"
+#include "sensing/line_extractor.hpp"
+#include "sensing/lines.hpp"
 #include "sensing/scan_points.hpp"
 #include "mission/twist.hpp"
 
@@ -31,7 +33,7 @@ enum class WallFollowPhase : uint8_t {
 const char* to_string(WallFollowPhase p) noexcept;
 
 struct WallFollowParams {
-  double speed = 0.25;             // m/s
+  double speed = 0.35;             // m/s
   double wall_distance = 0.45;     // m kept to the wall on the right
   double detect_distance = 0.60;   // m: a wall this close in the forward cone
   double front_half_cone = 0.35;   // rad
@@ -40,6 +42,7 @@ struct WallFollowParams {
   int exit_cone_beams = 36;        // the narrow forward cone of phase 4 (the seed's fix)
   double beam_increment = 4.0 / 999.0;  // rad per beam (PICO)
   double exit_free_range = 1.5;    // m the narrow cone must see past
+  double corridor_max_width = 1.7; // m: a wall this close on the left too means "in the corridor"
   double turn_rate = 0.6;          // rad/s
   double max_turn_s = 8.0;         // bound on every rotate phase
   double find_wall_timeout_s = 30.0;
@@ -65,9 +68,15 @@ class WallFollower {
  private:
   void enter(WallFollowPhase p, const Pose2& odom, double now_s) noexcept;
   bool cone_free(const sensing::ScanPoints& scan) const noexcept;
+  // right: the right wall's distance when known (< 0: measure it); angle: its direction.
+  bool enter_corridor_if_in_one(const sensing::ScanPoints& scan, const Pose2& odom, double right,
+                                double angle, double now_s, int64_t now_ns, uint64_t& seq,
+                                EventList& events) noexcept;
 
   WallFollowParams p_;
   CorridorDriver driver_;
+  sensing::LineExtractor extractor_;
+  sensing::Lines lines_;
   WallFollowPhase phase_ = WallFollowPhase::find_wall;
   double phase_since_ = 0.0;
   double follow_since_ = 0.0;
@@ -80,6 +89,8 @@ class WallFollower {
   double exit_width_ = 1.0;
   double free_from_ = 0.0;   // rotation (rad) where the narrow cone first saw free
   bool free_seen_ = false;
+  bool blocked_seen_ = false;
+  double last_wall_distance_ = 0.45;
   double free_to_ = 0.0;
   bool facing_middle_ = false;
   double middle_heading_ = 0.0;
