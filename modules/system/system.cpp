@@ -1,0 +1,188 @@
+// run_scenario: one run from start-up to the referee's verdict. Everything that allocates (maps,
+// filters, costmaps, iceoryx ports) is built here before the executor starts; the tasks' steps
+// then run without allocation. The main thread watches the run: mission events, progress lines,
+// stop conditions.
+#include "system/system.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "msgs/topics.hpp"
+#include "nodes/localization_node.hpp"
+#include "nodes/obstacle_node.hpp"
+#include "nodes/safety_node.hpp"
+#include "nodes/sensing_node.hpp"
+#include "nodes/sim_node.hpp"
+#include "referee/report_json.hpp"
+#include "rt/executor.hpp"
+#include "rt/health.hpp"
+
+namespace pp::system {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+const char* safety_state_name(msgs::SafetyState s) {
+  switch (s) {
+    case msgs::SafetyState::ok: return "ok";
+    case msgs::SafetyState::limiting: return "limiting";
+    case msgs::SafetyState::stopping: return "stopping";
+    case msgs::SafetyState::stopped: return "stopped";
+  }
+  return "?";
+}
+
+// The controller-side graph, built for the scenario's mission.
+struct Graph {
+  std::unique_ptr<nodes::SimNode> sim;
+  std::unique_ptr<nodes::SafetyNode> safety;
+  std::unique_ptr<nodes::TeleopNode> teleop;
+  std::unique_ptr<nodes::SensingNode> sensing;
+  std::unique_ptr<nodes::LocalizationNode> localization;
+  std::unique_ptr<nodes::ObstacleNode> obstacles;
+  std::unique_ptr<rt::HealthPublisher> health;
+  std::vector<rt::Task*> tasks;
+};
+
+std::string title_of(const scenario::Scenario& s) {
+  std::string t = scenario::mission_name(s.mission);
+  if (!s.cabinets.empty()) {
+    t += "  cabinets";
+    for (int c : s.cabinets) t += " " + std::to_string(c);
+  }
+  t += "  seed " + std::to_string(s.seed) + "  " + std::filesystem::path(s.source).filename().string();
+  return t;
+}
+
+}  // namespace
+
+void interrupt() noexcept { g_interrupted.store(true); }
+
+Result<referee::Report> run_scenario(const scenario::Scenario& scenario, const map::Map& map,
+                                     const Parameters& parameters, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  g_interrupted.store(false);
+
+  auto world = sim::World::create(map, scenario, parameters.sim);
+  if (!world) return Error{scenario.source + ": " + world.error()};
+
+  auto bus_result = rt::Bus::start(options.bus, "picopilot");
+  if (!bus_result) return Error{bus_result.error()};
+  rt::Bus& bus = **bus_result;
+
+  const TaskSpecs& specs = parameters.tasks;
+  Graph g;
+  nodes::SimNodeOptions sim_options;
+  sim_options.base = specs.sim_base;
+  sim_options.sensors = specs.sim_sensors;
+  if (!options.record_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.record_dir, ec);
+    if (ec) return Error{"--record " + options.record_dir + ": " + ec.message()};
+    record::Options r;
+    r.title = title_of(scenario);
+    r.finish_line = scenario.finish_line;
+    r.cabinets = scenario.cabinets;
+    r.view = options.view;
+    if (options.video) r.video_path = options.record_dir + "/run.avi";
+    sim_options.record = r;
+  }
+  g.sim = std::make_unique<nodes::SimNode>(bus, map, scenario, std::move(*world), sim_options);
+
+  safety::SafetyParams safety_params = parameters.safety;
+  if (options.teleop) {
+    safety_params.watched_threads = {specs.teleop.name};
+    g.teleop = std::make_unique<nodes::TeleopNode>(bus, specs.teleop, *options.teleop);
+  } else {
+    g.sensing = std::make_unique<nodes::SensingNode>(bus, specs.sensing, parameters.scan,
+                                                     parameters.odometry);
+    g.localization = std::make_unique<nodes::LocalizationNode>(bus, specs.localization, map,
+                                                               parameters.localization);
+    g.obstacles = std::make_unique<nodes::ObstacleNode>(bus, specs.obstacles, map, parameters.scan,
+                                                        parameters.tracker);
+  }
+  g.safety = std::make_unique<nodes::SafetyNode>(bus, specs.safety, safety_params);
+
+  g.tasks = {&g.sim->base_task(), &g.sim->sensor_task(), g.safety.get()};
+  for (rt::Task* t : std::initializer_list<rt::Task*>{g.teleop.get(), g.sensing.get(),
+                                                       g.localization.get(), g.obstacles.get()}) {
+    if (t != nullptr) g.tasks.push_back(t);
+  }
+  std::vector<const rt::Task*> watched(g.tasks.begin(), g.tasks.end());
+  g.health = std::make_unique<rt::HealthPublisher>(bus, specs.health, watched);
+  g.tasks.push_back(g.health.get());
+  watched.push_back(g.health.get());
+
+  rt::Subscriber<msgs::MissionEvent> events(bus, topics::kMissionEvent, rt::QueueKind::queued, 64);
+  rt::Subscriber<msgs::SafetyStatus> safety_status(bus, topics::kSafetyStatus);
+
+  const double limit_s =
+      options.teleop ? std::min(scenario.time_limit_s, options.teleop->duration_s + options.settle_s)
+                     : scenario.time_limit_s;
+  bool mission_over = false;
+  double next_progress = options.progress_period_s;
+  // One look at the run from the main thread: events, progress, stop conditions.
+  auto watch = [&](double t) {
+    events.drain([&](const msgs::MissionEvent& e) {
+      if (e.kind == msgs::MissionEventKind::announcement) return;  // the simulator prints speech
+      std::printf("[%7.2f s] %s\n", t, e.text);
+      if (e.kind == msgs::MissionEventKind::success || e.kind == msgs::MissionEventKind::failure) {
+        mission_over = true;
+      }
+    });
+    safety_status.update();
+    if (!options.quiet && t >= next_progress) {
+      next_progress += options.progress_period_s;
+      const Pose2 p = g.sim->world().pose();
+      const msgs::SafetyStatus* s = safety_status.latest();
+      std::printf("[%7.2f s] robot (%.2f, %.2f, %+.2f)  safety %s  clearance %.2f m\n", t, p.x, p.y,
+                  p.theta, s ? safety_state_name(s->state) : "-", s ? s->min_clearance : 0.0);
+    }
+    std::fflush(stdout);
+    return mission_over || t >= limit_s || g_interrupted.load();
+  };
+
+  if (options.clocking == Clocking::lockstep) {
+    rt::SimClock clock;
+    rt::LockstepExecutor executor(clock);
+    for (rt::Task* t : g.tasks) executor.add(*t);
+    const rt::Nanos chunk = rt::from_millis(100);
+    rt::Nanos t = 0;
+    do {
+      t += chunk;
+      executor.run_until(t);
+    } while (!watch(rt::to_seconds(t)));
+    if (!options.quiet) rt::print_health_table(std::cout, watched, false);
+  } else {
+    rt::RealtimeExecutor executor;
+    for (rt::Task* t : g.tasks) executor.add(*t);
+    std::thread runner([&] { executor.run(); });
+    const auto start = std::chrono::steady_clock::now();
+    while (true) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (watch(t)) break;
+    }
+    executor.request_stop();
+    runner.join();
+    if (!options.quiet) rt::print_health_table(std::cout, watched, executor.degraded());
+  }
+
+  g.sim->set_wall_time_s(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+  referee::Report report = g.sim->report();
+  if (!options.record_dir.empty()) {
+    const std::string verdict = report.success ? "success" : "FAILED";
+    auto png = g.sim->write_png(options.record_dir + "/run.png", verdict);
+    if (!png) std::fprintf(stderr, "picopilot: %s\n", png.error().c_str());
+    else if (!options.quiet) std::printf("picture: %s\n", png.value().c_str());
+  }
+  return report;
+}
+
+}  // namespace pp::system

@@ -1,0 +1,56 @@
+// A whole run: builds the node graph for a scenario (simulator, safety monitor, and either the full
+// controller pipeline or a teleop request), runs it in lockstep or in real time, and returns the
+// referee's report. The app's subcommands are thin layers over run_scenario().
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/result.hpp"
+#include "localization/localization_params.hpp"
+#include "nodes/teleop_node.hpp"
+#include "obstacles/obstacle_tracker.hpp"
+#include "referee/report.hpp"
+#include "rt/bus.hpp"
+#include "safety/safety_params.hpp"
+#include "scenario/scenario.hpp"
+#include "sensing/odometry_interpreter.hpp"
+#include "sensing/scan_interpreter.hpp"
+#include "sim/params.hpp"
+#include "system/task_specs.hpp"
+
+namespace pp::system {
+
+enum class Clocking { lockstep, realtime };
+
+// Every module's parameters, as the configuration file sets them.
+struct Parameters {
+  TaskSpecs tasks;
+  sim::SimParams sim;
+  safety::SafetyParams safety;
+  sensing::ScanParams scan;
+  sensing::OdometryParams odometry;
+  localization::LocalizationParams localization;
+  obstacles::TrackerParams tracker;
+};
+
+struct RunOptions {
+  Clocking clocking = Clocking::lockstep;
+  rt::BusMode bus = rt::BusMode::embedded;
+  std::optional<nodes::TeleopCommand> teleop;  // drive: this request instead of the controller
+  double settle_s = 1.5;                        // drive: keep running this long after the request
+  std::string record_dir;                       // PNG (and video) of the run go here; empty: none
+  bool video = false;
+  bool view = false;
+  bool quiet = false;                           // no progress lines
+  double progress_period_s = 5.0;               // simulated seconds between progress lines
+};
+
+// Runs until the mission ends, the teleop request is over, the time limit, or interrupt().
+Result<referee::Report> run_scenario(const scenario::Scenario& scenario, const map::Map& map,
+                                     const Parameters& parameters, const RunOptions& options);
+
+// Ends a running run_scenario cleanly (async-signal-safe: sets a flag).
+void interrupt() noexcept;
+
+}  // namespace pp::system
