@@ -65,13 +65,12 @@ bool right_wall(const sensing::Lines& lines, double& distance, double& angle) no
 
 }  // namespace
 
-// The narrow cone is exit_cone_beams beams wide around straight ahead; missing beams are free.
-bool WallFollower::cone_free(const sensing::ScanPoints& scan) const noexcept {
+bool narrow_cone_free(const sensing::ScanPoints& scan, int beams, double increment, double free_range) noexcept {
   if (scan.beams == 0) return false;
-  const double half = 0.5 * p_.exit_cone_beams * p_.beam_increment;
+  const double half = 0.5 * beams * increment;
   for (uint32_t i = 0; i < scan.count; ++i) {
     const sensing::ScanPoint& sp = scan.items[i];
-    if (std::fabs(sp.angle) <= half && sp.range < p_.exit_free_range) return false;
+    if (std::fabs(sp.angle) <= half && sp.range < free_range) return false;
   }
   return true;
 }
@@ -260,7 +259,7 @@ Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, dou
       // Turning right from along the wall, the cone first looks down the room (free), then at the
       // wall beside the exit (blocked), then into the exit (free): only a free interval after a
       // blocked one is the exit.
-      const bool free = cone_free(scan);
+      const bool free = narrow_cone_free(scan, p_.exit_cone_beams, p_.beam_increment, p_.exit_free_range);
       if (!free) blocked_seen_ = true;
       if (free && blocked_seen_) {
         if (!free_seen_) free_from_ = rotated_;

@@ -32,6 +32,11 @@ enum class WallFollowPhase : uint8_t {
 
 const char* to_string(WallFollowPhase p) noexcept;
 
+// True when no beam within a cone of `beams` beams (of `increment` rad) around straight ahead
+// returns closer than free_range; beams without a return are free. The seed's phase 4 used 160
+// beams (+-0.32 rad), which a corridor seen from its entrance never clears: it turned forever.
+bool narrow_cone_free(const sensing::ScanPoints& scan, int beams, double increment, double free_range) noexcept;
+
 struct WallFollowParams {
   double speed = 0.35;             // m/s
   double wall_distance = 0.45;     // m kept to the wall on the right
@@ -67,7 +72,6 @@ class WallFollower {
 
  private:
   void enter(WallFollowPhase p, const Pose2& odom, double now_s) noexcept;
-  bool cone_free(const sensing::ScanPoints& scan) const noexcept;
   // right: the right wall's distance when known (< 0: measure it); angle: its direction.
   bool enter_corridor_if_in_one(const sensing::ScanPoints& scan, const Pose2& odom, double right,
                                 double angle, double now_s, int64_t now_ns, uint64_t& seq,
