@@ -5,6 +5,7 @@ add_library(picopilot_planning STATIC
   distance_transform.cpp
   global_planner.cpp
   path_check.cpp
+  route_block.cpp
   path_smoother.cpp
 )
 target_link_libraries(picopilot_planning PUBLIC picopilot_core picopilot_msgs)

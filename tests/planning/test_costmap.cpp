@@ -212,3 +212,41 @@ TEST_CASE("collect_occupied returns occupied cell centres near a point", "[plann
   CHECK(pts[0].x == Approx(0.525));
   CHECK(pts[0].y == Approx(0.525));
 }
+
+TEST_CASE("door inference: beams grazing along a closed door's face do not open it", "[planning][costmap]") {
+  // A wall along y = 1.02 with a doorway x in [2.0, 2.9] holding a door polygon y in [1.02, 1.22];
+  // an end wall at x = 5.
+  Costmap cm(grid(60, 120));
+  cm.add_static_segment({{0.0, 1.02}, {2.0, 1.02}});
+  cm.add_static_segment({{2.9, 1.02}, {5.5, 1.02}});
+  cm.add_static_segment({{0.0, 1.22}, {2.0, 1.22}});
+  cm.add_static_segment({{2.9, 1.22}, {5.5, 1.22}});
+  cm.add_static_segment({{5.0, 0.0}, {5.0, 1.02}});
+  const int d = cm.add_door({{{2.0, 1.02}, {2.9, 1.02}}, {{2.9, 1.02}, {2.9, 1.22}}, {{2.9, 1.22}, {2.0, 1.22}},
+                             {{2.0, 1.22}, {2.0, 1.02}}});
+  cm.set_door_closed(d, true);
+  cm.update(0.0);
+  // The laser is 2 cm below the wall line: beams at tiny angles run through the door's face cells
+  // (same cell row as the face) to the end wall without touching the door. They do not pass through
+  // the doorway, so the door stays closed.
+  msgs::LaserScan s;
+  s.angle_min = 0.0;
+  s.angle_increment = 0.0004;
+  s.range_min = 0.01f;
+  s.range_max = 10.0f;
+  s.count = 10;
+  const Pose2 laser{0.5, 1.0, 0.0};
+  for (uint32_t i = 0; i < s.count; ++i) s.ranges[i] = static_cast<float>(4.5 / std::cos(i * s.angle_increment));
+  const Cell face = world_to_cell(cm.spec(), {2.5, 1.02});
+  REQUIRE(cm.door_at(face.row, face.col) == d);
+  REQUIRE(world_to_cell(cm.spec(), {2.5, 1.0 + 2.5 * 0.0036}).row == face.row);
+  cm.mark_scan(laser, s, 0.0);
+  CHECK(cm.door_closed(d));
+  // Beams through the doorway (from below, crossing it) do open it.
+  const Pose2 below{2.45, 0.5, kPi / 2};
+  s.angle_min = -0.2;
+  s.angle_increment = 0.04;
+  for (uint32_t i = 0; i < s.count; ++i) s.ranges[i] = 2.0f;
+  cm.mark_scan(below, s, 1.0);
+  CHECK_FALSE(cm.door_closed(d));
+}

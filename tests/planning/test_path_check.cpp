@@ -4,6 +4,7 @@
 
 #include "planning/global_planner.hpp"
 #include "planning/path_check.hpp"
+#include "planning/route_block.hpp"
 
 using namespace pp;
 using namespace pp::planning;
@@ -113,4 +114,23 @@ TEST_CASE("a path starting next to a wall is not blocked by the robot's own posi
   cm.mark_disc({1.5, 1.5}, 0.1, 10.0);
   cm.update(0.0);
   CHECK(path_blocked(path, cm));
+}
+
+TEST_CASE("blocking a route: a door near the point is closed, elsewhere a keep-out disc that expires",
+          "[planning][replan]") {
+  Costmap cm(grid(60, 120));
+  const int door = cm.add_door({{{2.9, 0.75}, {3.1, 0.75}}, {{3.1, 0.75}, {3.1, 1.65}},
+                                {{3.1, 1.65}, {2.9, 1.65}}, {{2.9, 1.65}, {2.9, 0.75}}});
+  cm.update(0.0);
+  CHECK(block_route_at(cm, {2.6, 1.2}, 0.0) == door);
+  CHECK(cm.door_closed(door));
+  RouteBlockConfig cfg;
+  cfg.keepout_s = 10.0;
+  CHECK(block_route_at(cm, {5.0, 1.2}, 0.0, cfg) == -1);
+  cm.update(9.9);
+  CHECK(cm.cost_at({5.0, 1.2}) == kOccupied);
+  CHECK(cm.cost_at({5.25, 1.2}) == kOccupied);
+  CHECK(cm.cost_at({5.4, 1.2}) != kOccupied);
+  cm.update(10.1);
+  CHECK(cm.cost_at({5.0, 1.2}) == kFree);
 }
