@@ -150,6 +150,10 @@ LikelihoodField::LikelihoodField(const std::vector<Segment>& static_segments,
     }
   }
 
+  distance_coarse_.resize(n);
+  for (size_t i = 0; i < n; ++i)
+    distance_coarse_[i] = static_cast<uint8_t>(std::min<long>(255, std::lround(distance_mm_[i] / kCoarseStepMm)));
+
   // Free space: reachable and clear of static walls, within the map's bounds.
   free_mask_.assign(n, 0);
   const double clearance_px = params.free_clearance * inv_resolution_;

@@ -45,6 +45,10 @@ class LikelihoodField {
   // Distance (mm, rounded, kFarMm when unknown) from the cell centre to the nearest segment.
   uint16_t distance_mm(int cell) const noexcept { return distance_mm_[static_cast<size_t>(cell)]; }
   const uint16_t* distance_mm_data() const noexcept { return distance_mm_.data(); }
+  // The same distances in steps of kCoarseStepMm, saturated at 255: a quarter of the memory
+  // traffic for the filter's per-particle look-ups.
+  static constexpr double kCoarseStepMm = 4.0;
+  const uint8_t* distance_coarse_data() const noexcept { return distance_coarse_.data(); }
   // Exact distance from p to the segment nearest to p's cell; returns false when p is outside
   // the field or farther than the band from every segment. closest receives the nearest point.
   bool exact_distance(Vec2 p, double& distance, Vec2& closest) const noexcept;
@@ -78,6 +82,7 @@ class LikelihoodField {
   double origin_x_ = 0.0, origin_y_ = 0.0, resolution_ = 0.02, inv_resolution_ = 50.0;
   int rows_ = 0, cols_ = 0;
   std::vector<uint16_t> distance_mm_;
+  std::vector<uint8_t> distance_coarse_;
   std::vector<int32_t> nearest_;   // segment index, -1 beyond the band
   std::vector<uint8_t> free_mask_;
   std::vector<uint8_t> wall_mask_;  // 1 on rasterised static segments

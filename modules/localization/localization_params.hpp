@@ -25,7 +25,7 @@ struct LocalizationParams {
   double kld_bin_theta = 0.1745;   // rad (10 deg)
   int filter_beams = 80;           // beams per particle at most
   int min_filter_beams = 30;       // beams per particle at least
-  int max_beam_evaluations = 180000;  // particles x beams per update at most (time bound)
+  int max_beam_evaluations = 150000;  // particles x beams per update at most (time bound)
   double sigma_hit_min = 0.05;     // m: sensor model std once converged
   double sigma_hit_max = 0.20;     // m: sensor model std while the cloud is wide (annealing)
   double sigma_spread_gain = 0.5;  // sigma = clamp(gain * spread_xy, min, max)

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <limits>
 
+#include "msgs/laser_scan.hpp"
+
 namespace pp::localization {
 
 namespace {
-constexpr int kLutSize = 4096;  // mm; farther distances all score as the random floor
+constexpr int kLutSize = 256;  // coarse distance steps; the last one saturates (>= 1.02 m)
 constexpr double kModeRadius = 0.3;   // m
 constexpr double kModeAngle = 0.3;    // rad
 
@@ -43,7 +45,10 @@ ParticleFilter::ParticleFilter(const LikelihoodField& field, const LocalizationP
   nc_.assign(m, 1.0);
   ns_.assign(m, 0.0);
   loglik_.assign(m, 0.0);
+  logw_.assign(m, 0.0);
   lut_.assign(kLutSize, 0.0f);
+  gbx_.assign(msgs::LaserScan::kMaxBeams, 0.0f);
+  gby_.assign(msgs::LaserScan::kMaxBeams, 0.0f);
   size_t table = 1;
   while (table < 2 * m) table <<= 1;
   bin_keys_.assign(table, 0);
@@ -102,6 +107,7 @@ void ParticleFilter::init_start_area(Rng& rng) noexcept {
     const Pose2 p = sample_start(rng);
     set(i, p.x, p.y, p.theta);
     w_[i] = 1.0 / n_;
+    logw_[i] = -std::log(static_cast<double>(n_));
   }
   compute_stats();
 }
@@ -112,6 +118,7 @@ void ParticleFilter::init_free_space(Rng& rng) noexcept {
     const Pose2 p = sample_free(rng);
     set(i, p.x, p.y, p.theta);
     w_[i] = 1.0 / n_;
+    logw_[i] = -std::log(static_cast<double>(n_));
   }
   compute_stats();
 }
@@ -121,6 +128,7 @@ void ParticleFilter::set_particles(const Pose2* poses, int count) noexcept {
   for (int i = 0; i < n_; ++i) {
     set(i, poses[i].x, poses[i].y, wrap_angle(poses[i].theta));
     w_[i] = 1.0 / n_;
+    logw_[i] = -std::log(static_cast<double>(n_));
   }
   compute_stats();
 }
@@ -133,14 +141,15 @@ void ParticleFilter::predict(const Pose2& d, bool jitter, Rng& rng) noexcept {
   const double sy = params_.alpha_xx * ay + params_.alpha_xy * ax + params_.alpha_xt * at + jxy;
   const double st = params_.alpha_tt * at + params_.alpha_tx * trans + jt;
   for (int i = 0; i < n_; ++i) {
-    const double dx = d.x + rng.normal(sx), dy = d.y + rng.normal(sy), dt = d.theta + rng.normal(st);
+    const double dx = d.x + rng.normal_fast(sx), dy = d.y + rng.normal_fast(sy), dt = d.theta + rng.normal_fast(st);
     const double c = cos_[i], s = sin_[i];
     x_[i] += c * dx - s * dy;
     y_[i] += s * dx + c * dy;
     const double t = std::fabs(dt) < kPi ? wrap_small(t_[i] + dt) : wrap_angle(t_[i] + dt);
     t_[i] = t;
-    cos_[i] = std::cos(t);
-    sin_[i] = std::sin(t);
+    // Single precision is ample for a particle's heading (1e-7 rad) and twice as fast.
+    cos_[i] = std::cos(static_cast<float>(t));
+    sin_[i] = std::sin(static_cast<float>(t));
   }
 }
 
@@ -148,41 +157,53 @@ void ParticleFilter::set_sigma(double sigma) noexcept {
   if (lut_sigma_ > 0.0 && std::fabs(sigma - lut_sigma_) < 0.05 * lut_sigma_) return;
   lut_sigma_ = sigma;
   const double norm_max = std::log(params_.z_hit + params_.z_rand);
-  for (int mm = 0; mm < kLutSize; ++mm) {
-    const double d = mm * 1e-3;
-    lut_[mm] = static_cast<float>(std::log(params_.z_hit * std::exp(-0.5 * d * d / (sigma * sigma)) + params_.z_rand) - norm_max);
+  for (int k = 0; k < kLutSize; ++k) {
+    const double d = k * LikelihoodField::kCoarseStepMm * 1e-3;
+    lut_[k] = static_cast<float>(std::log(params_.z_hit * std::exp(-0.5 * d * d / (sigma * sigma)) + params_.z_rand) - norm_max);
   }
 }
 
 double ParticleFilter::weigh(const double* bx, const double* by, int count, double sigma) noexcept {
   if (count <= 0 || n_ <= 0) return 0.0;
+  count = std::min<int>(count, static_cast<int>(gbx_.size()));
   set_sigma(sigma);
   const float floor_ll = lut_[kLutSize - 1];
-  const uint16_t* dist = field_.distance_mm_data();
+  const uint8_t* dist = field_.distance_coarse_data();
   const double ox = field_.origin_x(), oy = field_.origin_y(), inv = 1.0 / field_.resolution();
-  const int cols = field_.cols(), rows = field_.rows();
+  const unsigned cols = static_cast<unsigned>(field_.cols()), rows = static_cast<unsigned>(field_.rows());
   const float* lut = lut_.data();
+  // Beam end points in grid units, so the inner loop is two affine maps and a look-up.
+  for (int b = 0; b < count; ++b) {
+    gbx_[b] = static_cast<float>(bx[b] * inv);
+    gby_[b] = static_cast<float>(by[b] * inv);
+  }
+  const float* gx = gbx_.data();
+  const float* gy = gby_.data();
   const double kappa = params_.effective_beams / count;
   double best = -std::numeric_limits<double>::infinity();
   double avg = 0.0;
   for (int i = 0; i < n_; ++i) {
-    const double c = cos_[i], s = sin_[i];
-    // Grid coordinates of the particle and of the rotated beams, so the inner loop is affine.
-    const double px = (x_[i] - ox) * inv, py = (y_[i] - oy) * inv;
-    const double ci = c * inv, si = s * inv;
-    float sum = 0.0f;
-    for (int b = 0; b < count; ++b) {
-      const double fx = px + ci * bx[b] - si * by[b];
-      const double fy = py + si * bx[b] + ci * by[b];
-      if (fx >= 0.0 && fy >= 0.0 && fx < cols && fy < rows) {
-        const uint16_t mm = dist[static_cast<int>(fy) * cols + static_cast<int>(fx)];
-        sum += lut[mm < kLutSize ? mm : kLutSize - 1];
-      } else {
-        sum += floor_ll;
-      }
+    const float c = static_cast<float>(cos_[i]), s = static_cast<float>(sin_[i]);
+    const float px = static_cast<float>((x_[i] - ox) * inv), py = static_cast<float>((y_[i] - oy) * inv);
+    // Truncation maps (-1, 0) to cell 0: the field's outer ring, in the padding, far from walls.
+    const auto term = [&](int b) {
+      const unsigned ix = static_cast<unsigned>(static_cast<int>(px + c * gx[b] - s * gy[b]));
+      const unsigned iy = static_cast<unsigned>(static_cast<int>(py + s * gx[b] + c * gy[b]));
+      return (ix < cols && iy < rows) ? lut[dist[iy * cols + ix]] : floor_ll;
+    };
+    // Four partial sums: the look-ups are independent, a single accumulator would serialise them.
+    float s0 = 0.0f, s1 = 0.0f, s2 = 0.0f, s3 = 0.0f;
+    int b = 0;
+    for (; b + 4 <= count; b += 4) {
+      s0 += term(b);
+      s1 += term(b + 1);
+      s2 += term(b + 2);
+      s3 += term(b + 3);
     }
-    avg += w_[i] * std::exp(static_cast<double>(sum) / count);
-    const double lw = std::log(std::max(w_[i], 1e-300)) + kappa * sum;
+    for (; b < count; ++b) s0 += term(b);
+    const float sum = (s0 + s1) + (s2 + s3);
+    avg += w_[i] * static_cast<double>(std::exp(sum / static_cast<float>(count)));
+    const double lw = logw_[i] + kappa * sum;
     loglik_[i] = lw;
     best = std::max(best, lw);
   }
@@ -191,8 +212,11 @@ double ParticleFilter::weigh(const double* bx, const double* by, int count, doub
     w_[i] = std::exp(loglik_[i] - best);
     total += w_[i];
   }
-  const double inv_total = 1.0 / total;
-  for (int i = 0; i < n_; ++i) w_[i] *= inv_total;
+  const double inv_total = 1.0 / total, log_total = std::log(total);
+  for (int i = 0; i < n_; ++i) {
+    w_[i] *= inv_total;
+    logw_[i] = loglik_[i] - best - log_total;
+  }
   return avg;
 }
 
@@ -307,7 +331,11 @@ bool ParticleFilter::resample_if_needed(double inject, Rng& rng) noexcept {
   cos_.swap(nc_);
   sin_.swap(ns_);
   n_ = target;
-  for (int k = 0; k < n_; ++k) w_[k] = 1.0 / n_;
+  const double log_uniform = -std::log(static_cast<double>(n_));
+  for (int k = 0; k < n_; ++k) {
+    w_[k] = 1.0 / n_;
+    logw_[k] = log_uniform;
+  }
   compute_stats();
   return true;
 }

@@ -39,6 +39,16 @@ class Rng {
     return u * f;
   }
   double normal(double sigma) noexcept { return sigma * normal(); }
+  // Approximately normal (Irwin-Hall: the sum of four 16-bit uniforms from one draw, scaled to
+  // unit variance; tails end at +-3.46): for motion noise, where speed matters more than tails.
+  double normal_fast(double sigma) noexcept {
+    const uint64_t r = engine_();
+    const double sum = static_cast<double>((r & 0xFFFF) + ((r >> 16) & 0xFFFF) + ((r >> 32) & 0xFFFF) + (r >> 48));
+    // Each term is uniform on {0..65535}: mean 32767.5, variance (65536^2 - 1) / 12.
+    constexpr double kMean = 4.0 * 32767.5;
+    constexpr double kInvStd = 1.0 / 37837.22724;  // 1 / sqrt(4 * (65536^2 - 1) / 12)
+    return sigma * (sum - kMean) * kInvStd;
+  }
 
  private:
   std::mt19937_64 engine_;
