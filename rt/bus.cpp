@@ -149,9 +149,17 @@ iox::capro::ServiceDescription service_for(const char* topic_name) {
   return {"picopilot", iox::capro::IdString_t(iox::cxx::TruncateToCapacity, topic_name), "v1"};
 }
 
+// RouDi with a way to run its discovery step (which also removes destroyed ports) on demand; the
+// process manager behind m_prcMgr is a smart_lock, so this is safe beside RouDi's own thread.
+class EmbeddedRouDi final : public iox::roudi::RouDi {
+ public:
+  using RouDi::RouDi;
+  void discover_now() noexcept { m_prcMgr->run(); }
+};
+
 struct Bus::Embedded {
   std::unique_ptr<iox::roudi::IceOryxRouDiComponents> components;
-  std::unique_ptr<iox::roudi::RouDi> roudi;
+  std::unique_ptr<EmbeddedRouDi> roudi;
   std::unique_ptr<iox::runtime::PoshRuntimeSingleProcess> runtime;
 
   ~Embedded() {
@@ -211,7 +219,7 @@ pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app
       config.m_sharedMemorySegments.push_back({group, group, pools});
       auto e = std::make_unique<Embedded>();
       e->components = std::make_unique<iox::roudi::IceOryxRouDiComponents>(config);
-      e->roudi = std::make_unique<iox::roudi::RouDi>(
+      e->roudi = std::make_unique<EmbeddedRouDi>(
           e->components->rouDiMemoryManager, e->components->portManager,
           iox::roudi::RouDi::RoudiStartupParameters{iox::roudi::MonitoringMode::OFF, false});
       e->runtime = std::make_unique<iox::runtime::PoshRuntimeSingleProcess>(name);
@@ -222,6 +230,15 @@ pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app
   }
   logs.SetDefaultLogLevel(iox::log::LogLevel::kWarn, iox::log::LogLevelOutput::kHideLogLevel);
   return pp::Result<std::unique_ptr<Bus>>(std::move(bus));
+}
+
+void Bus::settle() noexcept {
+  if (embedded_) {
+    embedded_->roudi->discover_now();
+  } else {
+    std::this_thread::sleep_for(2 * std::chrono::milliseconds(iox::roudi::DISCOVERY_INTERVAL.toMilliseconds()) +
+                                std::chrono::milliseconds(20));
+  }
 }
 
 bool wait_subscribed(const std::vector<const SubscriberBase*>& subscribers, int64_t timeout_ms) {

@@ -15,7 +15,7 @@
 
 #include "core/result.hpp"
 #include "iceoryx_posh/popo/publisher.hpp"
-#include "iceoryx_posh/popo/subscriber.hpp"
+#include "iceoryx_posh/popo/untyped_subscriber.hpp"
 #include "iceoryx_posh/popo/wait_set.hpp"
 #include "msgs/topics.hpp"
 #include "rt/clock.hpp"
@@ -53,6 +53,12 @@ class Bus {
   BusMode mode() const noexcept { return mode_; }
   const std::string& app_name() const noexcept { return app_name_; }
 
+  // RouDi connects new ports at once but removes destroyed ones only in its discovery loop
+  // (every 100 ms); until then a destroyed publisher's history can still reach a new subscriber.
+  // settle() removes them now (embedded) or waits two discovery intervals (external). Publishers
+  // and subscribers call it from their destructors in embedded mode, where it is cheap.
+  void settle() noexcept;
+
  private:
   struct Embedded;
   Bus(BusMode mode, std::string app_name);
@@ -73,15 +79,21 @@ class Publisher {
 
  public:
   Publisher(Bus& bus, msgs::Topic<T> topic)
-      : topic_(topic.name), pub_(service_for(topic.name), options()) {
-    (void)bus;  // proof that the runtime exists
+      : bus_(bus),
+        topic_(topic.name),
+        pub_(std::make_unique<iox::popo::Publisher<T>>(service_for(topic.name), options())) {}
+  ~Publisher() {
+    pub_.reset();
+    if (bus_.mode() == BusMode::embedded) bus_.settle();
   }
+  Publisher(const Publisher&) = delete;
+  Publisher& operator=(const Publisher&) = delete;
 
   // Sets msg.header.seq (the caller sets header.stamp_ns) and copies msg into a loaned chunk.
   // False if no chunk was free (the message is lost; subscribers see the sequence gap).
   bool publish(T& msg) noexcept {
     msg.header.seq = ++seq_;
-    auto loaned = pub_.loan();
+    auto loaned = pub_->loan();
     if (loaned.has_error()) {
       ++failures_;
       return false;
@@ -96,7 +108,7 @@ class Publisher {
   template <typename F>
   bool publish_in_place(F&& fill) noexcept {
     const uint64_t seq = ++seq_;
-    auto loaned = pub_.loan();
+    auto loaned = pub_->loan();
     if (loaned.has_error()) {
       ++failures_;
       return false;
@@ -110,7 +122,7 @@ class Publisher {
 
   uint64_t sequence() const noexcept { return seq_; }  // last sequence number handed out
   uint64_t failures() const noexcept { return failures_; }
-  bool has_subscribers() noexcept { return pub_.hasSubscribers(); }
+  bool has_subscribers() noexcept { return pub_->hasSubscribers(); }
   const char* topic() const noexcept { return topic_; }
 
  private:
@@ -121,8 +133,9 @@ class Publisher {
     return o;
   }
 
+  Bus& bus_;
   const char* topic_;
-  iox::popo::Publisher<T> pub_;
+  std::unique_ptr<iox::popo::Publisher<T>> pub_;
   uint64_t seq_ = 0;
   uint64_t failures_ = 0;
 };
@@ -172,20 +185,22 @@ class Subscriber final : public SubscriberBase {
  public:
   // depth: how many samples may wait (iceoryx drops the oldest beyond it; missed() shows it).
   Subscriber(Bus& bus, msgs::Topic<T> topic, QueueKind kind = QueueKind::latest, uint32_t depth = 1)
-      : SubscriberBase(topic.name), sub_(service_for(topic.name), options(kind, depth)) {
-    (void)bus;
+      : SubscriberBase(topic.name),
+        bus_(bus),
+        sub_(std::make_unique<iox::popo::UntypedSubscriber>(service_for(topic.name),
+                                                            options(kind, depth))) {}
+  ~Subscriber() override {
+    if (latest_ != nullptr) sub_->release(latest_);
+    sub_.reset();
+    if (bus_.mode() == BusMode::embedded) bus_.settle();
   }
 
   // Takes everything pending and keeps the newest sample (holding its chunk, no copy).
   // True if something new arrived.
   bool update() noexcept {
     bool got = false;
-    while (true) {
-      auto taken = sub_.take();
-      if (taken.has_error()) break;
-      note_sequence(taken.value()->header.seq);
-      latest_.reset();
-      latest_.emplace(std::move(taken.value()));
+    while (const T* m = take()) {
+      keep(m);
       got = true;
     }
     return got;
@@ -195,31 +210,27 @@ class Subscriber final : public SubscriberBase {
   template <typename F>
   std::size_t drain(F&& on_sample) noexcept {
     std::size_t n = 0;
-    while (true) {
-      auto taken = sub_.take();
-      if (taken.has_error()) break;
-      note_sequence(taken.value()->header.seq);
-      on_sample(*taken.value().get());
-      latest_.reset();
-      latest_.emplace(std::move(taken.value()));
+    while (const T* m = take()) {
+      on_sample(*m);
+      keep(m);
       ++n;
     }
     return n;
   }
 
   // The newest sample taken so far; valid until the next update()/drain(). nullptr if none.
-  const T* latest() const noexcept { return latest_ ? latest_->get() : nullptr; }
+  const T* latest() const noexcept { return latest_; }
   // now - latest()->header.stamp_ns, or kNever if no sample was taken yet.
   Nanos age(Nanos now) const noexcept {
-    return latest_ ? now - latest_->get()->header.stamp_ns : kNever;
+    return latest_ != nullptr ? now - latest_->header.stamp_ns : kNever;
   }
 
-  bool has_data() const noexcept override { return sub_.hasData(); }
+  bool has_data() const noexcept override { return sub_->hasData(); }
   bool subscribed() const noexcept override {
-    return sub_.getSubscriptionState() == iox::SubscribeState::SUBSCRIBED;
+    return sub_->getSubscriptionState() == iox::SubscribeState::SUBSCRIBED;
   }
   bool attach(WaitSet& ws) noexcept override {
-    return !ws.attachEvent(sub_, iox::popo::SubscriberEvent::DATA_RECEIVED).has_error();
+    return !ws.attachEvent(*sub_, iox::popo::SubscriberEvent::DATA_RECEIVED).has_error();
   }
 
  private:
@@ -231,8 +242,23 @@ class Subscriber final : public SubscriberBase {
     return o;
   }
 
-  mutable iox::popo::Subscriber<T> sub_;
-  std::optional<iox::popo::Sample<const T>> latest_;  // after sub_: released before it
+  const T* take() noexcept {
+    auto taken = sub_->take();
+    if (taken.has_error()) return nullptr;
+    const T* m = static_cast<const T*>(taken.value());
+    note_sequence(m->header.seq);
+    return m;
+  }
+  void keep(const T* m) noexcept {
+    if (latest_ != nullptr) sub_->release(latest_);
+    latest_ = m;
+  }
+
+  // Untyped, so the held chunk is a plain pointer released by hand (the payload is a T: the
+  // topic's type is fixed by msgs::Topic<T>).
+  Bus& bus_;
+  std::unique_ptr<iox::popo::UntypedSubscriber> sub_;
+  const T* latest_ = nullptr;
 };
 
 // Waits (real time, up to timeout_ms) until every subscriber in the list is connected.

@@ -6,6 +6,6 @@ picopilot_add_test(rt_core_test
 picopilot_add_test(rt_bus_test
   SOURCES bus_test.cpp bus_executor_test.cpp
   LIBS picopilot_rt ROUDI)
-picopilot_add_test(rt_bus_external_test
-  SOURCES bus_external_test.cpp
+picopilot_add_test(rt_bus_process_test
+  SOURCES bus_process_test.cpp
   LIBS picopilot_rt ROUDI)
