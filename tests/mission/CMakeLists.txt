@@ -3,3 +3,7 @@ picopilot_add_test(mission_tests
   SOURCES mini_world.cpp gap_detector_test.cpp corridor_driver_test.cpp escape_closed_loop_test.cpp
           hospital_mission_test.cpp wall_follower_test.cpp
   LIBS picopilot_mission picopilot_sensing picopilot_map)
+# Its own binary: it replaces the global operator new to count allocations inside step().
+picopilot_add_test(mission_no_allocation_tests
+  SOURCES mini_world.cpp no_allocation_test.cpp
+  LIBS picopilot_mission picopilot_sensing picopilot_map)
