@@ -52,11 +52,21 @@ void Localizer::on_odometry(const msgs::Odometry& odom) noexcept {
     ++stats_.odometry_jumps;
     return;
   }
+  const auto record = [&](const Pose2& pose) {
+    odom_head_ = (odom_head_ + 1) % kOdomHistory;
+    odom_history_[odom_head_] = {odom.header.stamp_ns, pose};
+    odom_count_ = std::min(odom_count_ + 1, kOdomHistory);
+  };
   if (!have_odom_) {
     have_odom_ = true;
     last_odom_ = cur;
     odom_at_filter_ = cur;
+    record(cur);
     return;
+  }
+  if (odom_count_ > 0 && odom.header.stamp_ns != 0 && odom.header.stamp_ns < odom_history_[odom_head_].stamp_ns) {
+    // Time went backwards: the history no longer orders; start it again from here.
+    odom_count_ = 0;
   }
   const Pose2 d = compose(inverse(last_odom_), cur);
   if (std::hypot(d.x, d.y) > kMaxOdomStep || std::fabs(d.theta) > kMaxOdomTurn) {
@@ -65,11 +75,32 @@ void Localizer::on_odometry(const msgs::Odometry& odom) noexcept {
     const Pose2 pending = compose(inverse(odom_at_filter_), last_odom_);
     last_odom_ = cur;
     odom_at_filter_ = compose(cur, inverse(pending));
+    odom_count_ = 0;  // the records before the jump are in another frame
+    record(cur);
     return;
   }
   last_odom_ = cur;
+  record(cur);
   pose_ = compose(pose_, d);
   estimate_.pose = pose_;
+}
+
+Pose2 Localizer::odom_at(int64_t stamp) const noexcept {
+  if (odom_count_ == 0 || stamp == 0) return last_odom_;
+  const OdomRecord& newest = odom_history_[odom_head_];
+  if (newest.stamp_ns == 0 || stamp >= newest.stamp_ns) return last_odom_;
+  // Walk back to the first record at or before stamp.
+  for (int k = 1; k < odom_count_; ++k) {
+    const OdomRecord& older = odom_history_[(odom_head_ - k + kOdomHistory) % kOdomHistory];
+    const OdomRecord& newer = odom_history_[(odom_head_ - k + 1 + kOdomHistory) % kOdomHistory];
+    if (older.stamp_ns <= stamp) {
+      const double span = static_cast<double>(newer.stamp_ns - older.stamp_ns);
+      const double f = span > 0.0 ? static_cast<double>(stamp - older.stamp_ns) / span : 1.0;
+      const Pose2 d = compose(inverse(older.pose), newer.pose);
+      return compose(older.pose, {f * d.x, f * d.y, f * d.theta});
+    }
+  }
+  return odom_history_[(odom_head_ - odom_count_ + 1 + kOdomHistory) % kOdomHistory].pose;
 }
 
 int Localizer::prepare_beams(const msgs::LaserScan& scan) noexcept {
@@ -112,13 +143,18 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
     return;
   }
 
+  // Everything below is at the scan's instant: odometry there, and the tracked pose there.
+  const Pose2 odom_scan = odom_at(scan.header.stamp_ns);
+  const Pose2 scan_to_now = compose(inverse(odom_scan), last_odom_);
+  const Pose2 tracked = compose(pose_, inverse(scan_to_now));
+
   // Filter update: every scan until converged, then after enough motion.
-  const Pose2 delta = compose(inverse(odom_at_filter_), last_odom_);
+  const Pose2 delta = compose(inverse(odom_at_filter_), odom_scan);
   const bool moved = std::hypot(delta.x, delta.y) > params_.update_min_translation ||
                      std::fabs(delta.theta) > params_.update_min_rotation;
   if (!converged_ || moved) {
     filter_.predict(delta, !converged_, rng_);
-    odom_at_filter_ = last_odom_;
+    odom_at_filter_ = odom_scan;
     const int budget = params_.max_beam_evaluations / std::max(1, filter_.size());
     const int want = std::min(n, std::clamp(budget, params_.min_filter_beams, params_.filter_beams));
     beam_phase_ = (beam_phase_ + 1) % 1000003u;
@@ -143,9 +179,8 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
     ++stats_.filter_updates;
   }
 
-  // The filter's mode now (it was computed at the last filter update).
-  const Pose2 pending = compose(inverse(odom_at_filter_), last_odom_);
-  const Pose2 mode = compose(filter_stats_.mode, pending);
+  // The filter's mode at the scan's instant (it was computed at the last filter update).
+  const Pose2 mode = compose(filter_stats_.mode, compose(inverse(odom_at_filter_), odom_scan));
 
   // Refinement, from the tracked pose when there is one, and from the filter's mode when not
   // tracking or when the two disagree; the better agreement wins (the track needs a clear loss).
@@ -157,28 +192,30 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
   RefineResult r;
   bool have = false;
   if (tracking_) {
-    r = refiner_.refine(pose_, rx_, ry_, rn);
+    r = refiner_.refine(tracked, rx_, ry_, rn);
     have = true;
   }
-  if (!tracking_ || far_from(mode, pose_)) {
+  if (!tracking_ || far_from(mode, tracked)) {
     const RefineResult rm = refiner_.refine(mode, rx_, ry_, rn);
     if (!have || (rm.ok && (!r.ok || rm.agreement > r.agreement + 0.1))) r = rm;
     have = true;
   }
+  Pose2 at_scan = tracked;
   if (r.ok) {
     ++stats_.refinements_ok;
-    pose_ = r.pose;
+    at_scan = r.pose;
   } else if (!tracking_) {
-    pose_ = mode;
+    at_scan = mode;
   }
+  pose_ = compose(at_scan, scan_to_now);
   match_ = r.agreement;
-  const double through = see_through(pose_, n);
+  const double through = see_through(at_scan, n);
   stats_.last_see_through = through;
 
   // Convergence: a tight cloud, agreement with the map, and the two estimates consistent,
   // sustained over converge_count scans. Loss: agreement collapsed over lost_count scans.
   const ParticleStats& st = filter_stats_;
-  const bool consistent = !far_from(pose_, mode);
+  const bool consistent = !far_from(at_scan, mode);
   const bool tight = st.spread_xy < params_.converged_spread_xy && st.spread_theta < params_.converged_spread_theta;
   if (!converged_) {
     const bool good = r.ok && tight && consistent && match_ >= params_.agreement_converged &&

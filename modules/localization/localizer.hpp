@@ -6,8 +6,10 @@
 // also starts a global re-localization.
 //
 // Call pattern (one thread, the localization node): on_odometry() for each odometry sample,
-// on_scan() for each validated scan (after the odometry of the same instant), estimate() any
-// time. Nothing here allocates after construction, throws, or reads a clock.
+// on_scan() for each validated scan, estimate() any time. The scan is placed in time by its
+// header stamp against the odometry stamps of the last second (interpolated), so odometry may
+// run ahead of the scan; with stamps of 0 the latest odometry is taken as the scan's instant.
+// Nothing here allocates after construction, throws, or reads a clock.
 #pragma once
 
 #include <cstdint>
@@ -71,6 +73,9 @@ class Localizer {
 
  private:
   int prepare_beams(const msgs::LaserScan& scan) noexcept;
+  // The odometry pose at a stamp: interpolated between the recorded samples, clamped to the
+  // oldest/newest; the latest when stamp or the records carry no time.
+  Pose2 odom_at(int64_t stamp_ns) const noexcept;
   void publish_from_filter() noexcept;
   double see_through(const Pose2& pose, int n) const noexcept;
 
@@ -91,10 +96,19 @@ class Localizer {
   double rx_[msgs::LaserScan::kMaxBeams] = {}, ry_[msgs::LaserScan::kMaxBeams] = {};
   uint32_t beam_phase_ = 0;
 
+  struct OdomRecord {
+    int64_t stamp_ns = 0;
+    Pose2 pose;
+  };
+  static constexpr int kOdomHistory = 32;  // about a second at 30 Hz
+  OdomRecord odom_history_[kOdomHistory] = {};
+  int odom_count_ = 0;  // valid records, newest at odom_head_
+  int odom_head_ = -1;
+
   bool have_odom_ = false;
-  Pose2 last_odom_{};       // odom frame
+  Pose2 last_odom_{};       // odom frame, the newest sample
   Pose2 odom_at_filter_{};  // odom frame, at the last filter update
-  Pose2 pose_{};            // published pose, map frame, propagated by odometry
+  Pose2 pose_{};            // published pose, map frame, at last_odom_
   bool tracking_ = false;   // pose_ comes from a converged track
   bool converged_ = false;
   int good_scans_ = 0;

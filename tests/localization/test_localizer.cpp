@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <new>
@@ -161,4 +162,53 @@ TEST_CASE("localizer: updates make no heap allocation") {
   CHECK(loc.stats().filter_updates > 100);
   CHECK(loc.stats().resamplings > 10);
   CHECK(during == 0);
+}
+
+namespace {
+// Heading RMSE (rad) of the estimate at odometry time, after 60 scans, for a robot turning at
+// 1 rad/s while sliding sideways; each scan is taken half an odometry period before the odometry
+// sample that is delivered ahead of it. With use_stamps false every stamp is 0.
+double heading_rmse_with_late_scans(bool use_stamps) {
+  const map::Map m = loctest::make_test_map();
+  Localizer loc(m, LocalizationParams{});
+  const loctest::World world = loctest::world_from_map(m, true);
+  Rng rng(8);
+  msgs::LaserScan scan{};
+  const double dt = 1.0 / 60.0;  // half an odometry period
+  const Pose2 twist{0.0, 0.3, 1.0};
+  Pose2 truth{1.3, 1.45, 0.0}, od{};
+  double sum = 0.0;
+  int count = 0;
+  for (int k = 1; k <= 2 * 240; ++k) {
+    const Pose2 step{twist.x * dt, twist.y * dt, twist.theta * dt};
+    truth = compose(truth, step);
+    od = compose(od, step);
+    const int64_t stamp = use_stamps ? static_cast<int64_t>(k) * 16666667 : 0;
+    if (k % 2 == 1) {
+      loctest::cast_scan(world, truth, 0.01, rng, scan);  // taken now, delivered after the next odometry
+      scan.header.stamp_ns = stamp;
+      continue;
+    }
+    msgs::Odometry o = odom_at(od.x, od.y, od.theta);
+    o.header.stamp_ns = stamp;
+    loc.on_odometry(o);
+    loc.on_scan(scan);
+    if (k > 120) {
+      const double e = wrap_angle(loc.estimate().pose.theta - truth.theta);
+      sum += e * e;
+      ++count;
+    }
+  }
+  REQUIRE(loc.estimate().converged);
+  return std::sqrt(sum / count);
+}
+}  // namespace
+
+TEST_CASE("localizer: a scan is placed in time by its stamp, odometry may run ahead") {
+  const double with = heading_rmse_with_late_scans(true);
+  const double without = heading_rmse_with_late_scans(false);
+  std::printf("[stamps] heading rmse with stamps %.3f deg, without %.3f deg\n", with * 180.0 / kPi,
+              without * 180.0 / kPi);
+  CHECK(with < 0.1 * kPi / 180.0);
+  CHECK(without > 0.5 * kPi / 180.0);  // the half-period lag the stamps remove
 }
