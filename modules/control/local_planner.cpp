@@ -24,7 +24,27 @@ const char* to_string(LocalStatus status) noexcept {
   return "?";
 }
 
-LocalPlanner::LocalPlanner(const LocalPlannerConfig& config) : config_(config) {}
+LocalPlanner::LocalPlanner(const LocalPlannerConfig& config) : config_(config) {
+  reach_ = config_.limits.max_speed * config_.horizon_s + config_.footprint.circumradius() +
+           config_.preferred_clearance + 0.05;
+  buckets_per_side_ = std::max(1, static_cast<int>(std::ceil(2.0 * reach_ / kBucket)));
+  bucket_start_.assign(static_cast<size_t>(buckets_per_side_) * buckets_per_side_ + 1, 0u);
+  bucket_fill_.assign(bucket_start_.size(), 0u);
+}
+
+double LocalPlanner::clearance_at(const Pose2& pose, double cap) const noexcept {
+  const int nb = buckets_per_side_;
+  const double r = config_.footprint.circumradius() + cap;
+  auto index = [&](double v) { return std::clamp(static_cast<int>(std::floor((v + reach_) / kBucket)), 0, nb - 1); };
+  const int x0 = index(pose.x - r), x1 = index(pose.x + r), y0 = index(pose.y - r), y1 = index(pose.y + r);
+  double c = cap;
+  for (int by = y0; by <= y1; ++by) {
+    // The buckets of one row are contiguous in points_.
+    const uint32_t begin = bucket_start_[by * nb + x0], end = bucket_start_[by * nb + x1 + 1];
+    if (end > begin) c = footprint_clearance(config_.footprint, pose, points_ + begin, end - begin, c);
+  }
+  return c;
+}
 
 void LocalPlanner::set_path(const msgs::Path& path) noexcept {
   tracker_.set(path);
@@ -48,9 +68,6 @@ LocalPlanner::Sweep LocalPlanner::sweep(const Twist& v, double horizon, double n
   Sweep s{kInf, clear_now_};
   if (vp < 1e-9) return s;
   const double cap = config_.preferred_clearance;
-  // Only points the body can come within cap of during the horizon matter (points_ is sorted by range).
-  const double reach = speed(v) * horizon + config_.footprint.circumradius() + cap;
-  const uint32_t n = static_cast<uint32_t>(std::upper_bound(ranges_, ranges_ + n_points_, reach) - ranges_);
   // Conservative advancement: from clearance c no body point can come closer than the threshold
   // within (c - threshold) / vp seconds. Until `need` (what admissibility depends on) the step is
   // never more than kFineStep of body motion, so a contact between samples is missed by at most
@@ -67,7 +84,7 @@ LocalPlanner::Sweep LocalPlanner::sweep(const Twist& v, double horizon, double n
     // Fine steps also never skip the next cycle's pose: the pose actually reached must not be closer.
     t += fine && c - threshold_ < kFineStep ? std::min(kFineStep / vp, dt) : std::max(c - threshold_, floor) / vp;
     if (t > horizon) return s;
-    c = footprint_clearance(config_.footprint, integrate_twist(v, t), points_, n, cap);
+    c = clearance_at(integrate_twist(v, t), cap);
     s.c_min = std::min(s.c_min, c);
   }
   s.t_collide = t;  // too many steps: treat the rest as blocked
@@ -129,26 +146,28 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
   const bool pose_ok = std::isfinite(in.pose.x) && std::isfinite(in.pose.y) && std::isfinite(in.pose.theta) &&
                        std::isfinite(in.goal.x) && std::isfinite(in.goal.y) && std::isfinite(in.goal.theta);
 
-  // Points: finite, within reach of any trajectory plus the clearance that matters, decimated.
-  const double reach = config_.limits.max_speed * config_.horizon_s + config_.footprint.circumradius() +
-                       config_.preferred_clearance + 0.05;
+  // Points: finite, within reach of any trajectory plus the clearance that matters, decimated, and
+  // bucketed on a coarse grid so each sweep sample only looks at the points near it.
+  const int nb = buckets_per_side_;
   uint32_t n = 0;
   Vec2 last{1e300, 1e300};
+  std::fill(bucket_start_.begin(), bucket_start_.end(), 0u);
   for (uint32_t i = 0; in.points && i < in.point_count && n < kMaxPoints; ++i) {
     const Vec2 p = in.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-    const double r = norm(p);
-    if (r > reach) continue;
+    if (std::fabs(p.x) >= reach_ || std::fabs(p.y) >= reach_ || norm(p) > reach_) continue;
     if (norm(p - last) < kPointDecimation) continue;
-    order_[n] = {r, p};
+    const int bx = std::min(nb - 1, static_cast<int>((p.x + reach_) / kBucket));
+    const int by = std::min(nb - 1, static_cast<int>((p.y + reach_) / kBucket));
+    scratch_[n] = p;
+    scratch_bucket_[n] = static_cast<uint32_t>(by * nb + bx);
+    ++bucket_start_[scratch_bucket_[n] + 1];
     ++n;
     last = p;
   }
-  std::sort(order_, order_ + n, [](const RangedPoint& a, const RangedPoint& b) { return a.range < b.range; });
-  for (uint32_t i = 0; i < n; ++i) {
-    points_[i] = order_[i].p;
-    ranges_[i] = order_[i].range;
-  }
+  for (size_t b = 1; b < bucket_start_.size(); ++b) bucket_start_[b] += bucket_start_[b - 1];
+  std::copy(bucket_start_.begin(), bucket_start_.end() - 1, bucket_fill_.begin());
+  for (uint32_t i = 0; i < n; ++i) points_[bucket_fill_[scratch_bucket_[i]]++] = scratch_[i];
   n_points_ = n;
   clear_now_ = footprint_clearance(config_.footprint, Pose2{}, points_, n_points_, 1.0);
   // Already closer than the stop clearance (pushed, or a person stepped close): only motions that

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "control/footprint.hpp"
 #include "control/path_tracker.hpp"
@@ -119,12 +120,9 @@ class LocalPlanner {
     Vec2 v;
     double r;
   };
-  struct RangedPoint {
-    double range;
-    Vec2 p;
-  };
   Sweep sweep(const Twist& v, double horizon, double need, double dt) const noexcept;
   double need_time(const Twist& v, double dt) const noexcept;
+  double clearance_at(const Pose2& pose, double cap) const noexcept;
   bool admissible(const Twist& v, const Sweep& s, double dt) const noexcept;
   bool blind(const Twist& v) const noexcept;
   double dynamic_cost(const Twist& v, double t) const noexcept;
@@ -142,9 +140,15 @@ class LocalPlanner {
   double clear_now_ = 0.0;
   double threshold_ = 0.0;  // sweep threshold this cycle: stop_clearance, or less if already closer
   uint32_t n_points_ = 0;
-  Vec2 points_[kMaxPoints];        // sorted by range
-  double ranges_[kMaxPoints];
-  RangedPoint order_[kMaxPoints];
+  // Points within reach_ of the robot, ordered by bucket of a kBucket grid over [-reach_, reach_]^2.
+  static constexpr double kBucket = 0.2;
+  double reach_ = 0.0;
+  int buckets_per_side_ = 1;
+  std::vector<uint32_t> bucket_start_;  // buckets^2 + 1 prefix sums into points_
+  std::vector<uint32_t> bucket_fill_;
+  Vec2 points_[kMaxPoints];
+  Vec2 scratch_[kMaxPoints];
+  uint32_t scratch_bucket_[kMaxPoints];
   uint32_t n_dynamic_ = 0;
   Dynamic dynamic_[msgs::Obstacles::kMaxObstacles];
 };

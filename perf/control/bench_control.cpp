@@ -1,6 +1,7 @@
 // Times LocalPlanner::step on full 1000-beam scans in closed loop: a 1.5 m hallway with a 0.9 m door
 // into a room, a box and a person walking, driven from the hallway into the room to a goal facing a
-// cabinet. Also times RecoverySupervisor::step. Reports wall and thread-CPU percentiles; never fails.
+// cabinet; then a corridor 8 cm wider than the body on each side (the sweeps' worst case). Also times
+// RecoverySupervisor::step. Reports wall and thread-CPU percentiles; never fails.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -120,5 +121,38 @@ int main() {
   report("LocalPlanner::step (wall)", wall);
   report("LocalPlanner::step (cpu)", cpu);
   report("RecoverySupervisor::step (cpu)", rs_cpu);
+
+  // Worst case for the sweeps: a corridor only 0.56 m wide (8 cm beside the body), where every
+  // trajectory runs close to the walls for its whole horizon.
+  {
+    testing::KinematicWorld narrow;
+    narrow.noise = 0.01;
+    narrow.walls = {{{-1.0, -0.28}, {8.0, -0.28}}, {{-1.0, 0.28}, {8.0, 0.28}}};
+    LocalPlanner lp2;
+    lp2.set_path(polyline({{0.0, 0.0, 0.0}, {6.0, 0.0, 0.0}}));
+    Pose2 pose;
+    Twist vel;
+    std::vector<double> w2, c2;
+    for (double t = 0.0; t < 30.0; t += 0.05) {
+      LocalInput in;
+      in.pose = pose;
+      in.velocity = vel;
+      in.goal = {6.0, 0.0, 0.0};
+      in.point_count = narrow.scan(pose, pts, 1024);
+      in.points = pts;
+      in.dt = 0.05;
+      const double c0 = cpu_ms();
+      const auto t0 = Clock::now();
+      const LocalOutput out = lp2.step(in);
+      w2.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      c2.push_back(cpu_ms() - c0);
+      vel = out.cmd;
+      pose = testing::advance(pose, vel, 0.05);
+      if (out.status == LocalStatus::arrived) break;
+    }
+    std::printf("narrow corridor (8 cm each side): reached x = %.2f m\n", pose.x);
+    report("LocalPlanner::step narrow (wall)", w2);
+    report("LocalPlanner::step narrow (cpu)", c2);
+  }
   return 0;
 }
