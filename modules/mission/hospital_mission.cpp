@@ -147,8 +147,7 @@ bool HospitalMission::in_square_and_facing(const msgs::PoseEstimate& pose,
   return map::in_visit_square(cab, Vec2{pose.x, pose.y}) && std::fabs(err) <= cfg_.facing_tolerance;
 }
 
-bool HospitalMission::check_lost(const HospitalInput& in) noexcept {
-  (void)in;
+bool HospitalMission::check_lost() noexcept {
   if (unconverged_since_ < 0.0 || now_ - unconverged_since_ < cfg_.lost_debounce_s) return false;
   emit_state("localization lost (not converged for %.1f s): stopping to relocalize",
              now_ - unconverged_since_);
@@ -251,7 +250,7 @@ void HospitalMission::step_relocalizing(const HospitalInput& in) noexcept {
 }
 
 void HospitalMission::step_navigating(const HospitalInput& in) noexcept {
-  if (check_lost(in)) return;
+  if (check_lost()) return;
   if (now_ - goal_since_ >= cfg_.nav_timeout_s) {
     const double waited = now_ - goal_since_;
     new_target_goal();
@@ -308,8 +307,8 @@ void HospitalMission::step_navigating(const HospitalInput& in) noexcept {
   }
 }
 
-void HospitalMission::step_waiting_for_route(const HospitalInput& in) noexcept {
-  if (check_lost(in)) return;
+void HospitalMission::step_waiting_for_route(const HospitalInput& /*in*/) noexcept {
+  if (check_lost()) return;
   if (now_ - state_since_ < cfg_.route_retry_s) return;
   new_target_goal();
   enter(HospitalState::navigating);
@@ -325,7 +324,7 @@ void HospitalMission::announce() noexcept {
 }
 
 void HospitalMission::step_aligning(const HospitalInput& in) noexcept {
-  if (check_lost(in)) return;
+  if (check_lost()) return;
   if (idle_move_until_ > now_) {  // never confirm while an idle move turns the robot
     front_ok_steps_ = 0;
     window_start_ = now_;
@@ -397,7 +396,7 @@ void HospitalMission::step_aligning(const HospitalInput& in) noexcept {
 }
 
 void HospitalMission::step_nudging(const HospitalInput& in) noexcept {
-  if (check_lost(in)) return;
+  if (check_lost()) return;
   const int n = cfg_.max_nudges;
   // Pattern +1, -2, +2, ..., -/+1 units: it ends where it began. Each nudge turns from the step
   // it starts in until the first step at or after its turn time, so the turns cancel exactly at a

@@ -5,7 +5,6 @@
 // Plain state machine: one step per call (10-20 Hz), no allocation after create().
 #pragma once
 
-#include <cstdarg>
 #include <cstdint>
 #include <vector>
 
@@ -79,7 +78,8 @@ struct HospitalOutput {
   // goal (including a new hold) has a new id.
   msgs::NavGoal goal;
   // When true this step, `command` (robot frame, source mission) replaces the controller's output
-  // (localization rotation, nudges, idle moves). The goal is still published.
+  // (localization rotation, turning to face a cabinet, nudges, idle moves). The goal is still
+  // published (a hold while the mission turns the robot itself).
   bool has_command = false;
   msgs::BaseCommand command;
   EventList events;  // this step's events
@@ -116,7 +116,7 @@ class HospitalMission {
   void start_cabinet(const char* why) noexcept;
   void command(double w) noexcept;
   bool in_square_and_facing(const msgs::PoseEstimate& pose, double* heading_error) const noexcept;
-  bool check_lost(const HospitalInput& in) noexcept;
+  bool check_lost() noexcept;
   void track_idle(const HospitalInput& in) noexcept;
 
   void step_localizing(const HospitalInput& in) noexcept;
