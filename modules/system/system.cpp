@@ -59,21 +59,34 @@ std::string title_of(const scenario::Scenario& s) {
   return t;
 }
 
+// An axis-aligned square of half-side h around p, as a start-area polygon.
+map::Polygon square_around(const Pose2& p, double h) {
+  const Vec2 a{p.x - h, p.y - h}, b{p.x + h, p.y - h}, c{p.x + h, p.y + h}, d{p.x - h, p.y + h};
+  return map::Polygon{{{a, b}, {b, c}, {c, d}, {d, a}}};
+}
+
 }  // namespace
+
+safety::SafetyParams pico_safety_params() {
+  safety::SafetyParams p;
+  p.max_speed = 0.497;
+  p.max_turn = 1.193;
+  // The hospital and the escape corridor are mostly in laser range, but looking out of an open
+  // corridor end many beams return nothing: that is not a broken laser.
+  p.min_valid_fraction = 0.3;
+  return p;
+}
 
 void interrupt() noexcept { g_interrupted.store(true); }
 
-Result<referee::Report> run_scenario(const scenario::Scenario& scenario, const map::Map& map,
+Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& scenario,
+                                     const map::Map& map,
                                      const Parameters& parameters, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   g_interrupted.store(false);
 
   auto world = sim::World::create(map, scenario, parameters.sim);
   if (!world) return Error{scenario.source + ": " + world.error()};
-
-  auto bus_result = rt::Bus::start(options.bus, "picopilot");
-  if (!bus_result) return Error{bus_result.error()};
-  rt::Bus& bus = **bus_result;
 
   const TaskSpecs& specs = parameters.tasks;
   Graph g;
@@ -95,17 +108,21 @@ Result<referee::Report> run_scenario(const scenario::Scenario& scenario, const m
   g.sim = std::make_unique<nodes::SimNode>(bus, map, scenario, std::move(*world), sim_options);
 
   safety::SafetyParams safety_params = parameters.safety;
+  // Perception runs in every mode: the safety monitor needs fresh Obstacles to allow more than
+  // 0.3 m/s. Teleop knows where the robot starts (as an operator would tell it), so localization
+  // starts from a small area around that pose instead of the map's start area.
+  map::Map localization_map = map;
   if (options.teleop) {
-    safety_params.watched_threads = {specs.teleop.name};
+    safety_params.watched_threads = {specs.teleop.name, specs.localization.name};
     g.teleop = std::make_unique<nodes::TeleopNode>(bus, specs.teleop, *options.teleop);
-  } else {
-    g.sensing = std::make_unique<nodes::SensingNode>(bus, specs.sensing, parameters.scan,
-                                                     parameters.odometry);
-    g.localization = std::make_unique<nodes::LocalizationNode>(bus, specs.localization, map,
-                                                               parameters.localization);
-    g.obstacles = std::make_unique<nodes::ObstacleNode>(bus, specs.obstacles, map, parameters.scan,
-                                                        parameters.tracker);
+    if (!scenario.random_start) localization_map.start_area = square_around(scenario.start, 0.15);
   }
+  g.sensing = std::make_unique<nodes::SensingNode>(bus, specs.sensing, parameters.scan,
+                                                   parameters.odometry);
+  g.localization = std::make_unique<nodes::LocalizationNode>(bus, specs.localization,
+                                                             localization_map, parameters.localization);
+  g.obstacles = std::make_unique<nodes::ObstacleNode>(bus, specs.obstacles, map, parameters.scan,
+                                                      parameters.tracker);
   g.safety = std::make_unique<nodes::SafetyNode>(bus, specs.safety, safety_params);
 
   g.tasks = {&g.sim->base_task(), &g.sim->sensor_task(), g.safety.get()};

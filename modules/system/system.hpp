@@ -23,11 +23,16 @@ namespace pp::system {
 
 enum class Clocking { lockstep, realtime };
 
+// The safety monitor's defaults for PICO: the commanded limits sit 0.6 % below the robot's limits
+// because real wheels (and the simulated ones) turn up to 0.2 % faster than commanded per wheel,
+// and the limits hold for the true motion, not only for the command.
+safety::SafetyParams pico_safety_params();
+
 // Every module's parameters, as the configuration file sets them.
 struct Parameters {
   TaskSpecs tasks;
   sim::SimParams sim;
-  safety::SafetyParams safety;
+  safety::SafetyParams safety = pico_safety_params();
   sensing::ScanParams scan;
   sensing::OdometryParams odometry;
   localization::LocalizationParams localization;
@@ -36,7 +41,6 @@ struct Parameters {
 
 struct RunOptions {
   Clocking clocking = Clocking::lockstep;
-  rt::BusMode bus = rt::BusMode::embedded;
   std::optional<nodes::TeleopCommand> teleop;  // drive: this request instead of the controller
   double settle_s = 1.5;                        // drive: keep running this long after the request
   std::string record_dir;                       // PNG (and video) of the run go here; empty: none
@@ -46,8 +50,10 @@ struct RunOptions {
   double progress_period_s = 5.0;               // simulated seconds between progress lines
 };
 
-// Runs until the mission ends, the teleop request is over, the time limit, or interrupt().
-Result<referee::Report> run_scenario(const scenario::Scenario& scenario, const map::Map& map,
+// Runs until the mission ends, the teleop request is over, the time limit, or interrupt(). The bus
+// is started once per process (iceoryx has one runtime per process) and may serve several runs.
+Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& scenario,
+                                     const map::Map& map,
                                      const Parameters& parameters, const RunOptions& options);
 
 // Ends a running run_scenario cleanly (async-signal-safe: sets a flag).

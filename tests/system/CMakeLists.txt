@@ -1,0 +1,1 @@
+picopilot_add_test(system_tests SOURCES drive_test.cpp LIBS picopilot_system picopilot_scenario picopilot_map ROUDI)
