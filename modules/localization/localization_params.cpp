@@ -35,7 +35,8 @@ Result<LocalizationParams> validate_params(const LocalizationParams& p) {
   if (p.refine_beams < 3) return bad("refine_beams", ">= 3");
   if (!positive(p.agreement_distance)) return bad("agreement_distance", "> 0");
   if (!(p.agreement_lost < p.agreement_converged && p.agreement_converged <= 1.0)) return bad("agreement_lost/converged", "lost < converged <= 1");
-  if (p.converge_count < 1 || p.lost_count < 1) return bad("converge_count/lost_count", ">= 1");
+  if (p.converge_count < 1 || p.suspect_count < 1 || p.lost_count < p.suspect_count)
+    return bad("converge_count/suspect_count/lost_count", ">= 1, lost_count >= suspect_count");
   if (p.see_through_beams < 0) return bad("see_through_beams", ">= 0");
   if (!(p.see_through_margin >= 0.0)) return bad("see_through_margin", ">= 0");
   if (!(p.see_through_converged >= 0.0 && p.see_through_converged <= p.see_through_lost && p.see_through_lost <= 1.0))

@@ -69,7 +69,8 @@ struct LocalizationParams {
   double consistency_xy = 0.20;        // m: refined pose vs. filter mode
   double consistency_theta = 0.10;     // rad
   int converge_count = 5;              // consecutive good scans to declare converged
-  int lost_count = 10;                 // consecutive bad scans to declare lost
+  int suspect_count = 3;               // consecutive bad scans that drop the converged flag
+  int lost_count = 10;                 // consecutive bad scans to give the track up (global search)
   int min_valid_beams = 30;            // fewer valid beams: the scan is not used
   // Negative information: at the right pose no beam passes through a static wall.
   int see_through_beams = 100;         // beams checked per scan

@@ -212,11 +212,31 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
   const double through = see_through(at_scan, n);
   stats_.last_see_through = through;
 
-  // Convergence: a tight cloud, agreement with the map, and the two estimates consistent,
-  // sustained over converge_count scans. Loss: agreement collapsed over lost_count scans.
+  // Convergence: a tight cloud, agreement with the map (and no beam through a wall), and the two
+  // estimates consistent, sustained over converge_count scans.
   const ParticleStats& st = filter_stats_;
   const bool consistent = !far_from(at_scan, mode);
   const bool tight = st.spread_xy < params_.converged_spread_xy && st.spread_theta < params_.converged_spread_theta;
+  if (tracking_) {
+    // Loss: the flag drops after suspect_count bad scans (the pose is doubtful), the track is
+    // abandoned for a global search after lost_count.
+    const bool bad = !r.ok || !consistent || match_ < params_.agreement_lost || through > params_.see_through_lost;
+    bad_scans_ = bad ? bad_scans_ + 1 : 0;
+    if (bad_scans_ >= params_.lost_count) {
+      ++stats_.lost_events;
+      relocalize_global();
+      return;
+    }
+    if (bad_scans_ >= params_.suspect_count && converged_) {
+      converged_ = false;
+      good_scans_ = 0;
+    }
+    if (st.spread_xy > 2.0 * params_.converged_spread_xy || st.spread_theta > 2.0 * params_.converged_spread_theta) {
+      converged_ = false;
+      tracking_ = false;
+      good_scans_ = 0;
+    }
+  }
   if (!converged_) {
     const bool good = r.ok && tight && consistent && match_ >= params_.agreement_converged &&
                       through <= params_.see_through_converged;
@@ -227,6 +247,8 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
       bad_scans_ = 0;
       stuck_scans_ = 0;
     }
+  }
+  if (!tracking_) {
     // A tight cloud that keeps failing the gate is taken for a wrong mode (the true pose lost its
     // particles, and only a fresh global spread can bring them back). Heavy clutter can make a
     // right cloud fail too; the restart then costs time, not correctness.
@@ -236,19 +258,6 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
       ++stats_.stuck_restarts;
       relocalize_global();
       return;
-    }
-  } else {
-    const bool bad = !r.ok || !consistent || match_ < params_.agreement_lost || through > params_.see_through_lost;
-    bad_scans_ = bad ? bad_scans_ + 1 : 0;
-    if (bad_scans_ >= params_.lost_count) {
-      ++stats_.lost_events;
-      relocalize_global();
-      return;
-    }
-    if (st.spread_xy > 2.0 * params_.converged_spread_xy || st.spread_theta > 2.0 * params_.converged_spread_theta) {
-      converged_ = false;
-      tracking_ = false;
-      good_scans_ = 0;
     }
   }
   publish_from_filter();

@@ -135,7 +135,7 @@ TEST_CASE("hospital: a 2 m kidnapping along the hallway is detected and recovere
   std::printf("[hospital kidnap] at scan %d: lost after %d scans, converged again after %d scans (%.2f s)\n",
               kidnap_step, lost_at - kidnap_step, recovered_at - kidnap_step, (recovered_at - kidnap_step) / 30.0);
   REQUIRE(lost_at >= 0);
-  CHECK(lost_at - kidnap_step <= 30);
+  CHECK(lost_at - kidnap_step <= 5);
   REQUIRE(recovered_at >= 0);
   CHECK(recovered_at - kidnap_step <= 300);
   CHECK(dishonest(r.samples, kidnap_step, lost_at) == 0);

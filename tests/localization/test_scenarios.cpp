@@ -122,7 +122,7 @@ TEST_CASE("a 2 m kidnapping is detected and recovered within 10 s") {
               lost_at - kidnap_step, recovered_at - kidnap_step, (recovered_at - kidnap_step) / 30.0,
               static_cast<unsigned long>(loc.stats().lost_events));
   REQUIRE(lost_at >= 0);
-  CHECK(lost_at - kidnap_step <= 15);
+  CHECK(lost_at - kidnap_step <= 5);
   REQUIRE(recovered_at >= 0);
   CHECK(recovered_at - kidnap_step <= 300);
   CHECK(loc.stats().lost_events == 1);
@@ -232,4 +232,27 @@ TEST_CASE("started outside the start area: the wrong prior is not believed, a gl
   CHECK(r.converged_at < 300);
   CHECK(r.samples.back().estimate.converged);
   CHECK(r.samples.back().error_xy < 0.01);
+}
+
+TEST_CASE("a brief occlusion drops the flag, which returns without a global search") {
+  const map::Map m = make_test_map();
+  localization::LocalizationParams p;
+  localization::Localizer loc(m, p);
+  const World base = world_from_map(m, true);
+  Drive drive(base, {1.3, 1.4, 0.0}, 0.0, 0.0, 0.0, 29);
+  std::vector<Sample> samples;
+  for (int k = 0; k < 120; ++k) {
+    // Scans 60..66: a 2 m wide board 0.3 m in front of the robot hides most of the view.
+    drive.world() = base;
+    if (k >= 60 && k < 67) add_box(drive.world(), 1.6, 0.4, 1.7, 2.4);
+    samples.push_back(drive.step(loc, {}));
+  }
+  REQUIRE(samples[59].estimate.converged);
+  bool dropped = false;
+  for (int k = 60; k < 67; ++k) dropped = dropped || !samples[static_cast<size_t>(k)].estimate.converged;
+  CHECK(dropped);
+  CHECK(samples.back().estimate.converged);
+  CHECK(samples.back().error_xy < 0.01);
+  CHECK(loc.stats().lost_events == 0);
+  CHECK(loc.stats().global_relocalizations == 0);
 }
