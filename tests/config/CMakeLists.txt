@@ -1,2 +1,38 @@
-# Configuration reader tests, and (below) the picopilot command line: help texts and exit codes.
+# Configuration reader tests, the shipped configuration, and the picopilot command line (help
+# texts, errors and exit codes, short demo runs; the runs start RouDi and hold the "roudi" lock).
 picopilot_add_test(config_test SOURCES config_test.cpp LIBS picopilot_config)
+picopilot_add_test(config_app_test SOURCES app_config_test.cpp LIBS picopilot_app_config)
+
+# app_cli_<name>: picopilot <args...> must exit with <rc> and print something matching <regex>.
+function(picopilot_cli_test name rc regex)
+  cmake_parse_arguments(arg "ROUDI" "" "ARGS" ${ARGN})
+  add_test(NAME app_cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:picopilot>;${arg_ARGS}"
+                   -DEXPECT_RC=${rc} "-DEXPECT_REGEX=${regex}" -DWORKDIR=${PICOPILOT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  if(arg_ROUDI)
+    set_tests_properties(app_cli.${name} PROPERTIES RESOURCE_LOCK roudi)
+  endif()
+endfunction()
+
+picopilot_cli_test(help 0 "Subcommands:.*demo.*--config FILE.*--bus MODE.*Exit status" ARGS --help)
+picopilot_cli_test(help_subcommand 0 "Usage: picopilot demo.*--duration S.*--lockstep.*--config FILE"
+                   ARGS help demo)
+picopilot_cli_test(demo_help 0 "Usage: picopilot demo.*--no-realtime" ARGS demo --help)
+picopilot_cli_test(unknown_option 2 "picopilot demo: unknown option '--frobnicate'" ARGS --frobnicate)
+picopilot_cli_test(unknown_subcommand 2 "unknown subcommand 'fly' \\(subcommands: demo" ARGS fly)
+picopilot_cli_test(missing_value 2 "option --duration needs a value" ARGS demo --duration)
+picopilot_cli_test(bad_bus 2 "--bus must be embedded or external, got 'shared'" ARGS --bus shared)
+picopilot_cli_test(bad_duration 2 "--duration must be a number in \\[0, 1e\\+07\\], got 'long'"
+                   ARGS demo --duration long)
+picopilot_cli_test(stray_argument 2 "unexpected argument 'now'" ARGS demo now)
+picopilot_cli_test(bad_config 2 "bad_speed.yaml:3: key 'robot.max_speed' must be a number in \\[0, 0.5\\], got 'fast'"
+                   ARGS --config tests/config/bad_speed.yaml)
+picopilot_cli_test(missing_config 2 "nope.yaml: cannot read the file" ARGS --config nope.yaml)
+picopilot_cli_test(version 0 "picopilot 0.1.0" ARGS --version)
+picopilot_cli_test(demo_lockstep 0 "t=1.0s.*t=2.0s.*demo_scan +80 lockstep +61 +0 +0.*scans 61 published, 61 received, 0 missed"
+                   ARGS demo --lockstep --duration 2 ROUDI)
+picopilot_cli_test(demo_realtime 0 "health \\(.*demo_scan.*demo_fast.*demo_consume.*health.*0 missed"
+                   ARGS --duration 1 ROUDI)
+picopilot_cli_test(external_without_roudi 1 "no iceoryx RouDi is running on this machine"
+                   ARGS --bus external ROUDI)

@@ -1,0 +1,37 @@
+// picopilot's whole configuration: one section per module, read from config/picopilot.yaml.
+// A module adds its section here with one member and one line in read_section (app_config.cpp);
+// its own read_section(config::Node&, ItsParams&) lives in the module.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "config/bus_params.hpp"
+#include "config/health_params.hpp"
+#include "config/robot_limits.hpp"
+#include "config/thread_params.hpp"
+#include "core/result.hpp"
+#include "rt/task.hpp"
+
+namespace pp::app {
+
+// Every task any subcommand runs; each needs an entry under "threads".
+const std::vector<std::string>& thread_names();
+
+struct AppConfig {
+  config::RobotLimits robot;
+  config::ThreadsConfig threads{thread_names()};
+  config::BusParams bus;
+  config::HealthParams health;
+};
+
+void read_section(config::Node& root, AppConfig& config);
+
+// Reads and validates the file; the Error names file, line, key and allowed values.
+Result<AppConfig> load_app_config(const std::string& path);
+// config/picopilot.yaml in the current directory if it exists, else the one in the source tree.
+std::string default_config_path();
+// The task's timing contract from its "threads" entry (name must be one of thread_names()).
+rt::TaskSpec task_spec(const AppConfig& config, const std::string& name);
+
+}  // namespace pp::app

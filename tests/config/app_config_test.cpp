@@ -1,0 +1,41 @@
+// The shipped config/picopilot.yaml is valid and gives every task the program runs its contract.
+#include <catch2/catch.hpp>
+
+#include "app/app_config.hpp"
+
+using namespace pp;
+
+TEST_CASE("app config: config/picopilot.yaml loads and covers every task", "[config]") {
+  const std::string path = std::string(PICOPILOT_SOURCE_DIR) + "/config/picopilot.yaml";
+  auto config = app::load_app_config(path);
+  INFO(config.error());
+  REQUIRE(config.ok());
+  CHECK(config->robot.max_speed == 0.5);
+  CHECK(config->robot.max_turn_rate == 1.2);
+  CHECK(config->bus.mode == "embedded");
+  CHECK(config->health.print_period_s == 1.0);
+  for (const std::string& name : app::thread_names()) {
+    INFO(name);
+    REQUIRE(config->threads.find(name) != nullptr);
+    const rt::TaskSpec spec = app::task_spec(*config, name);
+    CHECK(spec.name == name);
+    CHECK(spec.period > 0);
+    CHECK(spec.deadline > 0);
+    CHECK(spec.deadline <= spec.period);
+    CHECK(spec.priority >= 1);
+    CHECK(spec.priority <= 99);
+  }
+  const rt::TaskSpec scan = app::task_spec(*config, "demo_scan");
+  CHECK(scan.period == rt::from_millis(33.333));
+  CHECK(scan.deadline == rt::from_millis(10));
+  CHECK(scan.priority == 80);
+  CHECK(scan.cpu == -1);
+  CHECK(scan.stack_bytes == 256 * 1024);
+}
+
+TEST_CASE("app config: an error names the file and the key", "[config]") {
+  const std::string path = std::string(PICOPILOT_SOURCE_DIR) + "/tests/config/bad_speed.yaml";
+  auto config = app::load_app_config(path);
+  REQUIRE_FALSE(config.ok());
+  CHECK(config.error() == path + ":3: key 'robot.max_speed' must be a number in [0, 0.5], got 'fast'");
+}
