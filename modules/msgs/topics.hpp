@@ -42,6 +42,7 @@ constexpr Topic<NavGoal> kGoal{"mission/goal"};
 constexpr Topic<Path> kPath{"planning/path"};
 constexpr Topic<NavStatus> kNavStatus{"control/status"};
 constexpr Topic<BaseCommand> kCommandRequest{"control/cmd"};  // controller -> safety
+constexpr Topic<BaseCommand> kMissionCommand{"mission/cmd"};  // mission -> control (turns in place)
 constexpr Topic<SafetyStatus> kSafetyStatus{"safety/status"};
 constexpr Topic<MissionEvent> kMissionEvent{"mission/event"}; // queued
 constexpr Topic<ThreadHealth> kHealth{"health/thread"};       // queued

@@ -1,6 +1,7 @@
 # nodes: the thin bindings of each module to its bus topics and its rt task. Modules know nothing
 # of iceoryx or threads; everything that does lives here or in rt/.
 add_library(picopilot_nodes STATIC
+  escape_node.cpp
   localization_node.cpp
   obstacle_node.cpp
   safety_node.cpp
@@ -9,4 +10,4 @@ add_library(picopilot_nodes STATIC
   teleop_node.cpp)
 target_link_libraries(picopilot_nodes PUBLIC
   picopilot_rt picopilot_sim picopilot_referee picopilot_record picopilot_sensing
-  picopilot_localization picopilot_obstacles picopilot_safety picopilot_map picopilot_scenario)
+  picopilot_localization picopilot_obstacles picopilot_safety picopilot_map picopilot_scenario picopilot_mission)

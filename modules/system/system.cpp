@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "msgs/topics.hpp"
+#include "nodes/escape_node.hpp"
 #include "nodes/localization_node.hpp"
 #include "nodes/obstacle_node.hpp"
 #include "nodes/safety_node.hpp"
@@ -42,6 +43,7 @@ struct Graph {
   std::unique_ptr<nodes::SimNode> sim;
   std::unique_ptr<nodes::SafetyNode> safety;
   std::unique_ptr<nodes::TeleopNode> teleop;
+  std::unique_ptr<nodes::EscapeNode> escape;
   std::unique_ptr<nodes::SensingNode> sensing;
   std::unique_ptr<nodes::LocalizationNode> localization;
   std::unique_ptr<nodes::ObstacleNode> obstacles;
@@ -89,6 +91,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   if (!world) return Error{scenario.source + ": " + world.error()};
 
   const TaskSpecs& specs = parameters.tasks;
+  map::Map localization_map = map;  // declared before the nodes: outlives them
   Graph g;
   nodes::SimNodeOptions sim_options;
   sim_options.base = specs.sim_base;
@@ -108,25 +111,31 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   g.sim = std::make_unique<nodes::SimNode>(bus, map, scenario, std::move(*world), sim_options);
 
   safety::SafetyParams safety_params = parameters.safety;
-  // Perception runs in every mode: the safety monitor needs fresh Obstacles to allow more than
-  // 0.3 m/s. Teleop knows where the robot starts (as an operator would tell it), so localization
-  // starts from a small area around that pose instead of the map's start area.
-  map::Map localization_map = map;
-  if (options.teleop) {
-    safety_params.watched_threads = {specs.teleop.name, specs.localization.name};
-    g.teleop = std::make_unique<nodes::TeleopNode>(bus, specs.teleop, *options.teleop);
-    if (!scenario.random_start) localization_map.start_area = square_around(scenario.start, 0.15);
-  }
   g.sensing = std::make_unique<nodes::SensingNode>(bus, specs.sensing, parameters.scan,
                                                    parameters.odometry);
-  g.localization = std::make_unique<nodes::LocalizationNode>(bus, specs.localization,
-                                                             localization_map, parameters.localization);
-  g.obstacles = std::make_unique<nodes::ObstacleNode>(bus, specs.obstacles, map, parameters.scan,
-                                                      parameters.tracker);
+  if (!options.teleop && scenario.mission == scenario::Mission::escape) {
+    // The escape room is solved from the laser alone: no map, no localization, no obstacle
+    // tracking (so the safety monitor holds the robot to the 0.3 m/s of "someone may be near").
+    safety_params.watched_threads = {specs.escape.name, specs.sensing.name};
+    g.escape = std::make_unique<nodes::EscapeNode>(bus, specs.escape, parameters.escape);
+  } else {
+    // The safety monitor needs fresh Obstacles to allow more than 0.3 m/s. Teleop knows where the
+    // robot starts (as an operator would tell it), so localization starts from a small area
+    // around that pose instead of the map's start area.
+    if (options.teleop) {
+      safety_params.watched_threads = {specs.teleop.name, specs.localization.name};
+      g.teleop = std::make_unique<nodes::TeleopNode>(bus, specs.teleop, *options.teleop);
+      if (!scenario.random_start) localization_map.start_area = square_around(scenario.start, 0.15);
+    }
+    g.localization = std::make_unique<nodes::LocalizationNode>(
+        bus, specs.localization, localization_map, parameters.localization);
+    g.obstacles = std::make_unique<nodes::ObstacleNode>(bus, specs.obstacles, map, parameters.scan,
+                                                        parameters.tracker);
+  }
   g.safety = std::make_unique<nodes::SafetyNode>(bus, specs.safety, safety_params);
 
   g.tasks = {&g.sim->base_task(), &g.sim->sensor_task(), g.safety.get()};
-  for (rt::Task* t : std::initializer_list<rt::Task*>{g.teleop.get(), g.sensing.get(),
+  for (rt::Task* t : std::initializer_list<rt::Task*>{g.teleop.get(), g.escape.get(), g.sensing.get(),
                                                        g.localization.get(), g.obstacles.get()}) {
     if (t != nullptr) g.tasks.push_back(t);
   }

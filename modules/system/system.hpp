@@ -8,6 +8,7 @@
 
 #include "core/result.hpp"
 #include "localization/localization_params.hpp"
+#include "mission/escape_mission.hpp"
 #include "nodes/teleop_node.hpp"
 #include "obstacles/obstacle_tracker.hpp"
 #include "referee/report.hpp"
@@ -37,6 +38,7 @@ struct Parameters {
   sensing::OdometryParams odometry;
   localization::LocalizationParams localization;
   obstacles::TrackerParams tracker;
+  mission::EscapeConfig escape;
 };
 
 struct RunOptions {

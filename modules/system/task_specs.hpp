@@ -16,6 +16,7 @@ struct TaskSpecs {
   rt::TaskSpec control{"control", rt::from_millis(50), rt::from_millis(20), 60};
   rt::TaskSpec planning{"planning", rt::from_millis(200), rt::from_millis(100), 50};
   rt::TaskSpec mission{"mission", rt::from_millis(100), rt::from_millis(50), 40};
+  rt::TaskSpec escape{"escape", rt::from_millis(50), rt::from_millis(20), 60};
   rt::TaskSpec teleop{"teleop", rt::from_millis(50), rt::from_millis(20), 60};
   // Fast enough for the safety monitor's heartbeat watchdog (heartbeat_max_age 0.25 s).
   rt::TaskSpec health{"health", rt::from_millis(50), rt::from_millis(20), 20};

@@ -1,1 +1,5 @@
-picopilot_add_test(system_tests SOURCES drive_test.cpp LIBS picopilot_system picopilot_scenario picopilot_map ROUDI)
+# End-to-end runs of shipped scenarios in lockstep (one embedded RouDi per binary).
+picopilot_add_test(system_tests
+  SOURCES system_fixture.cpp drive_test.cpp escape_test.cpp
+  LIBS picopilot_system picopilot_scenario picopilot_map
+  ROUDI)

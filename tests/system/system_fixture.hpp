@@ -1,0 +1,22 @@
+// Shared by the end-to-end tests: one bus per test binary and a one-call lockstep run of a
+// shipped scenario.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "referee/report.hpp"
+#include "rt/bus.hpp"
+#include "system/system.hpp"
+
+namespace pp::test {
+
+// The embedded RouDi of this test binary (iceoryx has one runtime per process).
+rt::Bus& bus();
+
+// Runs maps/scenarios/<file> in lockstep; with `teleop`, as `picopilot drive` does.
+referee::Report run_file(const std::string& file,
+                         std::optional<nodes::TeleopCommand> teleop = std::nullopt,
+                         const system::Parameters& parameters = {});
+
+}  // namespace pp::test
