@@ -9,3 +9,11 @@ picopilot_add_test(rt_bus_test
 picopilot_add_test(rt_bus_process_test
   SOURCES bus_process_test.cpp
   LIBS picopilot_rt ROUDI)
+
+# The bus benchmark runs and reports (a smoke test of its behaviour; it asserts no timing).
+add_test(NAME rt_bench_bus_smoke
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:picopilot_bench_bus>;--samples;200;--no-realtime;--json;${CMAKE_CURRENT_BINARY_DIR}/bench_bus.json"
+                 -DEXPECT_RC=0 "-DEXPECT_REGEX=200 samples.*p50.*p99 .*p99.9.*max.*lost 0"
+                 -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${PICOPILOT_SOURCE_DIR}/tests/config/expect_run.cmake)
+set_tests_properties(rt_bench_bus_smoke PROPERTIES RESOURCE_LOCK roudi)

@@ -1,0 +1,3 @@
+# One-way bus latency of a LaserScan over iceoryx between two threads (reports, never fails).
+add_executable(picopilot_bench_bus bench_bus.cpp)
+target_link_libraries(picopilot_bench_bus PRIVATE picopilot_rt nlohmann_json::nlohmann_json)
