@@ -16,9 +16,6 @@ void CorridorDriver::start(Vec2 entrance_mid, Vec2 direction, double width, doub
   heading_offset_ = heading_offset;
   s_ = 0.0;
   t_ = 0.0;
-  seen_walls_ = false;
-  ended_steps_ = 0;
-  walls_ended_ = false;
   finished_ = false;
 }
 
@@ -80,15 +77,7 @@ Twist CorridorDriver::step(const sensing::ScanPoints& scan, const Pose2& odom) n
   }
   t_ = q.y;
 
-  // Stop rule: far enough in and the side walls have ended around the robot.
   const Pose2 corridor_in_robot = compose(inverse(odom), ax);
-  // The band stays clear of the walls' outer faces (0.2 m thick walls) seen past the open end.
-  const int near = count_wall_points(scan, corridor_in_robot, 0.5 * width_, 0.1, s_ - p_.end_margin,
-                                     s_ + p_.end_margin);
-  if (s_ > 0.5 && near >= 3) seen_walls_ = true;
-  ended_steps_ = (seen_walls_ && near < 3) ? ended_steps_ + 1 : 0;
-  walls_ended_ = ended_steps_ >= 3;
-
   const bool sideways = std::fabs(heading_offset_) > 0.1;
   const double half_len = sideways ? 0.20 : 0.10;    // footprint extent along the corridor
   const double half_across = sideways ? 0.10 : 0.20;
@@ -102,7 +91,7 @@ Twist CorridorDriver::step(const sensing::ScanPoints& scan, const Pose2& odom) n
       ahead = std::min(ahead, p.x - s_ - half_len);
     }
   }
-  if ((s_ >= p_.min_travel && (walls_ended_ || ahead < p_.front_stop)) || s_ >= p_.max_travel) {
+  if (s_ >= p_.stop_travel || (s_ >= p_.min_travel && ahead < p_.front_stop)) {
     finished_ = true;
     return {};
   }

@@ -1,7 +1,8 @@
 // Drives through the exit corridor on its centre line (holonomic: translates along the corridor at
-// a fixed heading) and decides when the whole robot is through: far enough in (odometry) and past
-// the end of the side walls, or a hard maximum. Narrow corridors are passed sideways: the
-// footprint is 0.4 m wide but only 0.2 m deep, and a 0.5 m corridor leaves 5 cm a side head-on.
+// a fixed heading) and stops once the whole robot is more than 3 m in (the rule), while still
+// between the corridor's walls: beyond its open end the laser may see nothing at all, which the
+// safety monitor rightly treats as blindness. Narrow corridors are passed sideways: the footprint
+// is 0.4 m wide but only 0.2 m deep, and a 0.5 m corridor leaves 5 cm a side head-on.
 #pragma once
 
 #include "core/geometry.hpp"
@@ -17,9 +18,10 @@ struct CorridorParams {
   double heading_gain = 1.5;      // 1/s
   double max_turn = 1.0;          // rad/s
   double sideways_below_width = 0.80;  // m: narrower corridors are passed sideways
-  double min_travel = 3.6;        // m past the entrance before stopping (rule: more than 3 m)
-  double max_travel = 6.0;        // m: stop here even if the walls go on
-  double end_margin = 0.35;       // m: no wall this close ahead of/behind the centre = walls ended
+  // m past the entrance where the robot stops: its rear (0.2 m behind the centre at most) is then
+  // 3.3 m in, and corridors are at least 3.5 m long, so the walls are still in sight.
+  double stop_travel = 3.5;
+  double min_travel = 3.3;        // m: something ahead this far in ends the drive early
   double correction_gain = 0.3;   // share of each scan's wall evidence applied to the centre line
   double front_stop = 0.30;       // m: something this close ahead stops forward motion
 };
@@ -37,7 +39,6 @@ class CorridorDriver {
   Twist step(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
 
   bool finished() const noexcept { return finished_; }
-  bool walls_ended() const noexcept { return walls_ended_; }
   double progress() const noexcept { return s_; }       // m past the entrance line
   double offset() const noexcept { return t_; }         // m left of the centre line
   double width() const noexcept { return width_; }
@@ -52,9 +53,6 @@ class CorridorDriver {
   double heading_offset_ = 0.0;
   double s_ = 0.0;
   double t_ = 0.0;
-  bool seen_walls_ = false;
-  int ended_steps_ = 0;
-  bool walls_ended_ = false;
   bool finished_ = false;
 };
 

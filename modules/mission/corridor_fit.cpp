@@ -66,16 +66,4 @@ CorridorFit fit_corridor(const sensing::ScanPoints& scan, const Pose2& corridor,
   return out;
 }
 
-int count_wall_points(const sensing::ScanPoints& scan, const Pose2& corridor, double half_width, double band,
-                      double s_lo, double s_hi) noexcept {
-  const Pose2 to_corridor = inverse(corridor);
-  int n = 0;
-  for (uint32_t i = 0; i < scan.count; ++i) {
-    const Vec2 q = transform(to_corridor, scan.items[i].p);
-    if (q.x < s_lo || q.x > s_hi) continue;
-    if (std::fabs(std::fabs(q.y) - half_width) <= band) ++n;
-  }
-  return n;
-}
-
 }  // namespace pp::mission

@@ -31,8 +31,4 @@ struct CorridorFit {
 // `corridor` is the corridor frame expressed in the robot frame.
 CorridorFit fit_corridor(const sensing::ScanPoints& scan, const Pose2& corridor, const CorridorWindow& window) noexcept;
 
-// How many scan points lie on either believed side wall with s in [s_lo, s_hi].
-int count_wall_points(const sensing::ScanPoints& scan, const Pose2& corridor, double half_width, double band,
-                      double s_lo, double s_hi) noexcept;
-
 }  // namespace pp::mission

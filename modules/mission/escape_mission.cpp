@@ -308,8 +308,8 @@ Twist EscapeMission::step_phase(const sensing::ScanPoints& scan, const Pose2& od
       const Twist t = driver_.step(scan, odom);
       if (driver_.finished()) {
         enter(EscapePhase::done);
-        emit(MissionEventKind::success, "[escape] escaped: %.2f m into the corridor%s, stopped after %.1f s",
-             driver_.progress(), driver_.walls_ended() ? " (walls ended)" : "", now_ - start_time_);
+        emit(MissionEventKind::success, "[escape] escaped: %.2f m into the corridor, stopped after %.1f s",
+             driver_.progress(), now_ - start_time_);
         return {};
       }
       return t;

@@ -285,8 +285,7 @@ Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, dou
       cmd = driver_.step(scan, odom);
       if (driver_.finished()) {
         char why[96];
-        std::snprintf(why, sizeof(why), "%.2f m into the corridor%s", driver_.progress(),
-                      driver_.walls_ended() ? ", walls ended" : "");
+        std::snprintf(why, sizeof(why), "%.2f m into the corridor", driver_.progress());
         say(WallFollowPhase::done, why);
         return {};
       }

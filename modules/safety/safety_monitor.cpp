@@ -61,8 +61,11 @@ void SafetyMonitor::on_scan(const msgs::LaserScan& scan) noexcept {
   scan_frozen_ = repeats > params_.frozen_scan_limit;
   ScanPoints& next = points_[1 - active_points_];
   const ScanSummary summary = next.convert(scan, params_.footprint, params_.self_hit_depth);
+  // "No return" (0 or beyond range_max) is a legitimate reading of open space; NaN/inf is not.
+  // A laser that sees nothing at all is treated as broken: indoors something is always in range.
   scan_valid_ = summary.well_formed &&
-                static_cast<double>(summary.valid) >= params_.min_valid_fraction * summary.beams;
+                static_cast<double>(summary.finite) >= params_.min_valid_fraction * summary.beams &&
+                summary.valid >= params_.min_returns;
   // A repeat carries old data under a new stamp: keep the original (older) points, so the sweep
   // accounts for their true age until the frozen-scan watchdog stops the robot.
   if (scan_valid_ && repeats == 0) {

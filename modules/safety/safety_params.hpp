@@ -54,7 +54,8 @@ struct SafetyParams {
   uint32_t max_deadline_misses = 3;  // more than this many within deadline_window: fault (< 64)
   double deadline_window = 1.0;      // s
   uint32_t frozen_scan_limit = 2;    // more than this many identical successors of a scan: frozen
-  double min_valid_fraction = 0.8;   // of the beams; fewer valid: scan invalid
+  double min_valid_fraction = 0.8;   // of the beams must be finite (a return or a "no return"); else invalid
+  uint32_t min_returns = 10;         // fewer beams returning an obstacle point: invalid (nothing in 10 m)
   double odom_jump_speed = 1.0;      // m/s: faster apparent motion between two odometry samples is a jump
   double odom_jump_distance = 0.02;  // m allowed on top of odom_jump_speed * dt
   double odom_jump_turn_rate = 3.0;  // rad/s

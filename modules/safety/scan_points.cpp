@@ -39,6 +39,7 @@ ScanSummary ScanPoints::convert(const msgs::LaserScan& scan, const Footprint& fo
   update_directions(scan);
   for (uint32_t i = 0; i < scan.count; ++i) {
     const double r = scan.ranges[i];
+    if (std::isfinite(r)) ++summary.finite;
     if (!(r >= rmin && r <= rmax)) continue;  // also rejects NaN
     const Vec2 p = r * directions_[i];
     if (signed_distance(footprint, p) < -self_hit_depth) continue;

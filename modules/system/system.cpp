@@ -73,9 +73,12 @@ safety::SafetyParams pico_safety_params() {
   safety::SafetyParams p;
   p.max_speed = 0.497;
   p.max_turn = 1.193;
-  // The hospital and the escape corridor are mostly in laser range, but looking out of an open
-  // corridor end many beams return nothing: that is not a broken laser.
-  p.min_valid_fraction = 0.3;
+  return p;
+}
+
+sensing::ScanParams pico_scan_params() {
+  sensing::ScanParams p;
+  p.min_valid_fraction = 0.02;
   return p;
 }
 

@@ -29,12 +29,16 @@ enum class Clocking { lockstep, realtime };
 // and the limits hold for the true motion, not only for the command.
 safety::SafetyParams pico_safety_params();
 
+// Sensing's defaults for PICO: out of the escape corridor's open end most beams return nothing,
+// which is open space, not a broken laser; a scan needs only a few returns to be usable.
+sensing::ScanParams pico_scan_params();
+
 // Every module's parameters, as the configuration file sets them.
 struct Parameters {
   TaskSpecs tasks;
   sim::SimParams sim;
   safety::SafetyParams safety = pico_safety_params();
-  sensing::ScanParams scan;
+  sensing::ScanParams scan = pico_scan_params();
   sensing::OdometryParams odometry;
   localization::LocalizationParams localization;
   obstacles::TrackerParams tracker;

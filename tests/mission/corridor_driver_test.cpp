@@ -69,29 +69,14 @@ TEST_CASE("corridor: a wrong believed centre line is corrected from the side wal
   CHECK(run.min_clearance > 0.2);
 }
 
-TEST_CASE("corridor: stops once the walls have ended behind the whole robot") {
-  const Run run = drive(1.0, 4.0, Pose2{-0.3, 0.0, 0.0}, Vec2{0.0, 0.0}, 0.0, 0.0);
-  REQUIRE(run.finished);
-  // The walls end at 4.0 m. Head-on, the laser (+-2 rad) sees a wall 0.5 m to the side only down
-  // to 0.23 m behind the centre, so the stop comes at about 4.0 + 0.23 m: the rear (0.1 m behind
-  // the centre) is then past the walls' end.
-  CHECK(run.end.x - 0.10 > 4.0);
-  CHECK(run.end.x > 4.23);
-  CHECK(run.end.x < 4.30);
-}
-
-TEST_CASE("corridor: a short corridor still means at least min_travel") {
-  const Run run = drive(1.0, 3.0, Pose2{-0.3, 0.0, 0.0}, Vec2{0.0, 0.0}, 0.0, 0.0);
-  REQUIRE(run.finished);
-  CHECK(run.end.x >= 3.6);
-  CHECK(run.end.x < 3.65);
-}
-
-TEST_CASE("corridor: walls that go on stop the robot at max_travel") {
-  const Run run = drive(1.0, 12.0, Pose2{-0.3, 0.0, 0.0}, Vec2{0.0, 0.0}, 0.0, 0.0);
-  REQUIRE(run.finished);
-  CHECK(run.end.x >= 6.0);
-  CHECK(run.end.x < 6.05);
+TEST_CASE("corridor: stops 3.5 m in, whole robot past 3 m and still between the walls") {
+  for (double length : {3.6, 4.0, 12.0}) {
+    const Run run = drive(1.0, length, Pose2{-0.3, 0.0, 0.0}, Vec2{0.0, 0.0}, 0.0, 0.0);
+    REQUIRE(run.finished);
+    CHECK(run.end.x - 0.10 > 3.0);
+    CHECK(run.end.x >= 3.5);
+    CHECK(run.end.x < 3.55);
+  }
 }
 
 TEST_CASE("corridor: a 0.5 m corridor is passed sideways with 10 cm to spare") {
@@ -104,6 +89,6 @@ TEST_CASE("corridor: a 0.5 m corridor is passed sideways with 10 cm to spare") {
     REQUIRE(run.finished);
     CHECK(run.min_clearance > 0.10);
     CHECK(run.max_offset_after_1m5 < 0.02);
-    CHECK(run.end.x > 4.35);
+    CHECK(run.end.x - 0.20 > 3.0);  // sideways the footprint reaches 0.2 m behind the centre
   }
 }

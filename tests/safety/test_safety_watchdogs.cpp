@@ -144,7 +144,7 @@ TEST_CASE("NaN, inf and zero ranges: an invalid scan stops the robot", "[safety]
     w.run(0.034);
     check_recovery(w, SafetyReason::scan_invalid);
   }
-  // A few bad beams are tolerated (80 % must return).
+  // A few bad beams are tolerated (80 % must be finite).
   World w = cruising();
   w.nan_fraction = 0.15;
   w.run(0.5);

@@ -1,0 +1,115 @@
+// The shared body of the simulated-run subcommands.
+#include "app/run_common.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "app/app_config.hpp"
+#include "app/signals.hpp"
+#include "map/map.hpp"
+#include "referee/report_json.hpp"
+#include "rt/log.hpp"
+
+namespace pp::app {
+
+std::vector<OptionSpec> run_options() {
+  return {
+      {"--lockstep", "", "simulated clock, as fast as the CPU allows, deterministic (default)", {}},
+      {"--realtime", "", "real clock: every task on its own SCHED_FIFO thread", {}},
+      {"--report", "F", "write the referee's report as JSON to F", {}},
+      {"--record", "DIR", "write a picture of the run (DIR/run.png) into DIR", {}},
+      {"--video", "", "with --record: also a video of the run (DIR/run.avi)", {}},
+      {"--view", "", "show the run live in a window (needs a display)", {}},
+      {"--seed", "N", "override the scenario's seed", {}},
+      {"--quiet", "", "no progress lines and no health table", {}},
+  };
+}
+
+std::string maps_dir() {
+  if (std::filesystem::is_directory("maps")) return std::filesystem::absolute("maps").string();
+  return std::string(PICOPILOT_SOURCE_DIR) + "/maps";
+}
+
+Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string& path) {
+  auto s = scenario::load_scenario(path, maps_dir());
+  if (!s) return s;
+  if (auto seed = args.value("--seed")) {
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(seed->c_str(), &end, 10);
+    if (seed->empty() || *end != '\0') return Error{"--seed: expected a whole number, got '" + *seed + "'"};
+    s->seed = v;
+  }
+  return s;
+}
+
+int run_and_judge(const Args& args, const scenario::Scenario& scenario,
+                  system::RunOptions options) {
+  const std::string config_path = args.value_or("--config", default_config_path());
+  auto config = load_app_config(config_path);
+  if (!config) {
+    std::fprintf(stderr, "picopilot: %s\n", config.error().c_str());
+    return kExitUsage;
+  }
+  auto map = map::load_map(scenario.map_path);
+  if (!map) {
+    std::fprintf(stderr, "picopilot: %s\n", map.error().c_str());
+    return kExitUsage;
+  }
+  if (args.flag("--lockstep") && args.flag("--realtime")) {
+    std::fprintf(stderr, "picopilot %s: --lockstep and --realtime exclude each other\n",
+                 args.command().c_str());
+    return kExitUsage;
+  }
+  options.clocking = args.flag("--realtime") ? system::Clocking::realtime : system::Clocking::lockstep;
+  options.record_dir = args.value_or("--record", "");
+  options.video = args.flag("--video");
+  options.view = args.flag("--view");
+  options.quiet = args.flag("--quiet");
+  if (options.video && options.record_dir.empty()) {
+    std::fprintf(stderr, "picopilot %s: --video needs --record DIR\n", args.command().c_str());
+    return kExitUsage;
+  }
+  const auto mode = rt::parse_bus_mode(args.value_or("--bus", config->bus.mode));
+
+  install_stop_handlers();
+  std::thread stop_watch([] {
+    while (!stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    system::interrupt();
+  });
+  stop_watch.detach();
+
+  rt::Logger::global().start();
+  auto bus = rt::Bus::start(*mode, "picopilot");
+  if (!bus) {
+    std::fprintf(stderr, "picopilot: %s\n", bus.error().c_str());
+    rt::Logger::global().stop();
+    return kExitFailure;
+  }
+  std::printf("picopilot %s: %s, map %s, %s clock\n", args.command().c_str(), scenario.source.c_str(),
+              scenario.map_path.c_str(),
+              options.clocking == system::Clocking::lockstep ? "simulated (lockstep)" : "real-time");
+  std::fflush(stdout);
+  system::Parameters parameters;
+  auto report = system::run_scenario(**bus, scenario, *map, parameters, options);
+  rt::Logger::global().stop();
+  if (!report) {
+    std::fprintf(stderr, "picopilot: %s\n", report.error().c_str());
+    return kExitUsage;
+  }
+  std::printf("\n%s\n", referee::summary(*report).c_str());
+  if (auto path = args.value("--report")) {
+    std::ofstream out(*path);
+    out << referee::to_json(*report) << "\n";
+    if (!out) {
+      std::fprintf(stderr, "picopilot: cannot write the report to %s\n", path->c_str());
+      return kExitFailure;
+    }
+    std::printf("report: %s\n", path->c_str());
+  }
+  if (stop_requested()) std::printf("stopped by signal\n");
+  return report->success ? kExitOk : kExitFailure;
+}
+
+}  // namespace pp::app

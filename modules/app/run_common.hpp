@@ -1,0 +1,29 @@
+// What every simulated-run subcommand (run, drive, hospital, escape) shares: the common options,
+// loading the configuration, scenario and map with clear errors, running, and the verdict
+// (summary printed, report JSON written, exit status from the referee).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/cli.hpp"
+#include "scenario/scenario.hpp"
+#include "system/system.hpp"
+
+namespace pp::app {
+
+// --lockstep, --realtime, --report, --record, --video, --view, --seed, --quiet.
+std::vector<OptionSpec> run_options();
+
+// The maps/ folder: next to the working directory's config/ if present, else the source tree's.
+std::string maps_dir();
+
+// Loads the scenario file (errors name the file and key); --seed overrides its seed.
+Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string& path);
+
+// Runs the scenario with the options given and prints the referee's summary. Returns the exit
+// status: 0 success, 1 the mission failed, 2 bad input.
+int run_and_judge(const Args& args, const scenario::Scenario& scenario,
+                  system::RunOptions options);
+
+}  // namespace pp::app
