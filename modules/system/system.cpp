@@ -116,7 +116,8 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   safety::SafetyParams safety_params = parameters.safety;
   g.sensing = std::make_unique<nodes::SensingNode>(bus, specs.sensing, parameters.scan,
                                                    parameters.odometry);
-  if (!options.teleop && scenario.mission == scenario::Mission::escape) {
+  if (!options.teleop && !options.external_controller &&
+      scenario.mission == scenario::Mission::escape) {
     // The escape room is solved from the laser alone: no map, no localization, no obstacle
     // tracking (so the safety monitor holds the robot to the 0.3 m/s of "someone may be near").
     safety_params.watched_threads = {specs.escape.name, specs.sensing.name};
@@ -125,9 +126,12 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     // The safety monitor needs fresh Obstacles to allow more than 0.3 m/s. Teleop knows where the
     // robot starts (as an operator would tell it), so localization starts from a small area
     // around that pose instead of the map's start area.
-    if (options.teleop) {
-      safety_params.watched_threads = {specs.teleop.name, specs.localization.name};
-      g.teleop = std::make_unique<nodes::TeleopNode>(bus, specs.teleop, *options.teleop);
+    if (options.teleop || options.external_controller) {
+      safety_params.watched_threads = {specs.localization.name};
+      if (options.teleop) {
+        safety_params.watched_threads.push_back(specs.teleop.name);
+        g.teleop = std::make_unique<nodes::TeleopNode>(bus, specs.teleop, *options.teleop);
+      }
       if (!scenario.random_start) localization_map.start_area = square_around(scenario.start, 0.15);
     }
     g.localization = std::make_unique<nodes::LocalizationNode>(

@@ -48,6 +48,10 @@ struct Parameters {
 struct RunOptions {
   Clocking clocking = Clocking::lockstep;
   std::optional<nodes::TeleopCommand> teleop;  // drive: this request instead of the controller
+  // `picopilot sim`: no built-in controller; another process (an emc program) publishes
+  // control/cmd. Perception still runs (the safety monitor needs Obstacles), localized from the
+  // scenario's start pose as for teleop.
+  bool external_controller = false;
   double settle_s = 1.5;                        // drive: keep running this long after the request
   std::string record_dir;                       // PNG (and video) of the run go here; empty: none
   bool video = false;
