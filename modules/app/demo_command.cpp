@@ -48,8 +48,8 @@ int run_demo(const Args& args) {
   DemoConsumer consumer(**bus, task_spec(*config, "demo_consume"), scan_spec.period);
   const std::vector<const rt::Task*> watched = {&scans, &odometry, &consumer};
   rt::HealthPublisher health(**bus, task_spec(*config, "health"), watched);
-  std::vector<const rt::Task*> all = watched;
-  all.push_back(&health);
+  const std::vector<rt::Task*> tasks = {&scans, &odometry, &consumer, &health};
+  const std::vector<const rt::Task*> all(tasks.begin(), tasks.end());
 
   char how_long[64] = "until Ctrl-C";
   if (*duration > 0) std::snprintf(how_long, sizeof how_long, "for %g s", *duration);
@@ -72,7 +72,7 @@ int run_demo(const Args& args) {
   if (lockstep) {
     rt::SimClock clock;
     rt::LockstepExecutor executor(clock);
-    for (const rt::Task* t : all) executor.add(const_cast<rt::Task&>(*t));
+    for (rt::Task* t : tasks) executor.add(*t);
     const rt::Nanos end = rt::from_seconds(std::min(limit, 1e9));
     rt::Nanos t = 0;
     while (t < end && !stop_requested()) {
@@ -84,7 +84,7 @@ int run_demo(const Args& args) {
     rt::RtPolicy policy;
     policy.realtime = !args.flag("--no-realtime");
     rt::RealtimeExecutor executor(policy);
-    for (const rt::Task* t : all) executor.add(const_cast<rt::Task&>(*t));
+    for (rt::Task* t : tasks) executor.add(*t);
     std::thread runner([&] { executor.run(); });
     const auto start = std::chrono::steady_clock::now();
     while (!stop_requested()) {

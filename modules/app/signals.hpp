@@ -1,5 +1,7 @@
 // Ctrl-C and SIGTERM ask the program to stop: the handler only sets a flag that the main loop
-// polls (async-signal-safe). A second Ctrl-C kills the program as usual.
+// polls (async-signal-safe). Another signal more than a second later kills the program as usual;
+// duplicates within that second (a terminal or `timeout` signalling both the process and its
+// group) are ignored.
 #pragma once
 
 namespace pp::app {

@@ -36,3 +36,10 @@ picopilot_cli_test(demo_realtime 0 "health \\(.*demo_scan.*demo_fast.*demo_consu
                    ARGS --duration 1 ROUDI)
 picopilot_cli_test(external_without_roudi 1 "no iceoryx RouDi is running on this machine"
                    ARGS --bus external ROUDI)
+# Ctrl-C: the demo stops cleanly, prints the health table and exits 0.
+add_test(NAME app_cli.ctrl_c
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCOMMAND=timeout;--preserve-status;-s;INT;2;$<TARGET_FILE:picopilot>;--duration;0"
+                 -DEXPECT_RC=0 "-DEXPECT_REGEX=until Ctrl-C.*health \\(.*demo_consume.*stopped by signal"
+                 -DWORKDIR=${PICOPILOT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+set_tests_properties(app_cli.ctrl_c PROPERTIES RESOURCE_LOCK roudi)
