@@ -1,8 +1,8 @@
 # app: the picopilot executable. Each subcommand lives in its own *_command.cpp and registers
 # itself (cli.hpp); files matching that pattern are picked up here without editing this list.
 # picopilot_app_config (the whole configuration) is a library so tests can load the real file.
-add_library(picopilot_app_config STATIC app_config.cpp)
-target_link_libraries(picopilot_app_config PUBLIC picopilot_config picopilot_rt)
+add_library(picopilot_app_config STATIC app_config.cpp config_sections.cpp)
+target_link_libraries(picopilot_app_config PUBLIC picopilot_config picopilot_rt picopilot_system)
 target_compile_definitions(picopilot_app_config PRIVATE PICOPILOT_SOURCE_DIR="${PICOPILOT_SOURCE_DIR}")
 
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)

@@ -3,10 +3,17 @@
 
 #include <sys/stat.h>
 
+#include "app/config_sections.hpp"
+
 namespace pp::app {
 
 const std::vector<std::string>& thread_names() {
-  static const std::vector<std::string> names = {"demo_scan", "demo_fast", "demo_consume", "health"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"demo_scan", "demo_fast", "demo_consume"};
+    system::TaskSpecs specs;
+    for (const rt::TaskSpec* t : specs.all()) n.push_back(t->name);
+    return n;
+  }();
   return names;
 }
 
@@ -15,6 +22,14 @@ void read_section(config::Node& root, AppConfig& c) {
   root.section("threads", c.threads);
   root.section("bus", c.bus);
   root.section("health", c.health);
+  root.section("safety", c.safety);
+  root.section("sim", c.sim);
+  root.section("localization", c.localization);
+  root.section("escape", c.escape);
+  c.safety.max_speed = c.robot.max_speed;
+  c.safety.max_turn = c.robot.max_turn_rate;
+  c.safety.max_accel = c.robot.max_accel;
+  c.safety.max_angular_accel = c.robot.max_angular_accel;
 }
 
 Result<AppConfig> load_app_config(const std::string& path) {
@@ -40,6 +55,16 @@ rt::TaskSpec task_spec(const AppConfig& config, const std::string& name) {
   spec.cpu = p->cpu;
   spec.stack_bytes = static_cast<std::size_t>(p->stack_kb) * 1024;
   return spec;
+}
+
+system::Parameters system_parameters(const AppConfig& config) {
+  system::Parameters p;
+  for (rt::TaskSpec* t : p.tasks.all()) *t = task_spec(config, t->name);
+  p.safety = config.safety;
+  p.sim = config.sim;
+  p.localization = config.localization;
+  p.escape = config.escape;
+  return p;
 }
 
 }  // namespace pp::app

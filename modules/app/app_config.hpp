@@ -1,6 +1,6 @@
 // picopilot's whole configuration: one section per module, read from config/picopilot.yaml.
 // A module adds its section here with one member and one line in read_section (app_config.cpp);
-// its own read_section(config::Node&, ItsParams&) lives in the module.
+// its read_section(config::Node&, ItsParams&) is in config_sections.cpp.
 #pragma once
 
 #include <string>
@@ -12,6 +12,7 @@
 #include "config/thread_params.hpp"
 #include "core/result.hpp"
 #include "rt/task.hpp"
+#include "system/system.hpp"
 
 namespace pp::app {
 
@@ -23,6 +24,10 @@ struct AppConfig {
   config::ThreadsConfig threads{thread_names()};
   config::BusParams bus;
   config::HealthParams health;
+  safety::SafetyParams safety = system::pico_safety_params();
+  sim::SimParams sim;
+  localization::LocalizationParams localization;
+  mission::EscapeConfig escape;
 };
 
 void read_section(config::Node& root, AppConfig& config);
@@ -33,5 +38,7 @@ Result<AppConfig> load_app_config(const std::string& path);
 std::string default_config_path();
 // The task's timing contract from its "threads" entry (name must be one of thread_names()).
 rt::TaskSpec task_spec(const AppConfig& config, const std::string& name);
+// Every module's parameters for a run, from the configuration.
+system::Parameters system_parameters(const AppConfig& config);
 
 }  // namespace pp::app

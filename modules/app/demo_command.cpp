@@ -59,10 +59,10 @@ int run_demo(const Args& args) {
 
   const double print_period = config->health.print_period_s;
   double next_print = print_period;
-  auto report = [&](double t) {
+  auto report = [&](double t, bool degraded_now) {
     if (print_period > 0 && t >= next_print) {
       next_print += print_period;
-      std::printf("%s\n", rt::health_line(watched, rt::from_seconds(t), false).c_str());
+      std::printf("%s\n", rt::health_line(watched, rt::from_seconds(t), degraded_now).c_str());
       std::fflush(stdout);
     }
   };
@@ -78,7 +78,7 @@ int run_demo(const Args& args) {
     while (t < end && !stop_requested()) {
       t = std::min(end, t + rt::from_millis(100));
       executor.run_until(t);
-      report(rt::to_seconds(t));
+      report(rt::to_seconds(t), false);
     }
   } else {
     rt::RtPolicy policy;
@@ -91,7 +91,7 @@ int run_demo(const Args& args) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (t >= limit) break;
-      report(t);
+      report(t, executor.degraded());
     }
     executor.request_stop();
     runner.join();

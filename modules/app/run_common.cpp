@@ -91,7 +91,7 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
               scenario.map_path.c_str(),
               options.clocking == system::Clocking::lockstep ? "simulated (lockstep)" : "real-time");
   std::fflush(stdout);
-  system::Parameters parameters;
+  system::Parameters parameters = system_parameters(*config);
   auto report = system::run_scenario(**bus, scenario, *map, parameters, options);
   rt::Logger::global().stop();
   if (!report) {
