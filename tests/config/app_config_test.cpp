@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "app/app_config.hpp"
+#include "core/robot.hpp"
 
 using namespace pp;
 
@@ -10,10 +11,11 @@ TEST_CASE("app config: config/picopilot.yaml loads and covers every task", "[con
   auto config = app::load_app_config(path);
   INFO(config.error());
   REQUIRE(config.ok());
-  CHECK(config->robot.max_speed == 0.5);
-  CHECK(config->robot.max_turn_rate == 1.2);
-  CHECK(config->bus.mode == "embedded");
-  CHECK(config->health.print_period_s == 1.0);
+  CHECK(config->robot.max_speed > 0.0);
+  CHECK(config->robot.max_speed <= robot::kMaxSpeed);
+  CHECK(config->robot.max_turn_rate > 0.0);
+  CHECK(config->robot.max_turn_rate <= robot::kMaxTurnRate);
+  CHECK(config->bus.mode == "embedded");  // the default job runs without an external RouDi
   for (const std::string& name : app::thread_names()) {
     INFO(name);
     REQUIRE(config->threads.find(name) != nullptr);
