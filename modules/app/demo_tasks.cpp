@@ -27,7 +27,7 @@ double ray_to_wall(double a) {
 }  // namespace
 
 DemoScanSource::DemoScanSource(rt::Bus& bus, rt::TaskSpec spec)
-    : Task(std::move(spec)), pub_(bus, topics::kBaseScan) {}
+    : Task(std::move(spec)), pub_(bus, kDemoScan) {}
 
 void DemoScanSource::step(rt::Nanos now) noexcept {
   const double heading = kDemoTurnRate * rt::to_seconds(now);
@@ -45,7 +45,7 @@ void DemoScanSource::step(rt::Nanos now) noexcept {
 }
 
 DemoOdometrySource::DemoOdometrySource(rt::Bus& bus, rt::TaskSpec spec)
-    : Task(std::move(spec)), pub_(bus, topics::kBaseOdom) {}
+    : Task(std::move(spec)), pub_(bus, kDemoOdom) {}
 
 void DemoOdometrySource::step(rt::Nanos now) noexcept {
   if (last_ >= 0) theta_ = wrap_angle(theta_ + kDemoTurnRate * rt::to_seconds(now - last_));
@@ -59,9 +59,9 @@ void DemoOdometrySource::step(rt::Nanos now) noexcept {
 
 DemoConsumer::DemoConsumer(rt::Bus& bus, rt::TaskSpec spec, rt::Nanos scan_period)
     : Task(std::move(spec)),
-      scan_(bus, topics::kBaseScan),
-      odom_(bus, topics::kBaseOdom),
-      request_(bus, topics::kCommandRequest),
+      scan_(bus, kDemoScan),
+      odom_(bus, kDemoOdom),
+      request_(bus, kDemoRequest),
       scan_period_(scan_period) {
   wake_on(scan_);
   wake_on(odom_);

@@ -54,4 +54,10 @@ class DemoConsumer final : public rt::Task {
 // The turn rate of the demo robot (rad/s), shared by the scan and odometry sources.
 constexpr double kDemoTurnRate = 0.3;
 
+// The demo's own topics: never the base's, so a demo on an external bus cannot feed a running
+// controller fake scans or send the safety monitor requests.
+constexpr msgs::Topic<msgs::LaserScan> kDemoScan{"demo/scan"};
+constexpr msgs::Topic<msgs::Odometry> kDemoOdom{"demo/odom"};
+constexpr msgs::Topic<msgs::BaseCommand> kDemoRequest{"demo/cmd"};
+
 }  // namespace pp::app
