@@ -62,7 +62,9 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
                  args.command().c_str());
     return kExitUsage;
   }
-  options.clocking = args.flag("--realtime") ? system::Clocking::realtime : system::Clocking::lockstep;
+  // A program outside picopilot (picopilot sim) runs on the real clock: lockstep cannot pace it.
+  options.clocking = args.flag("--realtime") || options.external_controller ? system::Clocking::realtime
+                                                                            : system::Clocking::lockstep;
   options.record_dir = args.value_or("--record", "");
   options.video = args.flag("--video");
   options.view = args.flag("--view");

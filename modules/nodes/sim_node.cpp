@@ -21,7 +21,8 @@ struct SimNode::Impl {
         truth_pub(bus, topics::kGroundTruth),
         command_sub(bus, topics::kBaseCommand),
         pose_sub(bus, topics::kPose),
-        event_sub(bus, topics::kMissionEvent, rt::QueueKind::queued, 64) {
+        event_sub(bus, topics::kMissionEvent, rt::QueueKind::queued, 64),
+        door_sub(bus, topics::kOpenDoorRequest, rt::QueueKind::queued, 8) {
     if (options.record) recorder = std::make_unique<record::Recorder>(map, *options.record);
   }
 
@@ -48,6 +49,7 @@ struct SimNode::Impl {
   rt::Subscriber<msgs::BaseCommand> command_sub;
   rt::Subscriber<msgs::PoseEstimate> pose_sub;
   rt::Subscriber<msgs::MissionEvent> event_sub;
+  rt::Subscriber<msgs::OpenDoorRequest> door_sub;  // an emc program's door bell
 
   mutable std::mutex mutex;  // the two tasks run on two threads in real time
   bool started = false;
@@ -84,6 +86,12 @@ void SimNode::Impl::step_base(rt::Nanos now) noexcept {
       const bool ok = !r.visits.empty() && r.visits.back().accepted;
       recorder->add_visit(record::Visit{event.cabinet, t * 1e-9, truth, ok});
     }
+  });
+
+  door_sub.drain([&](const msgs::OpenDoorRequest&) {
+    const bool opened = world.request_open_door(truth);
+    if (options.print_speech)
+      std::printf("sim: door request: %s\n", opened ? "the door opens" : "no closed door in front of the robot");
   });
 
   msgs::GroundTruth gt{};

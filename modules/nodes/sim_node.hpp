@@ -18,8 +18,8 @@
 namespace pp::nodes {
 
 struct SimNodeOptions {
-  rt::TaskSpec base{"sim.base", rt::from_millis(10), rt::from_millis(10), 80};
-  rt::TaskSpec sensors{"sim.sensors", rt::kNanosPerSecond / 30, rt::from_millis(20), 79};
+  rt::TaskSpec base{"sim_base", rt::from_millis(10), rt::from_millis(10), 80};
+  rt::TaskSpec sensors{"sim_sensors", rt::kNanosPerSecond / 30, rt::from_millis(20), 79};
   std::optional<record::Options> record;  // pictures of the run
   double record_period_s = 0.1;           // one recorder frame per this much simulated time
   bool print_speech = true;               // "Pico says: ..." for every announcement

@@ -164,7 +164,8 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     events.drain([&](const msgs::MissionEvent& e) {
       if (e.kind == msgs::MissionEventKind::announcement) return;  // the simulator prints speech
       std::printf("[%7.2f s] %s\n", t, e.text);
-      if (e.kind == msgs::MissionEventKind::success || e.kind == msgs::MissionEventKind::failure) {
+      if (e.kind == msgs::MissionEventKind::success || e.kind == msgs::MissionEventKind::failure ||
+          e.kind == msgs::MissionEventKind::ended) {
         mission_over = true;
       }
     });
@@ -179,6 +180,15 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     std::fflush(stdout);
     return mission_over || t >= limit_s || g_interrupted.load();
   };
+
+  if (options.external_controller && options.wait_for_controller) {
+    rt::Subscriber<msgs::BaseCommand> controller(bus, topics::kCommandRequest);
+    if (!options.quiet) std::printf("waiting for a program to publish control/cmd (Ctrl-C to stop)\n");
+    std::fflush(stdout);
+    while (!controller.subscribed() && !g_interrupted.load())
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!options.quiet && !g_interrupted.load()) std::printf("a program connected: the run starts\n");
+  }
 
   if (options.clocking == Clocking::lockstep) {
     rt::SimClock clock;

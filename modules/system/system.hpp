@@ -52,6 +52,9 @@ struct RunOptions {
   // control/cmd. Perception still runs (the safety monitor needs Obstacles), localized from the
   // scenario's start pose as for teleop.
   bool external_controller = false;
+  // With external_controller: the clock starts only once a program publishes control/cmd (an emc
+  // program's IO connects), so the time limit and the idle rule do not count the wait.
+  bool wait_for_controller = false;
   double settle_s = 1.5;                        // drive: keep running this long after the request
   std::string record_dir;                       // PNG (and video) of the run go here; empty: none
   bool video = false;

@@ -2,14 +2,16 @@
 // has the highest priority; sensing next, then localization, control, planning and the mission.
 #pragma once
 
+#include <vector>
+
 #include "rt/task.hpp"
 
 namespace pp::system {
 
 struct TaskSpecs {
   rt::TaskSpec safety{"safety", rt::from_millis(10), rt::from_millis(5), 90};
-  rt::TaskSpec sim_base{"sim.base", rt::from_millis(10), rt::from_millis(10), 85};
-  rt::TaskSpec sim_sensors{"sim.sensors", rt::kNanosPerSecond / 30, rt::from_millis(20), 84};
+  rt::TaskSpec sim_base{"sim_base", rt::from_millis(10), rt::from_millis(10), 85};
+  rt::TaskSpec sim_sensors{"sim_sensors", rt::kNanosPerSecond / 30, rt::from_millis(20), 84};
   rt::TaskSpec sensing{"sensing", rt::kNanosPerSecond / 30, rt::from_millis(10), 80};
   rt::TaskSpec localization{"localization", rt::kNanosPerSecond / 30, rt::from_millis(30), 70};
   rt::TaskSpec obstacles{"obstacles", rt::kNanosPerSecond / 30, rt::from_millis(30), 65};
@@ -20,6 +22,11 @@ struct TaskSpecs {
   rt::TaskSpec teleop{"teleop", rt::from_millis(50), rt::from_millis(20), 60};
   // Fast enough for the safety monitor's heartbeat watchdog (heartbeat_max_age 0.25 s).
   rt::TaskSpec health{"health", rt::from_millis(50), rt::from_millis(20), 20};
+
+  std::vector<rt::TaskSpec*> all() {
+    return {&safety, &sim_base, &sim_sensors, &sensing, &localization, &obstacles, &control,
+            &planning, &mission, &escape, &teleop, &health};
+  }
 };
 
 }  // namespace pp::system
