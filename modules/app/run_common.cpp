@@ -45,14 +45,14 @@ Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string
 }
 
 int run_and_judge(const Args& args, const scenario::Scenario& scenario,
-                  system::RunOptions options) {
+                  system::RunOptions options, const map::Map* given_map) {
   const std::string config_path = args.value_or("--config", default_config_path());
   auto config = load_app_config(config_path);
   if (!config) {
     std::fprintf(stderr, "picopilot: %s\n", config.error().c_str());
     return kExitUsage;
   }
-  auto map = map::load_map(scenario.map_path);
+  Result<map::Map> map = given_map ? Result<map::Map>(*given_map) : map::load_map(scenario.map_path);
   if (!map) {
     std::fprintf(stderr, "picopilot: %s\n", map.error().c_str());
     return kExitUsage;

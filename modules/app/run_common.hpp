@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "map/map.hpp"
 #include "scenario/scenario.hpp"
 #include "system/system.hpp"
 
@@ -21,9 +22,10 @@ std::string maps_dir();
 // Loads the scenario file (errors name the file and key); --seed overrides its seed.
 Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string& path);
 
-// Runs the scenario with the options given and prints the referee's summary. Returns the exit
-// status: 0 success, 1 the mission failed, 2 bad input.
+// Runs the scenario with the options given and prints the referee's summary. The map is the
+// scenario's map file unless `map` is given (a generated room). Returns the exit status:
+// 0 success, 1 the mission failed, 2 bad input.
 int run_and_judge(const Args& args, const scenario::Scenario& scenario,
-                  system::RunOptions options);
+                  system::RunOptions options, const map::Map* map = nullptr);
 
 }  // namespace pp::app

@@ -86,6 +86,12 @@ std::string fault_kind_name(FaultKind kind);
 // A scenario file for an escape room (e.g. one made by map::generate_escape_room): `map_ref` is
 // written as the map key as given (relative to the scenario's folder, or to maps/). Numbers are
 // written so that they read back to the same doubles.
+// The escape scenario for a room of `room_map` (e.g. made by map::generate_escape_room): the robot
+// starts at `start`, the referee judges against `finish_line`. `source` names it in messages.
+Scenario escape_scenario(const std::string& source, const std::string& map_path,
+                         const Segment& finish_line, const Pose2& start, uint64_t seed,
+                         double time_limit_s = 300.0);
+
 std::string escape_scenario_yaml(const std::string& map_ref, const Segment& finish_line, const Pose2& start,
                                  uint64_t seed, double time_limit_s = 300.0);
 

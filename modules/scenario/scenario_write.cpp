@@ -47,6 +47,20 @@ std::string fault_kind_name(FaultKind kind) {
   return "?";
 }
 
+Scenario escape_scenario(const std::string& source, const std::string& map_path,
+                         const Segment& finish_line, const Pose2& start, uint64_t seed,
+                         double time_limit_s) {
+  Scenario s;
+  s.source = source;
+  s.map_path = map_path;
+  s.mission = Mission::escape;
+  s.start = start;
+  s.finish_line = finish_line;
+  s.seed = seed;
+  s.time_limit_s = time_limit_s;
+  return s;
+}
+
 std::string escape_scenario_yaml(const std::string& map_ref, const Segment& finish_line, const Pose2& start,
                                  uint64_t seed, double time_limit_s) {
   std::string out = "# Escape room run (written by picopilot).\n";

@@ -121,7 +121,9 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     // The escape room is solved from the laser alone: no map, no localization, no obstacle
     // tracking (so the safety monitor holds the robot to the 0.3 m/s of "someone may be near").
     safety_params.watched_threads = {specs.escape.name, specs.sensing.name};
-    g.escape = std::make_unique<nodes::EscapeNode>(bus, specs.escape, parameters.escape);
+    mission::EscapeConfig escape = parameters.escape;
+    if (options.escape_strategy) escape.strategy = *options.escape_strategy;
+    g.escape = std::make_unique<nodes::EscapeNode>(bus, specs.escape, escape);
   } else {
     // The safety monitor needs fresh Obstacles to allow more than 0.3 m/s. Teleop knows where the
     // robot starts (as an operator would tell it), so localization starts from a small area

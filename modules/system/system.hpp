@@ -52,6 +52,7 @@ struct RunOptions {
   // control/cmd. Perception still runs (the safety monitor needs Obstacles), localized from the
   // scenario's start pose as for teleop.
   bool external_controller = false;
+  std::optional<mission::EscapeStrategy> escape_strategy;  // overrides the configuration's
   // With external_controller: the clock starts only once a program publishes control/cmd (an emc
   // program's IO connects), so the time limit and the idle rule do not count the wait.
   bool wait_for_controller = false;

@@ -33,4 +33,14 @@ referee::Report run_file(const std::string& file, std::optional<nodes::TeleopCom
   return *r;
 }
 
+referee::Report run(const scenario::Scenario& scenario, const map::Map& map,
+                    const system::Parameters& parameters) {
+  system::RunOptions options;
+  options.quiet = true;
+  auto r = system::run_scenario(bus(), scenario, map, parameters, options);
+  INFO(r.error());
+  REQUIRE(r.ok());
+  return *r;
+}
+
 }  // namespace pp::test

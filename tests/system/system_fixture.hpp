@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "map/map.hpp"
 #include "referee/report.hpp"
 #include "rt/bus.hpp"
 #include "system/system.hpp"
@@ -18,5 +19,9 @@ rt::Bus& bus();
 referee::Report run_file(const std::string& file,
                          std::optional<nodes::TeleopCommand> teleop = std::nullopt,
                          const system::Parameters& parameters = {});
+
+// Runs a scenario built in code on `map` in lockstep.
+referee::Report run(const scenario::Scenario& scenario, const map::Map& map,
+                    const system::Parameters& parameters = {});
 
 }  // namespace pp::test
