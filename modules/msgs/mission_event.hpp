@@ -5,7 +5,8 @@
 
 namespace pp::msgs {
 
-enum class MissionEventKind : uint8_t { state, announcement, success, failure };
+// ended: the controlling program has finished (an emc program's ~IO); the run stops.
+enum class MissionEventKind : uint8_t { state, announcement, success, failure, ended };
 
 struct MissionEvent {
   Header header;

@@ -12,6 +12,7 @@
 #include "msgs/nav_status.hpp"
 #include "msgs/obstacles.hpp"
 #include "msgs/odometry.hpp"
+#include "msgs/open_door_request.hpp"
 #include "msgs/path.hpp"
 #include "msgs/pose_estimate.hpp"
 #include "msgs/safety_status.hpp"
@@ -46,5 +47,6 @@ constexpr Topic<BaseCommand> kMissionCommand{"mission/cmd"};  // mission -> cont
 constexpr Topic<SafetyStatus> kSafetyStatus{"safety/status"};
 constexpr Topic<MissionEvent> kMissionEvent{"mission/event"}; // queued
 constexpr Topic<ThreadHealth> kHealth{"health/thread"};       // queued
+constexpr Topic<OpenDoorRequest> kOpenDoorRequest{"sim/open_door"};  // queued, program -> simulator
 
 }  // namespace pp::topics

@@ -13,9 +13,12 @@
 #include <vector>
 
 #include "msgs/topics.hpp"
+#include "nodes/control_node.hpp"
 #include "nodes/escape_node.hpp"
+#include "nodes/hospital_node.hpp"
 #include "nodes/localization_node.hpp"
 #include "nodes/obstacle_node.hpp"
+#include "nodes/planning_node.hpp"
 #include "nodes/safety_node.hpp"
 #include "nodes/sensing_node.hpp"
 #include "nodes/sim_node.hpp"
@@ -44,6 +47,9 @@ struct Graph {
   std::unique_ptr<nodes::SafetyNode> safety;
   std::unique_ptr<nodes::TeleopNode> teleop;
   std::unique_ptr<nodes::EscapeNode> escape;
+  std::unique_ptr<nodes::PlanningNode> planning;
+  std::unique_ptr<nodes::ControlNode> control;
+  std::unique_ptr<nodes::HospitalNode> hospital;
   std::unique_ptr<nodes::SensingNode> sensing;
   std::unique_ptr<nodes::LocalizationNode> localization;
   std::unique_ptr<nodes::ObstacleNode> obstacles;
@@ -140,12 +146,23 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
         bus, specs.localization, localization_map, parameters.localization);
     g.obstacles = std::make_unique<nodes::ObstacleNode>(bus, specs.obstacles, map, parameters.scan,
                                                         parameters.tracker);
+    if (!options.teleop && !options.external_controller &&
+        scenario.mission == scenario::Mission::hospital) {
+      auto mission = mission::HospitalMission::create(map, scenario.cabinets, parameters.hospital);
+      if (!mission) return Error{scenario.source + ": " + mission.error()};
+      safety_params.watched_threads = {specs.localization.name, specs.control.name, specs.mission.name};
+      g.planning = std::make_unique<nodes::PlanningNode>(bus, specs.planning, map, parameters.planning);
+      g.control = std::make_unique<nodes::ControlNode>(bus, specs.control, map, parameters.control);
+      g.hospital = std::make_unique<nodes::HospitalNode>(bus, specs.mission, std::move(*mission),
+                                                         parameters.scan);
+    }
   }
   g.safety = std::make_unique<nodes::SafetyNode>(bus, specs.safety, safety_params);
 
   g.tasks = {&g.sim->base_task(), &g.sim->sensor_task(), g.safety.get()};
-  for (rt::Task* t : std::initializer_list<rt::Task*>{g.teleop.get(), g.escape.get(), g.sensing.get(),
-                                                       g.localization.get(), g.obstacles.get()}) {
+  for (rt::Task* t : std::initializer_list<rt::Task*>{
+           g.teleop.get(), g.escape.get(), g.sensing.get(), g.localization.get(), g.obstacles.get(),
+           g.planning.get(), g.control.get(), g.hospital.get()}) {
     if (t != nullptr) g.tasks.push_back(t);
   }
   std::vector<const rt::Task*> watched(g.tasks.begin(), g.tasks.end());

@@ -9,6 +9,9 @@
 #include "core/result.hpp"
 #include "localization/localization_params.hpp"
 #include "mission/escape_mission.hpp"
+#include "mission/hospital_mission.hpp"
+#include "nodes/control_node.hpp"
+#include "nodes/planning_node.hpp"
 #include "nodes/teleop_node.hpp"
 #include "obstacles/obstacle_tracker.hpp"
 #include "referee/report.hpp"
@@ -43,6 +46,9 @@ struct Parameters {
   localization::LocalizationParams localization;
   obstacles::TrackerParams tracker;
   mission::EscapeConfig escape;
+  mission::HospitalConfig hospital;
+  nodes::PlanningNodeConfig planning;
+  nodes::ControlNodeConfig control;
 };
 
 struct RunOptions {

@@ -1,0 +1,151 @@
+// ControlNode: one local planner and recovery cycle per period. The robot moves toward a goal only
+// while the pose estimate has converged; otherwise (and without a goal) it requests zero, which also
+// keeps the safety monitor's request watchdog satisfied.
+#include "nodes/control_node.hpp"
+
+#include "control/blind_points.hpp"
+#include "control/scan_points.hpp"
+#include "msgs/topics.hpp"
+
+namespace pp::nodes {
+
+namespace {
+
+msgs::NavState nav_state(control::LocalStatus s) {
+  switch (s) {
+    case control::LocalStatus::idle: return msgs::NavState::idle;
+    case control::LocalStatus::following: return msgs::NavState::driving;
+    case control::LocalStatus::final_approach: return msgs::NavState::final_approach;
+    case control::LocalStatus::arrived: return msgs::NavState::arrived;
+    case control::LocalStatus::blocked: return msgs::NavState::blocked;
+  }
+  return msgs::NavState::idle;
+}
+
+}  // namespace
+
+ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
+                         const ControlNodeConfig& config)
+    : rt::Task(std::move(spec)),
+      pose_(bus, topics::kPose),
+      path_(bus, topics::kPath),
+      goal_(bus, topics::kGoal),
+      scan_(bus, topics::kSensingScan),
+      obstacles_(bus, topics::kObstacles),
+      mission_cmd_(bus, topics::kMissionCommand),
+      cmd_pub_(bus, topics::kCommandRequest),
+      status_pub_(bus, topics::kNavStatus),
+      config_(config),
+      statics_(map::static_segments(map)),
+      local_(std::make_unique<control::LocalPlanner>(config.local)),
+      recovery_(std::make_unique<control::RecoverySupervisor>(config.recovery)),
+      points_(control::LocalPlanner::kMaxPoints) {}
+
+void ControlNode::publish(rt::Nanos now, const control::Twist& cmd, msgs::CommandSource source) noexcept {
+  velocity_ = cmd;
+  msgs::BaseCommand c{};
+  c.header.stamp_ns = now;
+  c.vx = cmd.vx;
+  c.vy = cmd.vy;
+  c.w = cmd.w;
+  c.source = source;
+  cmd_pub_.publish(c);
+  status_.header.stamp_ns = now;
+  status_pub_.publish(status_);
+}
+
+void ControlNode::step(rt::Nanos now) noexcept {
+  const double dt = last_step_ > 0 ? rt::to_seconds(now - last_step_) : rt::to_seconds(spec().period);
+  last_step_ = now;
+  pose_.update();
+  goal_.update();
+  scan_.update();
+  obstacles_.update();
+  const bool new_path = path_.update();
+
+  // The mission turning the robot itself (localizing, facing a cabinet, nudges).
+  mission_cmd_.update();
+  if (mission_cmd_.latest() != nullptr &&
+      mission_cmd_.age(now) <= rt::from_seconds(config_.mission_command_max_age_s)) {
+    const msgs::BaseCommand& m = *mission_cmd_.latest();
+    publish(now, {m.vx, m.vy, m.w}, msgs::CommandSource::mission);
+    return;
+  }
+
+  const msgs::PoseEstimate* pose = pose_.latest();
+  const msgs::NavGoal* goal = goal_.latest();
+  if (goal == nullptr || !goal->active || pose == nullptr || !pose->converged || scan_.latest() == nullptr) {
+    status_.goal_id = goal ? goal->id : 0;
+    status_.state = msgs::NavState::idle;
+    publish(now, {}, msgs::CommandSource::control);
+    return;
+  }
+  const double t = rt::to_seconds(now);
+  if (goal->id != goal_id_) {
+    goal_id_ = goal->id;
+    local_->reset();
+    local_->clear_path();
+    recovery_->reset(t);
+    path_count_ = 0;
+    status_ = msgs::NavStatus{};
+    status_.goal_id = goal_id_;
+  }
+  const msgs::Path* path = path_.latest();
+  if (new_path && path != nullptr && path->goal_id == goal_id_) {
+    local_->set_path(*path);
+    ++path_seq_;
+    path_count_ = path->count;
+  }
+  if (path == nullptr || path->goal_id != goal_id_ || path_count_ == 0) {
+    // No route (yet): hold still and say so; the mission keeps asking.
+    status_.state = path != nullptr && path->goal_id == goal_id_ && path->count == 0
+                        ? msgs::NavState::no_route
+                        : msgs::NavState::idle;
+    publish(now, {}, msgs::CommandSource::control);
+    return;
+  }
+
+  const Pose2 robot{pose->x, pose->y, pose->theta};
+  control::LocalInput in;
+  in.pose = robot;
+  in.velocity = velocity_;
+  in.goal = Pose2{goal->x, goal->y, goal->theta};
+  in.point_count = control::scan_to_points(*scan_.latest(), points_.data(), 1024);
+  control::append_blind_points(robot, control::BlindSector{}, statics_.data(),
+                               static_cast<uint32_t>(statics_.size()), nullptr, 0, points_.data(),
+                               &in.point_count, static_cast<uint32_t>(points_.size()));
+  in.points = points_.data();
+  in.obstacles = obstacles_.latest();
+  in.dt = dt;
+  const control::LocalOutput out = local_->step(in);
+
+  control::RecoveryInput ri;
+  ri.now_s = t;
+  ri.pose = robot;
+  ri.velocity = velocity_;
+  ri.goal_id = goal_id_;
+  ri.path_seq = static_cast<uint32_t>(path_seq_);
+  ri.local = out;
+  ri.points = points_.data();
+  ri.point_count = in.point_count;
+  const control::RecoveryOutput ro = recovery_->step(ri);
+
+  status_.state = ro.failed ? msgs::NavState::blocked
+                  : ro.level != control::RecoveryLevel::none && ro.override_command
+                      ? msgs::NavState::recovering
+                      : nav_state(out.status);
+  status_.distance_to_goal = out.distance_to_goal;
+  status_.heading_error = out.heading_error;
+  status_.recoveries = ro.recoveries;
+  if (ro.clear_obstacles || ro.request_alternative) {
+    ++status_.request_seq;
+    status_.clear_obstacles = ro.clear_obstacles;
+    status_.request_alternative = ro.request_alternative;
+    status_.block_x = ro.block_point.x;
+    status_.block_y = ro.block_point.y;
+  }
+  publish(now, ro.override_command ? ro.cmd : out.cmd,
+          ro.override_command ? msgs::CommandSource::recovery : msgs::CommandSource::control);
+}
+
+}  // namespace pp::nodes

@@ -1,0 +1,52 @@
+// Control on the bus: follows the planned path to the goal with the local planner, runs the
+// recovery ladder, and sends every request to the safety monitor (control/cmd). While the mission
+// turns the robot itself (mission/cmd), that request is passed on instead.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "control/local_planner.hpp"
+#include "control/recovery_supervisor.hpp"
+#include "map/map.hpp"
+#include "rt/bus.hpp"
+#include "rt/task.hpp"
+
+namespace pp::nodes {
+
+struct ControlNodeConfig {
+  control::LocalPlannerConfig local;
+  control::RecoveryConfig recovery;
+  double mission_command_max_age_s = 0.3;  // a mission request older than this is over
+};
+
+class ControlNode final : public rt::Task {
+ public:
+  ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map, const ControlNodeConfig& config);
+  void step(rt::Nanos now) noexcept override;
+
+ private:
+  void publish(rt::Nanos now, const control::Twist& cmd, msgs::CommandSource source) noexcept;
+
+  rt::Subscriber<msgs::PoseEstimate> pose_;
+  rt::Subscriber<msgs::Path> path_;
+  rt::Subscriber<msgs::NavGoal> goal_;
+  rt::Subscriber<msgs::LaserScan> scan_;
+  rt::Subscriber<msgs::Obstacles> obstacles_;
+  rt::Subscriber<msgs::BaseCommand> mission_cmd_;
+  rt::Publisher<msgs::BaseCommand> cmd_pub_;
+  rt::Publisher<msgs::NavStatus> status_pub_;
+  ControlNodeConfig config_;
+  std::vector<Segment> statics_;  // the map's walls stand in for the laser's blind sector
+  std::unique_ptr<control::LocalPlanner> local_;
+  std::unique_ptr<control::RecoverySupervisor> recovery_;
+  std::vector<Vec2> points_;
+  control::Twist velocity_;       // the last request sent
+  uint64_t goal_id_ = 0;
+  uint64_t path_seq_ = 0;
+  uint32_t path_count_ = 0;
+  msgs::NavStatus status_{};
+  rt::Nanos last_step_ = 0;
+};
+
+}  // namespace pp::nodes
