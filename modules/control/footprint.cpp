@@ -36,4 +36,19 @@ double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* po
   return std::sqrt(best_sq);
 }
 
+double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, const double* offsets,
+                           uint32_t n, double cap) noexcept {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  double best = cap;
+  for (uint32_t i = 0; i < n; ++i) {
+    const double px = points[i].x - pose.x, py = points[i].y - pose.y;
+    const double lx = c * px + s * py, ly = -s * px + c * py;
+    const double dx = std::max(std::max(f.x_min - lx, lx - f.x_max), 0.0);
+    const double dy = std::max(std::max(f.y_min - ly, ly - f.y_max), 0.0);
+    const double d = offsets[i] + ((dx > 0.0 || dy > 0.0) ? std::sqrt(dx * dx + dy * dy) : 0.0);
+    if (d < best) best = d;
+  }
+  return best;
+}
+
 }  // namespace pp::control

@@ -26,4 +26,8 @@ double distance_to_footprint(const Footprint& f, Vec2 p) noexcept;
 double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, uint32_t n,
                            double cap) noexcept;
 
+// As footprint_clearance, with each point's distance increased by offsets[i].
+double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, const double* offsets,
+                           uint32_t n, double cap) noexcept;
+
 }  // namespace pp::control

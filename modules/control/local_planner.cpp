@@ -41,7 +41,9 @@ double LocalPlanner::clearance_at(const Pose2& pose, double cap) const noexcept 
   for (int by = y0; by <= y1; ++by) {
     // The buckets of one row are contiguous in points_.
     const uint32_t begin = bucket_start_[by * nb + x0], end = bucket_start_[by * nb + x1 + 1];
-    if (end > begin) c = footprint_clearance(config_.footprint, pose, points_ + begin, end - begin, c);
+    if (end <= begin) continue;
+    c = have_offsets_ ? footprint_clearance(config_.footprint, pose, points_ + begin, offsets_ + begin, end - begin, c)
+                      : footprint_clearance(config_.footprint, pose, points_ + begin, end - begin, c);
   }
   return c;
 }
@@ -65,14 +67,14 @@ void LocalPlanner::reset() noexcept {
 
 LocalPlanner::Sweep LocalPlanner::sweep(const Twist& v, double horizon, double need, double dt) const noexcept {
   const double vp = speed(v) + std::fabs(v.w) * config_.footprint.circumradius();
-  Sweep s{kInf, clear_now_};
+  Sweep s{kInf, clear_eff_};
   if (vp < 1e-9) return s;
   const double cap = config_.preferred_clearance;
   // Conservative advancement: from clearance c no body point can come closer than the threshold
   // within (c - threshold) / vp seconds. Until `need` (what admissibility depends on) the step is
   // never more than kFineStep of body motion, so a contact between samples is missed by at most
   // that; after it, steps are coarser and a trajectory within check_resolution counts as colliding.
-  double c = std::min(clear_now_, cap);
+  double c = std::min(clear_eff_, cap);
   double t = 0.0;
   for (int guard = 0; guard < 400; ++guard) {
     const bool fine = t < need;
@@ -102,8 +104,28 @@ bool LocalPlanner::admissible(const Twist& v, const Sweep& s, double dt) const n
   return s.t_collide >= need_time(v, dt);
 }
 
-bool LocalPlanner::blind(const Twist& v) const noexcept {
-  return speed(v) > config_.blind_speed && std::fabs(std::atan2(v.vy, v.vx)) > config_.blind_angle;
+void LocalPlanner::remember(Vec2 p) noexcept {
+  if (trail_count_ > 0 && norm(p - trail_[(trail_head_ + kTrail - 1) % kTrail]) < config_.trail_spacing) return;
+  trail_[trail_head_] = p;
+  trail_head_ = (trail_head_ + 1) % kTrail;
+  trail_count_ = std::min(trail_count_ + 1, kTrail);
+}
+
+bool LocalPlanner::blind(const Twist& v, const Pose2& pose) const noexcept {
+  const double sp = speed(v);
+  if (sp <= 0.02 || std::fabs(std::atan2(v.vy, v.vx)) <= config_.blind_angle) return false;
+  if (sp > config_.blind_speed) return true;
+  // Backing up is fine towards where the body just was: the newest trail point at least
+  // trail_lookback away, within trail_cone of the motion's direction (map frame).
+  const Vec2 pos = position(pose);
+  const Vec2 dir = rotate({v.vx / sp, v.vy / sp}, pose.theta);
+  for (uint32_t k = 1; k <= trail_count_; ++k) {
+    const Vec2 q = trail_[(trail_head_ + kTrail - k) % kTrail];
+    const double d = norm(q - pos);
+    if (d < config_.trail_lookback) continue;
+    return dot((1.0 / d) * (q - pos), dir) < std::cos(config_.trail_cone);
+  }
+  return true;  // no trail yet (just started): behind is unknown
 }
 
 double LocalPlanner::dynamic_cost(const Twist& v, double t) const noexcept {
@@ -169,10 +191,19 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
   std::copy(bucket_start_.begin(), bucket_start_.end() - 1, bucket_fill_.begin());
   for (uint32_t i = 0; i < n; ++i) points_[bucket_fill_[scratch_bucket_[i]]++] = scratch_[i];
   n_points_ = n;
-  clear_now_ = footprint_clearance(config_.footprint, Pose2{}, points_, n_points_, 1.0);
-  // Already closer than the stop clearance (pushed, or a person stepped close): only motions that
-  // do not bring the body any closer are allowed.
-  threshold_ = std::min(config_.stop_clearance, clear_now_);
+  // A point already closer than the stop clearance (a person stepped close, a stale map cell) may
+  // not come any closer, every other point must stay at the stop clearance: per-point offsets.
+  // Points inside the body cannot be real obstacles and are thereby ignored.
+  threshold_ = config_.stop_clearance;
+  have_offsets_ = false;
+  clear_now_ = 1.0;
+  for (uint32_t i = 0; i < n_points_; ++i) {
+    const double d = distance_to_footprint(config_.footprint, points_[i]);
+    if (d > 0.0) clear_now_ = std::min(clear_now_, d);
+    offsets_[i] = std::max(0.0, config_.stop_clearance - d);
+    have_offsets_ = have_offsets_ || offsets_[i] > 0.0;
+  }
+  clear_eff_ = clearance_at(Pose2{}, 1.0);
   out.clearance = clear_now_;
 
   // Dynamic objects, in the robot frame.
@@ -203,6 +234,7 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
   }
 
   const Vec2 pos = position(in.pose);
+  remember(pos);
   const double d_goal = norm(position(in.goal) - pos);
   out.heading_error = wrap_angle(in.goal.theta - in.pose.theta);
   double remaining = 0.0;
@@ -257,15 +289,27 @@ void LocalPlanner::final_step(const LocalInput& in, double dt, LocalOutput& out)
   double v_mag = std::min({config_.final_speed, config_.final_gain * d, std::sqrt(2.0 * a * 0.6 * d)});
   v_mag = std::min(v_mag, 0.05 + 1.5 * std::max(0.0, clear_now_ - config_.stop_clearance));  // slow near things
   Twist desired;
+  double turn = herr;  // the rotation wanted: towards the goal's heading, unless ...
   if (d > 1e-9) {
     const Vec2 dir = rotate((1.0 / d) * e_map, -in.pose.theta);
-    if (std::fabs(std::atan2(dir.y, dir.x)) > config_.blind_angle) v_mag = std::min(v_mag, config_.blind_speed);
     desired.vx = v_mag * dir.x;
     desired.vy = v_mag * dir.y;
+    const double bearing = std::atan2(dir.y, dir.x);
+    if (std::fabs(bearing) > config_.blind_angle) {
+      // The goal is behind: slowly and only back along the trail; otherwise turn until it is in
+      // view (then drive, then turn to the goal's heading at the goal).
+      const double k = std::min(1.0, config_.blind_speed / std::max(v_mag, 1e-9));
+      desired.vx *= k;
+      desired.vy *= k;
+      if (blind(desired, in.pose)) {
+        desired.vx = desired.vy = 0.0;
+        turn = bearing - std::copysign(config_.blind_angle - 0.2, bearing);
+      }
+    }
   }
-  const double w_mag = std::min({config_.final_turn, config_.final_turn_gain * std::fabs(herr),
-                                 std::sqrt(2.0 * aw * 0.6 * std::fabs(herr))});
-  desired.w = herr >= 0.0 ? w_mag : -w_mag;
+  const double w_mag = std::min({config_.final_turn, config_.final_turn_gain * std::fabs(turn),
+                                 std::sqrt(2.0 * aw * 0.6 * std::fabs(turn))});
+  desired.w = turn >= 0.0 ? w_mag : -w_mag;
   out.status = LocalStatus::final_approach;
   // The first admissible of: the command, its translation alone (reaching the goal often frees the
   // turn), its rotation alone, then smaller fractions of it (the goal may be close to a cabinet).
@@ -332,7 +376,7 @@ void LocalPlanner::follow_step(const LocalInput& in, double dt, LocalOutput& out
   auto consider = [&](const Twist& raw) {
     const Twist v = limit_twist(raw, vel, dt, lim, cap);
     ++out.samples;
-    if (blind(v)) return;
+    if (blind(v, in.pose)) return;
     const Sweep sw = sweep(v, config_.horizon_s, need_time(v, dt), dt);
     if (!admissible(v, sw, dt)) return;
     ++out.admissible;

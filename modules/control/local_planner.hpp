@@ -40,8 +40,15 @@ struct LocalPlannerConfig {
   double lookahead = 0.6;          // m along the path for the pursuit sample and heading
   double path_width = 0.3;         // normalises the distance-to-path cost
   double heading_blend = 1.0;      // m before the goal: the wanted heading becomes the goal's
-  double blind_angle = 1.75;       // rad: translating faster than blind_speed beyond this is refused
-  double blind_speed = 0.1;        //   (the laser sees +-2 rad; behind the robot is blind)
+  // The laser sees +-2 rad; behind the robot is blind (an unseen box there was hit in testing).
+  // Translating in a direction beyond blind_angle is only allowed back along the robot's own trail
+  // (where its body just was) and at most at blind_speed; otherwise the robot turns first. Points
+  // from the costmap behind the robot (walls, remembered obstacles) make such moves safer still.
+  double blind_angle = 1.75;       // rad
+  double blind_speed = 0.1;        // m/s
+  double trail_spacing = 0.05;     // m between remembered trail points
+  double trail_lookback = 0.2;     // m: backing must head towards where the robot was this far back
+  double trail_cone = 0.8;         // rad: ... within this angle
   // Final approach: when the goal is this close and the path nearly done, or the path done and the
   // goal within final_approach_max (an approach point), the pose controller drives.
   double final_approach_radius = 0.45;
@@ -124,7 +131,9 @@ class LocalPlanner {
   double need_time(const Twist& v, double dt) const noexcept;
   double clearance_at(const Pose2& pose, double cap) const noexcept;
   bool admissible(const Twist& v, const Sweep& s, double dt) const noexcept;
-  bool blind(const Twist& v) const noexcept;
+  // True when v translates into the blind sector in a way the trail does not vouch for.
+  bool blind(const Twist& v, const Pose2& pose) const noexcept;
+  void remember(Vec2 position) noexcept;
   double dynamic_cost(const Twist& v, double t) const noexcept;
   double wanted_heading(double s, double goal_theta, double goal_gap) const noexcept;
   double wrapped_pursuit_heading(double goal_theta, double goal_gap) const noexcept;
@@ -138,7 +147,9 @@ class LocalPlanner {
   bool final_ = false;
   bool arrived_ = false;
   double clear_now_ = 0.0;
-  double threshold_ = 0.0;  // sweep threshold this cycle: stop_clearance, or less if already closer
+  double threshold_ = 0.0;  // the sweep's threshold: stop_clearance
+  double clear_eff_ = 0.0;  // clearance now with the per-point offsets
+  bool have_offsets_ = false;
   uint32_t n_points_ = 0;
   // Points within reach_ of the robot, ordered by bucket of a kBucket grid over [-reach_, reach_]^2.
   static constexpr double kBucket = 0.2;
@@ -147,8 +158,13 @@ class LocalPlanner {
   std::vector<uint32_t> bucket_start_;  // buckets^2 + 1 prefix sums into points_
   std::vector<uint32_t> bucket_fill_;
   Vec2 points_[kMaxPoints];
+  double offsets_[kMaxPoints];     // added to each point's distance: max(0, stop - distance now)
   Vec2 scratch_[kMaxPoints];
   uint32_t scratch_bucket_[kMaxPoints];
+  static constexpr uint32_t kTrail = 64;
+  Vec2 trail_[kTrail];             // map frame, newest at trail_head_ - 1
+  uint32_t trail_count_ = 0;
+  uint32_t trail_head_ = 0;
   uint32_t n_dynamic_ = 0;
   Dynamic dynamic_[msgs::Obstacles::kMaxObstacles];
 };

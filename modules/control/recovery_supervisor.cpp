@@ -79,24 +79,33 @@ Vec2 RecoverySupervisor::nearest_point(const RecoveryInput& in, bool front_only,
   return best;
 }
 
+// Recovery motions keep the body at the stop clearance, or, when it is already closer, no closer
+// than it is now (sliding along a wall at 5 cm is allowed, approaching it is not). Points inside the
+// body cannot be real (stale memory) and are ignored. Rotations are checked every 0.05 rad (at most
+// 1.2 cm of corner travel), translations every 5 mm.
+bool RecoverySupervisor::pose_clear(const RecoveryInput& in, const Pose2& pose) const noexcept {
+  double now = 1.0, then = 1.0;
+  for (uint32_t i = 0; in.points && i < in.point_count; ++i) {
+    const Vec2 p = in.points[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    const double d0 = distance_to_footprint(config_.footprint, p);
+    if (d0 <= 0.0) continue;
+    now = std::min(now, d0);
+    then = std::min(then, footprint_clearance(config_.footprint, pose, &p, 1, 1.0));
+  }
+  return then >= std::min(config_.stop_clearance, now) - 1e-3;  // 1 mm: the same wall, sampled differently
+}
+
 bool RecoverySupervisor::rotation_clear(const RecoveryInput& in, double direction) const noexcept {
-  const double now = footprint_clearance(config_.footprint, {}, in.points, in.point_count, 1.0);
-  const double threshold = std::min(config_.stop_clearance, now - 0.005);
   for (double a = 0.05; a <= kRotateLook + 1e-9; a += 0.05) {
-    if (footprint_clearance(config_.footprint, {0.0, 0.0, direction * a}, in.points, in.point_count, 1.0) < threshold) {
-      return false;
-    }
+    if (!pose_clear(in, {0.0, 0.0, direction * a})) return false;
   }
   return true;
 }
 
 bool RecoverySupervisor::straight_clear(const RecoveryInput& in, Vec2 dir, double distance) const noexcept {
-  const double now = footprint_clearance(config_.footprint, {}, in.points, in.point_count, 1.0);
-  const double threshold = std::min(config_.stop_clearance, now - 0.005);
-  for (double s = 0.01; s <= distance + 1e-9; s += 0.01) {
-    if (footprint_clearance(config_.footprint, {s * dir.x, s * dir.y, 0.0}, in.points, in.point_count, 1.0) < threshold) {
-      return false;
-    }
+  for (double s = 0.005; s <= distance + 1e-9; s += 0.005) {
+    if (!pose_clear(in, {s * dir.x, s * dir.y, 0.0})) return false;
   }
   return true;
 }
@@ -113,8 +122,8 @@ bool RecoverySupervisor::pick_back_off(const RecoveryInput& in, Vec2& dir) const
     const Vec2 d{std::cos(ang), std::sin(ang)};
     const double along = dot(d, away);
     if (along < -1e-9) continue;  // never towards the obstacle
-    // The laser does not see behind; such directions only win when clearly better.
-    const double score = along - (std::fabs(ang) > config_.blind_angle ? 0.5 : 0.0);
+    if (std::fabs(ang) > config_.blind_angle) continue;  // the laser does not see behind
+    const double score = along;
     if (score <= best) continue;
     if (!straight_clear(in, d, config_.back_off_distance)) continue;
     best = score;

@@ -1,11 +1,12 @@
 // Recovery supervisor: watches progress towards the goal and, when the robot is stuck (no progress
 // over a window, the local planner blocked, or commands flipping back and forth), climbs an
 // escalation ladder: clear the obstacle layer -> rotate in place (only if the sweep is clear) ->
-// back off away from the nearest obstacle -> ask for another route -> wait for a person to pass (only
-// if a dynamic object is near) -> report failure. Each level has a time budget, the ladder resets
-// only on real progress, and the recovery time per goal is bounded, so it cannot loop for long (the
-// original team lost its final run to such a loop). An idle guard makes a small safe move whenever
-// the robot has stood still for idle_limit_s (the rule: never more than 25 s).
+// back off away from the nearest obstacle (only within the laser's view) -> ask for another route
+// -> wait for a person to pass (only if a dynamic object is near) -> report failure. Each level has
+// a time budget, the ladder resets only on real progress, and the recovery time per goal is
+// bounded, so it cannot loop for long (the original team lost its final run to such a loop). An
+// idle guard makes a small safe move whenever the robot has stood still for idle_limit_s (the rule:
+// never more than 25 s).
 #pragma once
 
 #include <cstdint>
@@ -44,7 +45,7 @@ struct RecoveryConfig {
   double back_off_speed = 0.1;       // m/s
   double back_off_distance = 0.2;    // m
   double stop_clearance = 0.06;      // m: recovery motions keep the body this far from every point
-  double blind_angle = 1.75;         // rad: directions beyond are not seen by the laser
+  double blind_angle = 1.75;         // rad: directions beyond are not seen by the laser: never backed into
   double block_ahead = 0.6;          // m: block point ahead of the robot when no obstacle is seen
   // Idle guard.
   double idle_limit_s = 20.0;        // < 25 s, so the rule holds with margin
@@ -95,6 +96,7 @@ class RecoverySupervisor {
  private:
   void enter(RecoveryLevel level, const RecoveryInput& in, RecoveryOutput& out) noexcept;
   void advance_level(const RecoveryInput& in, RecoveryOutput& out) noexcept;
+  bool pose_clear(const RecoveryInput& in, const Pose2& pose) const noexcept;
   bool rotation_clear(const RecoveryInput& in, double direction) const noexcept;
   bool straight_clear(const RecoveryInput& in, Vec2 dir, double distance) const noexcept;
   bool pick_back_off(const RecoveryInput& in, Vec2& dir) const noexcept;

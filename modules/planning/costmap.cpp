@@ -199,6 +199,7 @@ void Costmap::mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, do
   const bool doors = config_.infer_doors && !doors_.empty();
   const Vec2 origin = position(laser_pose);
   const uint32_t n = std::min<uint32_t>(scan.count, msgs::LaserScan::kMaxBeams);
+  uint32_t n_marks = 0;
   const double margin = spec_.resolution;  // keep the cell just before the endpoint
   for (uint32_t i = 0; i < n; ++i) {
     const double angle = laser_pose.theta + scan.angle_min + i * scan.angle_increment;
@@ -225,7 +226,13 @@ void Costmap::mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, do
       if (clear_to > 0.0) count_passes(origin, origin + clear_to * dir, hit_door);
     }
     if (explained || range > config_.mark_range) continue;
-    expiry_[end_index] = std::max(expiry_[end_index], now_s + config_.obstacle_decay_s);
+    marks_[n_marks++] = end_index;
+  }
+  // Marking after all clearing: an oblique beam must not clear a cell another beam of the same scan
+  // ended in (surfaces seen at a grazing angle would otherwise vanish).
+  for (uint32_t k = 0; k < n_marks; ++k) {
+    double& e = expiry_[marks_[k]];
+    e = std::max(e, now_s + config_.obstacle_decay_s);
   }
   if (!doors) return;
   for (Door& d : doors_) {
@@ -347,13 +354,15 @@ bool Costmap::static_occupied(int row, int col) const noexcept {
   return static_[i] || (d >= 0 && doors_[d].closed);
 }
 
-uint32_t Costmap::collect_occupied(Vec2 centre, double radius, Vec2* out, uint32_t max) const noexcept {
+uint32_t Costmap::collect_occupied(Vec2 centre, double radius, Vec2* out, uint32_t max,
+                                   bool obstacles_only) const noexcept {
   const int reach = static_cast<int>(std::ceil(radius / spec_.resolution));
   const Cell c0 = world_to_cell(spec_, centre);
   uint32_t k = 0;
   for (int r = c0.row - reach; r <= c0.row + reach && k < max; ++r) {
     for (int c = c0.col - reach; c <= c0.col + reach && k < max; ++c) {
       if (!in_grid(spec_, r, c) || !occupied_[cell_index(spec_, r, c)]) continue;
+      if (obstacles_only && static_[cell_index(spec_, r, c)]) continue;
       const Vec2 q = cell_centre(spec_, r, c);
       if (norm(q - centre) <= radius) out[k++] = q;
     }

@@ -36,7 +36,9 @@ struct CostmapConfig {
   double circumscribed_radius = 0.274;
   // The cost falls to 0 at this distance: half-diagonal + the preferred 20 cm wall clearance.
   double preferred_radius = 0.45;
-  double obstacle_decay_s = 8.0;   // a laser mark not re-observed for this long fades
+  // A laser mark neither re-observed nor seen through for this long fades. Cells in view are
+  // cleared by ray tracing at once; this only forgets what is out of view (boxes behind the robot).
+  double obstacle_decay_s = 30.0;
   double tracked_decay_s = 2.0;    // marks from msgs::Obstacles (re-sent every cycle)
   bool mark_dynamic = false;       // put dynamic tracked obstacles in the layer (the local planner avoids them anyway)
   double mark_range = 4.0;         // laser endpoints farther than this are not marked
@@ -98,7 +100,9 @@ class Costmap {
   // True when walls, cabinets or a closed door occupy the cell (ignores the obstacle layer).
   bool static_occupied(int row, int col) const noexcept;
   // Centres of occupied cells within radius of centre (map frame); returns how many were written.
-  uint32_t collect_occupied(Vec2 centre, double radius, Vec2* out, uint32_t max) const noexcept;
+  // obstacles_only: no wall or cabinet cells (obstacle-layer cells and closed doors only).
+  uint32_t collect_occupied(Vec2 centre, double radius, Vec2* out, uint32_t max,
+                            bool obstacles_only = false) const noexcept;
 
  private:
   struct Door {
@@ -126,6 +130,7 @@ class Costmap {
   std::vector<float> dist_sq_;         // EDT output (cells^2)
   std::vector<float> clearance_;       // m
   std::vector<uint8_t> cost_;
+  int marks_[msgs::LaserScan::kMaxBeams];  // endpoint cells of the scan being marked
   DistanceTransform edt_;
   bool static_dirty_ = true;
 };

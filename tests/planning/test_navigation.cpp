@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "control/blind_points.hpp"
 #include "control/local_planner.hpp"
 #include "control/recovery_supervisor.hpp"
+#include "control/scan_memory.hpp"
 #include "control/scan_points.hpp"
 #include "kinematic_world.hpp"
 #include "map/map.hpp"
@@ -35,7 +37,7 @@ void add_box(std::vector<Segment>& walls, Vec2 c, double half) {
 
 // A scan message from the kinematic world's ideal laser (no return = 0, as the original simulator).
 void make_scan(testing::KinematicWorld& world, const Pose2& pose, msgs::LaserScan& scan) {
-  static Vec2 pts[1024];
+  static Vec2 pts[2048];
   scan.angle_min = robot::kLaserAngleMin;
   scan.angle_increment = robot::kLaserAngleIncrement;
   scan.range_min = static_cast<float>(robot::kLaserRangeMin);
@@ -67,6 +69,7 @@ TEST_CASE("hospital: all cabinets in a shuffled order past a box, a closed door 
   GlobalPlanner planner(cm.spec());
   LocalPlanner lp;
   RecoverySupervisor rs;
+  ScanMemory memory;
 
   // The true world: the map's walls, door 1 closed (unknown to the costmap), a box in the hallway.
   const std::vector<Segment> statics = map::static_segments(m);
@@ -89,7 +92,7 @@ TEST_CASE("hospital: all cabinets in a shuffled order past a box, a closed door 
 
   msgs::Path path;
   msgs::LaserScan scan;
-  static Vec2 pts[1024];
+  static Vec2 pts[2048];
   Pose2 pose{3.25, -2.5, 1.0};  // in the start area
   Twist vel;
   double t = 0.0, max_still = 0.0, min_clear = 1e9, max_speed_near_person = 0.0;
@@ -145,6 +148,11 @@ TEST_CASE("hospital: all cabinets in a shuffled order past a box, a closed door 
       in.velocity = vel;
       in.goal = goal;
       in.point_count = scan_to_points(scan, pts, 1024);
+      // Behind the robot the laser is blind: the map's walls and remembered returns stand in.
+      memory.update(pose, scan, t);
+      append_blind_points(pose, BlindSector{}, statics.data(), static_cast<uint32_t>(statics.size()), nullptr, 0, pts,
+                          &in.point_count, 2048);
+      memory.append_blind(pose, BlindSector{}, pts, &in.point_count, 2048);
       in.points = pts;
       in.obstacles = &obstacles;
       in.dt = 0.05;

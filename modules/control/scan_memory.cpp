@@ -1,0 +1,106 @@
+// Projective free-space check of remembered points against the new scan, then deduplicated insert.
+#include "control/scan_memory.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pp::control {
+
+namespace {
+bool valid_range(const msgs::LaserScan& s, float r) {
+  return std::isfinite(r) && r >= s.range_min && r <= s.range_max;
+}
+}  // namespace
+
+ScanMemory::ScanMemory(const ScanMemoryConfig& config) : config_(config) {
+  pts_.resize(config.capacity);
+  stamps_.resize(config.capacity);
+  uint32_t size = 1;
+  while (size < 2 * config.capacity) size <<= 1;
+  table_.assign(size, -1);
+  table_gen_.assign(size, 0);
+  mask_ = size - 1;
+}
+
+uint32_t ScanMemory::slot_of(Vec2 p) const noexcept {
+  const int64_t ix = static_cast<int64_t>(std::floor(p.x / config_.cell));
+  const int64_t iy = static_cast<int64_t>(std::floor(p.y / config_.cell));
+  return static_cast<uint32_t>((ix * 73856093) ^ (iy * 19349663)) & mask_;
+}
+
+void ScanMemory::update(const Pose2& pose, const msgs::LaserScan& scan, double now_s) noexcept {
+  const uint32_t n = std::min<uint32_t>(scan.count, msgs::LaserScan::kMaxBeams);
+  if (n == 0 || !(scan.angle_increment > 0.0)) return;
+  const Pose2 inv = inverse(pose);
+  const double a_min = scan.angle_min, a_max = scan.angle_min + (n - 1) * scan.angle_increment;
+  // 1. Keep what the scan does not contradict (and is recent and near).
+  uint32_t kept = 0;
+  for (uint32_t i = 0; i < count_; ++i) {
+    const Vec2 p = pts_[i];
+    const Vec2 q = transform(inv, p);
+    const double r = norm(q);
+    if (r > config_.radius || now_s - stamps_[i] > config_.max_age_s) continue;
+    const double bearing = std::atan2(q.y, q.x);
+    if (bearing >= a_min && bearing <= a_max) {
+      const int b = static_cast<int>(std::lround((bearing - a_min) / scan.angle_increment));
+      // The beams around the bearing all reached past the point (or returned nothing): it is gone.
+      bool passed = true;
+      // NaN says nothing (a faulty reading); a return beyond range or below range_min is "nothing seen".
+      for (int k = std::max(0, b - 1); k <= std::min<int>(n - 1, b + 1) && passed; ++k) {
+        const float rk = scan.ranges[k];
+        if (std::isnan(rk) || (valid_range(scan, rk) && rk <= r + config_.free_margin)) passed = false;
+      }
+      if (passed) continue;
+    }
+    pts_[kept] = p;
+    stamps_[kept] = stamps_[i];
+    ++kept;
+  }
+  count_ = kept;
+  // 2. Index the survivors, then add the new returns (one point per cell; a new return refreshes).
+  if (++gen_ == 0) {
+    std::fill(table_gen_.begin(), table_gen_.end(), 0u);
+    gen_ = 1;
+  }
+  auto insert = [&](Vec2 p, double stamp) {
+    const int64_t ix = static_cast<int64_t>(std::floor(p.x / config_.cell));
+    const int64_t iy = static_cast<int64_t>(std::floor(p.y / config_.cell));
+    for (uint32_t probe = 0, s = slot_of(p); probe <= mask_; ++probe, s = (s + 1) & mask_) {
+      if (table_gen_[s] != gen_) {
+        if (count_ >= config_.capacity) return;
+        table_gen_[s] = gen_;
+        table_[s] = static_cast<int32_t>(count_);
+        pts_[count_] = p;
+        stamps_[count_] = stamp;
+        ++count_;
+        return;
+      }
+      const Vec2 o = pts_[table_[s]];
+      if (static_cast<int64_t>(std::floor(o.x / config_.cell)) == ix &&
+          static_cast<int64_t>(std::floor(o.y / config_.cell)) == iy) {
+        if (stamp >= stamps_[table_[s]]) pts_[table_[s]] = p;  // the newest observation of the cell
+        stamps_[table_[s]] = std::max(stamps_[table_[s]], stamp);
+        return;
+      }
+    }
+  };
+  const uint32_t survivors = count_;
+  count_ = 0;
+  for (uint32_t i = 0; i < survivors; ++i) {
+    // Re-insert in place (count_ never overtakes i).
+    insert(pts_[i], stamps_[i]);
+  }
+  for (uint32_t i = 0; i < n; ++i) {
+    const float r = scan.ranges[i];
+    if (!valid_range(scan, r) || r > config_.radius) continue;
+    const double a = pose.theta + scan.angle_min + i * scan.angle_increment;
+    insert({pose.x + r * std::cos(a), pose.y + r * std::sin(a)}, now_s);
+  }
+}
+
+uint32_t ScanMemory::append_blind(const Pose2& pose, const BlindSector& sector, Vec2* out, uint32_t* count,
+                                  uint32_t max) const noexcept {
+  return append_blind_points(pose, sector, nullptr, 0, pts_.data(), count_, out, count, max);
+}
+
+}  // namespace pp::control
