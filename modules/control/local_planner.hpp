@@ -3,8 +3,9 @@
 // points with the rectangular footprint, and the admissible ones (able to stop before coming within
 // stop_clearance) are scored on progress along the path, distance to it, heading alignment,
 // clearance, distance to dynamic objects and speed. Near the goal a holonomic pose controller takes
-// over and drives to the exact (x, y, theta). Limits: |(vx, vy)| <= 0.5, |w| <= 1.2, and at most
-// 0.3 m/s while a dynamic object is near. No allocation after construction.
+// over and drives to the exact (x, y, theta). Limits: |(vx, vy)| <= 0.5, |w| <= 1.2, acceleration,
+// and at most 0.3 m/s while a dynamic object is near. Call reset() for a new goal, set_path() for
+// every new plan. No allocation after construction.
 #pragma once
 
 #include <cstdint>
@@ -77,7 +78,9 @@ struct LocalInput {
   Pose2 goal;                      // map frame, exact final pose
   double tolerance_xy = 0.0;       // <= 0: the configuration's
   double tolerance_theta = 0.0;
-  const Vec2* points = nullptr;    // obstacles in the robot frame (laser returns, optionally map cells)
+  // Obstacles in the robot frame: the laser returns (scan_to_points) plus stand-ins for the blind
+  // sector behind (append_blind_points with the map's segments, ScanMemory::append_blind).
+  const Vec2* points = nullptr;
   uint32_t point_count = 0;
   const msgs::Obstacles* obstacles = nullptr;  // map frame; only dynamic ones are used
   double dt = 0.0;                 // s since the last cycle; <= 0: the configured period

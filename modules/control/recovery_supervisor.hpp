@@ -60,10 +60,10 @@ struct RecoveryInput {
   Pose2 pose;                       // map frame
   Twist velocity;                   // current (the last command sent)
   bool goal_active = true;          // false: no goal; only the idle guard runs
-  uint64_t goal_id = 0;             // a new id resets everything
+  uint64_t goal_id = 0;             // a new id resets everything (retrying a goal: give it a new id)
   uint32_t path_seq = 0;            // changes with every new path (a longer route is not "no progress")
   LocalOutput local;                // this cycle's local planner output
-  const Vec2* points = nullptr;     // obstacles in the robot frame
+  const Vec2* points = nullptr;     // obstacles in the robot frame (as LocalInput::points)
   uint32_t point_count = 0;
   bool idle_guard = true;
 };

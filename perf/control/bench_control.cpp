@@ -1,7 +1,7 @@
 // Times LocalPlanner::step on full 1000-beam scans in closed loop: a 1.5 m hallway with a 0.9 m door
 // into a room, a box and a person walking, driven from the hallway into the room to a goal facing a
 // cabinet; then a corridor 8 cm wider than the body on each side (the sweeps' worst case). Also times
-// RecoverySupervisor::step. Reports wall and thread-CPU percentiles; never fails.
+// RecoverySupervisor::step and ScanMemory::update. Reports wall and thread-CPU percentiles; never fails.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,6 +10,7 @@
 
 #include "control/local_planner.hpp"
 #include "control/recovery_supervisor.hpp"
+#include "control/scan_memory.hpp"
 #include "kinematic_world.hpp"
 
 using namespace pp;
@@ -70,8 +71,10 @@ int main() {
 
   LocalPlanner lp;
   RecoverySupervisor rs;
-  std::vector<double> wall, cpu, rs_cpu, pts_n;
-  static Vec2 pts[1024];
+  ScanMemory memory;
+  msgs::LaserScan scan;
+  std::vector<double> wall, cpu, rs_cpu, mem_cpu;
+  static Vec2 pts[2048];
   int arrived = 0, runs = 0;
   for (int run = 0; run < 10; ++run) {
     lp.reset();
@@ -91,6 +94,21 @@ int main() {
       in.velocity = vel;
       in.goal = goal;
       in.point_count = world.scan(pose, pts, 1024);
+      // The same returns as a scan message, for the memory.
+      scan.angle_min = robot::kLaserAngleMin;
+      scan.angle_increment = robot::kLaserAngleIncrement;
+      scan.range_min = 0.01f;
+      scan.range_max = 10.0f;
+      scan.count = robot::kLaserBeams;
+      for (int i = 0; i < robot::kLaserBeams; ++i) scan.ranges[i] = 0.0f;
+      for (uint32_t k = 0; k < in.point_count; ++k) {
+        const int i = static_cast<int>(std::lround((std::atan2(pts[k].y, pts[k].x) + 2.0) / robot::kLaserAngleIncrement));
+        if (i >= 0 && i < robot::kLaserBeams) scan.ranges[i] = static_cast<float>(norm(pts[k]));
+      }
+      const double m0 = cpu_ms();
+      memory.update(pose, scan, t);
+      memory.append_blind(pose, BlindSector{}, pts, &in.point_count, 2048);
+      mem_cpu.push_back(cpu_ms() - m0);
       in.points = pts;
       in.obstacles = &obs;
       in.dt = 0.05;
@@ -121,6 +139,8 @@ int main() {
   report("LocalPlanner::step (wall)", wall);
   report("LocalPlanner::step (cpu)", cpu);
   report("RecoverySupervisor::step (cpu)", rs_cpu);
+  std::printf("scan memory: %u points at the end\n", memory.size());
+  report("ScanMemory update + blind (cpu)", mem_cpu);
 
   // Worst case for the sweeps: a corridor only 0.56 m wide (8 cm beside the body), where every
   // trajectory runs close to the walls for its whole horizon.
