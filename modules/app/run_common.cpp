@@ -16,7 +16,7 @@ namespace pp::app {
 
 std::vector<OptionSpec> run_options() {
   return {
-      {"--lockstep", "", "simulated clock, as fast as the CPU allows, deterministic (default)", {}},
+      {"--lockstep", "", "simulated clock, as fast as the CPU allows, deterministic (default but for hospital)", {}},
       {"--realtime", "", "real clock: every task on its own SCHED_FIFO thread", {}},
       {"--report", "F", "write the referee's report as JSON to F", {}},
       {"--record", "DIR", "write a picture of the run (DIR/run.png) into DIR", {}},
@@ -62,12 +62,14 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
                  args.command().c_str());
     return kExitUsage;
   }
+  // `options` holds the subcommand's defaults; the flags given override them.
+  if (args.flag("--realtime")) options.clocking = system::Clocking::realtime;
+  if (args.flag("--lockstep")) options.clocking = system::Clocking::lockstep;
   // A program outside picopilot (picopilot sim) runs on the real clock: lockstep cannot pace it.
-  options.clocking = args.flag("--realtime") || options.external_controller ? system::Clocking::realtime
-                                                                            : system::Clocking::lockstep;
-  options.record_dir = args.value_or("--record", "");
+  if (options.external_controller) options.clocking = system::Clocking::realtime;
+  options.record_dir = args.value_or("--record", options.record_dir);
   options.video = args.flag("--video");
-  options.view = args.flag("--view");
+  options.view = options.view || args.flag("--view");
   options.quiet = args.flag("--quiet");
   if (options.video && options.record_dir.empty()) {
     std::fprintf(stderr, "picopilot %s: --video needs --record DIR\n", args.command().c_str());

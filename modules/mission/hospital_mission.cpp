@@ -178,10 +178,14 @@ const HospitalOutput& HospitalMission::step(const HospitalInput& in) noexcept {
     emit_state("localizing: waiting for the pose estimate to converge before any goal (order: %s)", list);
   }
 
-  if (in.safety != safety_) {
-    safety_ = in.safety;
-    emit_state("safety monitor: %s", safety_name(safety_));
+  // Limiting (slowing near things) is routine; only a stop and the recovery from it are news.
+  const auto stopped = [](msgs::SafetyState s) {
+    return s == msgs::SafetyState::stopping || s == msgs::SafetyState::stopped;
+  };
+  if (stopped(in.safety) != stopped(safety_)) {
+    emit_state("safety monitor: %s", safety_name(in.safety));
   }
+  safety_ = in.safety;
 
   const bool converged = in.pose_valid && in.pose.converged;
   if (converged) {

@@ -16,11 +16,13 @@ rt::Bus& bus() {
 }
 
 referee::Report run_file(const std::string& file, std::optional<nodes::TeleopCommand> teleop,
-                         const system::Parameters& parameters) {
+                         const system::Parameters& parameters,
+                         const std::function<void(scenario::Scenario&)>& edit) {
   const std::string root = PICOPILOT_SOURCE_DIR;
   auto s = scenario::load_scenario(root + "/maps/scenarios/" + file, root + "/maps");
   INFO(s.error());
   REQUIRE(s.ok());
+  if (edit) edit(*s);
   auto m = map::load_map(s->map_path);
   INFO(m.error());
   REQUIRE(m.ok());

@@ -2,6 +2,7 @@
 // shipped scenario.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -16,9 +17,11 @@ namespace pp::test {
 rt::Bus& bus();
 
 // Runs maps/scenarios/<file> in lockstep; with `teleop`, as `picopilot drive` does.
+// `edit` may change the loaded scenario first (seed, order).
 referee::Report run_file(const std::string& file,
                          std::optional<nodes::TeleopCommand> teleop = std::nullopt,
-                         const system::Parameters& parameters = {});
+                         const system::Parameters& parameters = {},
+                         const std::function<void(scenario::Scenario&)>& edit = {});
 
 // Runs a scenario built in code on `map` in lockstep.
 referee::Report run(const scenario::Scenario& scenario, const map::Map& map,

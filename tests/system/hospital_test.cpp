@@ -1,0 +1,47 @@
+// The hospital challenge end to end in lockstep: all 7 cabinets in a shuffled order around 3 boxes,
+// 2 moving objects and a door that closes mid-run, for 20 seeds, judged by the referee.
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <sstream>
+
+#include "referee/referee.hpp"
+#include "system_fixture.hpp"
+
+using namespace pp;
+
+namespace {
+
+// Fisher-Yates with a plain modulo draw: the same order on every standard library.
+std::vector<int> shuffled(std::vector<int> v, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  for (std::size_t i = v.size() - 1; i > 0; --i) std::swap(v[i], v[rng() % (i + 1)]);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("hospital: 20 seeds, all 7 cabinets in a shuffled order, boxes, actors, a closing door") {
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const std::vector<int> order = shuffled({0, 1, 2, 3, 4, 5, 6}, seed);
+    const referee::Report r = test::run_file("hospital_full.yaml", std::nullopt, {}, [&](scenario::Scenario& s) {
+      s.seed = seed;
+      s.cabinets = order;
+    });
+    std::ostringstream what;
+    what << "seed " << seed << ", order";
+    for (int c : order) what << " " << c;
+    for (const std::string& f : r.failures) what << "\n  " << f;
+    INFO(what.str());
+    CHECK(r.success);
+    CHECK(r.collisions == 0);
+    CHECK(r.min_clearance_m >= 0.05);
+    CHECK(r.cabinets_visited == order);
+    for (const referee::Visit& v : r.visits) {
+      CHECK(v.in_square);
+      CHECK(std::fabs(v.heading_err_rad) <= referee::kFacingToleranceRad);
+    }
+    CHECK(r.longest_idle_s <= 25.0);
+    CHECK(r.mission_done_t <= 600.0);
+  }
+}
