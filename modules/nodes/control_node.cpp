@@ -39,6 +39,7 @@ ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
       statics_(map::static_segments(map)),
       local_(std::make_unique<control::LocalPlanner>(config.local)),
       recovery_(std::make_unique<control::RecoverySupervisor>(config.recovery)),
+      memory_(std::make_unique<control::ScanMemory>()),
       points_(control::LocalPlanner::kMaxPoints) {}
 
 void ControlNode::publish(rt::Nanos now, const control::Twist& cmd, msgs::CommandSource source) noexcept {
@@ -106,14 +107,22 @@ void ControlNode::step(rt::Nanos now) noexcept {
   }
 
   const Pose2 robot{pose->x, pose->y, pose->theta};
+  const msgs::LaserScan& scan = *scan_.latest();
+  if (scan.header.seq != remembered_seq_) {
+    remembered_seq_ = scan.header.seq;
+    memory_->update(robot, scan, t);
+  }
   control::LocalInput in;
   in.pose = robot;
   in.velocity = velocity_;
   in.goal = Pose2{goal->x, goal->y, goal->theta};
-  in.point_count = control::scan_to_points(*scan_.latest(), points_.data(), 1024);
+  in.point_count = control::scan_to_points(scan, points_.data(), 1024);
+  // Behind the robot the laser is blind: the map's walls and remembered returns stand in.
   control::append_blind_points(robot, control::BlindSector{}, statics_.data(),
                                static_cast<uint32_t>(statics_.size()), nullptr, 0, points_.data(),
                                &in.point_count, static_cast<uint32_t>(points_.size()));
+  memory_->append_blind(robot, control::BlindSector{}, points_.data(), &in.point_count,
+                        static_cast<uint32_t>(points_.size()));
   in.points = points_.data();
   in.obstacles = obstacles_.latest();
   in.dt = dt;

@@ -56,7 +56,17 @@ void PlanningNode::step(rt::Nanos now) noexcept {
   const msgs::NavGoal* goal = goal_.latest();
   if (goal == nullptr || !goal->active) return;
   const bool new_goal = goal->id != planned_goal_;
-  const bool blocked = path_->count == 0 || planning::path_blocked(*path_, *costmap_, 0);
+  // Only what lies ahead matters: check from the path pose nearest the robot on.
+  uint32_t from = 0;
+  double nearest = 1e300;
+  for (uint32_t i = 0; i < path_->count; ++i) {
+    const double d = norm(position(path_->poses[i]) - position(robot));
+    if (d < nearest) {
+      nearest = d;
+      from = i;
+    }
+  }
+  const bool blocked = path_->count == 0 || planning::path_blocked(*path_, *costmap_, from);
   if (!new_goal && !blocked && !alternative && t - last_plan_s_ < config_.replan_period_s) return;
 
   const planning::PlanResult r =
