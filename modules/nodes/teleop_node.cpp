@@ -1,4 +1,4 @@
-// TeleopNode: requests the command from the first cycle for duration_s, then zero.
+// TeleopNode: requests the command from the first cycle for duration_s, then zero (bar injected faults).
 #include "nodes/teleop_node.hpp"
 
 #include "msgs/topics.hpp"
@@ -10,7 +10,12 @@ TeleopNode::TeleopNode(rt::Bus& bus, rt::TaskSpec spec, TeleopCommand command)
 
 void TeleopNode::step(rt::Nanos now) noexcept {
   if (start_ < 0) start_ = now;
-  done_ = now - start_ >= rt::from_seconds(command_.duration_s);
+  const rt::Nanos age = now - start_;
+  done_ = age >= rt::from_seconds(command_.duration_s);
+  auto within = [&](double from_s, double to_s) {
+    return from_s >= 0.0 && age >= rt::from_seconds(from_s) && age < rt::from_seconds(to_s);
+  };
+  if (within(command_.stall_from_s, command_.stall_to_s)) return;
   msgs::BaseCommand c{};
   c.header.stamp_ns = now;
   c.source = msgs::CommandSource::teleop;
@@ -18,6 +23,7 @@ void TeleopNode::step(rt::Nanos now) noexcept {
     c.vx = command_.vx;
     c.vy = command_.vy;
     c.w = command_.w;
+    if (within(command_.absurd_from_s, command_.absurd_to_s)) c.vx = command_.absurd_vx;
   }
   pub_.publish(c);
 }

@@ -12,6 +12,13 @@ struct TeleopCommand {
   double vy = 0.0;
   double w = 0.0;
   double duration_s = 0.0;  // after this, zero is requested
+  // Injected faults for the fault tests (seconds from the first cycle, windows [from, to)):
+  // a stalled controller publishes nothing; an absurd one requests vx = absurd_vx (NaN, 50 m/s).
+  double stall_from_s = -1.0;
+  double stall_to_s = -1.0;
+  double absurd_from_s = -1.0;
+  double absurd_to_s = -1.0;
+  double absurd_vx = 0.0;
 };
 
 class TeleopNode final : public rt::Task {

@@ -180,6 +180,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   double next_progress = options.progress_period_s;
   // One look at the run from the main thread: events, progress, stop conditions.
   auto watch = [&](double t) {
+    if (options.on_watch) options.on_watch(t);
     events.drain([&](const msgs::MissionEvent& e) {
       if (e.kind == msgs::MissionEventKind::announcement) return;  // the simulator prints speech
       std::printf("[%7.2f s] %s\n", t, e.text);

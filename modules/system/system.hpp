@@ -3,6 +3,7 @@
 // referee's report. The app's subcommands are thin layers over run_scenario().
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -62,6 +63,9 @@ struct RunOptions {
   // With external_controller: the clock starts only once a program publishes control/cmd (an emc
   // program's IO connects), so the time limit and the idle rule do not count the wait.
   bool wait_for_controller = false;
+  // Called on the main thread at every look at the run (each 0.1 s simulated in lockstep, 50 ms in
+  // real time) with the run's time in s: tests drain their own subscribers here (tests/fault).
+  std::function<void(double t)> on_watch;
   double settle_s = 1.5;                        // drive: keep running this long after the request
   std::string record_dir;                       // PNG (and video) of the run go here; empty: none
   bool video = false;
