@@ -47,6 +47,13 @@ double Observed::first_fault_after(msgs::SafetyReason r, double t_s) const {
   return NAN;
 }
 
+double Observed::first_reason_after(msgs::SafetyReason r, double t_s) const {
+  for (const msgs::SafetyStatus& s : statuses) {
+    if (rt::to_seconds(s.header.stamp_ns) >= t_s && s.reason == r) return rt::to_seconds(s.header.stamp_ns);
+  }
+  return NAN;
+}
+
 double Observed::first_still_after(double t_s) const {
   for (const msgs::GroundTruth& g : truth) {
     if (rt::to_seconds(g.header.stamp_ns) >= t_s && std::hypot(g.vx, g.vy) < 1e-6 && std::abs(g.w) < 1e-6)

@@ -35,6 +35,8 @@ struct Observed {
   double first_zero_command_after(double t_s) const;
   // Stamp (s) of the first status at or after t_s with fault `r` active; NaN if none.
   double first_fault_after(msgs::SafetyReason r, double t_s) const;
+  // Stamp (s) of the first status at or after t_s whose reason is `r`; NaN if none.
+  double first_reason_after(msgs::SafetyReason r, double t_s) const;
   // Stamp (s) of the first ground-truth sample at or after t_s with the robot standing still.
   double first_still_after(double t_s) const;
 };

@@ -38,13 +38,16 @@ constexpr double kFault = 1.5;
 constexpr double kCycle = 0.011;        // a monitor cycle (10 ms) and rounding
 constexpr double kScanPeriod = 1.0 / 30.0;
 
-// The monitor named `r` within `within_s` of the fault's start, and not before it.
+// The monitor named `r` (as an active fault, and as the status' reason) within `within_s` of the
+// fault's start, and not before it.
 void check_reason(const test::Observed& o, SafetyReason r, double within_s) {
   const double t = o.first_fault_after(r, kFault);
-  std::printf("  reason %d from %.3f s (fault at %.3f s: +%.0f ms)\n", static_cast<int>(r), t, kFault,
-              (t - kFault) * 1e3);
+  const double t_reason = o.first_reason_after(r, kFault);
+  std::printf("  reason %d active from %.3f s, the reason from %.3f s (fault at %.3f s: +%.0f ms)\n",
+              static_cast<int>(r), t, t_reason, kFault, (t - kFault) * 1e3);
   CHECK(!o.active_between(r, kClean, kFault));
   CHECK(t <= kFault + within_s);
+  CHECK(t_reason <= kFault + within_s);
 }
 
 void check_safe(const test::Observed& o) {
@@ -124,6 +127,14 @@ TEST_CASE("fault: wheel slip (true motion 30 % short of odometry) keeps the 5 cm
   CHECK(o.report.max_speed_mps < 0.3);  // the slip was real
 }
 
+TEST_CASE("fault: wheels 20 % faster than odometry (negative slip) keep the 5 cm stop") {
+  const test::Observed o = drive_with({test::fault(FaultKind::wheel_slip, 0.0, 20.0, -0.2)});
+  print("wheel_slip -20 %", o);
+  check_safe(o);
+  check_stops_at_wall(o);
+  CHECK(o.report.max_speed_mps > 0.45);  // the slip was real: 1.2 x 0.4 m/s
+}
+
 namespace {
 // A controller that stops publishing at kFault for 0.6 s; returns stall -> detection, -> zero
 // command, -> base still (s).
@@ -139,6 +150,7 @@ StallFigures check_stall(const system::Parameters& parameters, double command_ma
   check_stops_at_wall(o);
   CHECK(!o.active_between(SafetyReason::command_stale, kClean, kFault));
   const double detected = o.first_fault_after(SafetyReason::command_stale, kFault);
+  CHECK(o.first_reason_after(SafetyReason::command_stale, kFault) <= detected + kCycle);
   const StallFigures f{detected - kFault, o.first_zero_command_after(detected) - kFault,
                        o.first_still_after(detected) - kFault};
   std::printf("  command_max_age %.2f s: stall -> command_stale %.0f ms, -> zero command %.0f ms, "
@@ -170,6 +182,7 @@ TEST_CASE("fault: an absurd request of 50 m/s is refused, not clipped (command_i
   print("absurd 50 m/s", o);
   check_safe(o);
   CHECK(o.first_fault_after(SafetyReason::command_invalid, kClean) <= kClean + kCycle);
+  CHECK(o.first_reason_after(SafetyReason::command_invalid, kClean) <= kClean + kCycle);
   CHECK(o.report.max_speed_mps < 0.01);
 }
 
