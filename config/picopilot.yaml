@@ -44,7 +44,7 @@ safety:                   # the independent safety monitor (modules/safety)
   dynamic_speed: 0.3      # m/s at most while a dynamic object is within dynamic_radius, [0, 0.3]
   dynamic_radius: 0.8     # m, [0.8, 5]
   obstacles_max_age: 0.25 # s; older Obstacles: assume a dynamic object is near, [0.01, 10]
-  min_clearance: 0.05     # m between footprint and any laser point: the 5 cm stop, [0.05, 0.5]
+  min_clearance: 0.06     # m between footprint and any laser point: 5 cm plus 1 cm of laser noise, [0.05, 0.5]
   scan_max_age: 0.0667    # s: 2 laser periods, [0.01, 1]
   odom_max_age: 0.1       # s, [0.01, 1]
   command_max_age: 0.2    # s without a request: stop, [0.01, 1]

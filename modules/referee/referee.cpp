@@ -83,7 +83,11 @@ void Referee::observe(int64_t t_ns, const Pose2& truth, double vx, double vy, do
     if (std::isnan(first_collision_t_)) first_collision_t_ = t;
   }
   in_contact_ = contact;
-  if (clearance_m < min_clearance_) min_clearance_ = clearance_m;
+  if (clearance_m < min_clearance_) {
+    min_clearance_ = clearance_m;
+    min_clearance_t_ = t_ns * 1e-9;
+    min_clearance_pose_ = truth;
+  }
 
   const double speed = std::hypot(vx, vy);
   max_speed_ = std::max(max_speed_, speed);
@@ -151,6 +155,8 @@ Report Referee::report() const {
                       : std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   r.collisions = collisions_;
   r.min_clearance_m = std::isfinite(min_clearance_) ? min_clearance_ : NAN;
+  r.min_clearance_t = std::isfinite(min_clearance_) ? min_clearance_t_ : NAN;
+  r.min_clearance_pose = min_clearance_pose_;
   r.max_speed_mps = max_speed_;
   r.max_turn_rps = max_turn_;
   r.longest_idle_s = longest_idle_;

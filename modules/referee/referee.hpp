@@ -73,6 +73,8 @@ class Referee {
   int collisions_ = 0;
   double first_collision_t_ = NAN;
   double min_clearance_ = INFINITY;
+  double min_clearance_t_ = NAN;
+  Pose2 min_clearance_pose_{};
   double max_speed_ = 0.0, max_turn_ = 0.0;
   bool idle_ = false;
   double idle_since_ = 0.0;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry.hpp"
+
 namespace pp::referee {
 
 struct Visit {
@@ -47,6 +49,8 @@ struct Report {
   LocalizationStats localization;
   // Extras beyond the list:
   double first_collision_t = NAN;     // s
+  double min_clearance_t = NAN;       // s: when the clearance was smallest
+  Pose2 min_clearance_pose;           // the true pose then
   double mission_done_t = NAN;        // s: escape crossed / last requested cabinet accepted
   double time_limit_s = NAN;
   std::vector<std::string> failures;  // why success is false, one line each

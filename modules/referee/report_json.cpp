@@ -64,6 +64,9 @@ std::string to_json(const Report& r, bool include_wall_time) {
   loc["rmse_heading_rad"] = number(r.localization.rmse_heading_rad);
   j["localization"] = loc;
   j["first_collision_t"] = number(r.first_collision_t);
+  j["min_clearance_t"] = number(r.min_clearance_t);
+  j["min_clearance_pose"] = {number(r.min_clearance_pose.x), number(r.min_clearance_pose.y),
+                             number(r.min_clearance_pose.theta)};
   j["mission_done_t"] = number(r.mission_done_t);
   j["time_limit_s"] = number(r.time_limit_s);
   j["failures"] = r.failures;
