@@ -241,7 +241,8 @@ TEST_CASE("report JSON: keys in a fixed order, rounded numbers, null for unknown
   const std::vector<std::string> expected = {
       "mission", "success", "cabinets_requested", "cabinets_visited", "visits", "sim_time_s", "wall_time_s",
       "collisions", "min_clearance_m", "max_speed_mps", "max_turn_rps", "longest_idle_s", "localization",
-      "first_collision_t", "mission_done_t", "time_limit_s", "failures"};
+      "first_collision_t", "min_clearance_t", "min_clearance_pose", "mission_done_t", "time_limit_s",
+      "failures"};
   CHECK(keys == expected);
   std::vector<std::string> visit_keys;
   for (const auto& it : j["visits"][0].items()) visit_keys.push_back(it.key());
