@@ -48,5 +48,6 @@ constexpr Topic<SafetyStatus> kSafetyStatus{"safety/status"};
 constexpr Topic<MissionEvent> kMissionEvent{"mission/event"}; // queued
 constexpr Topic<ThreadHealth> kHealth{"health/thread"};       // queued
 constexpr Topic<OpenDoorRequest> kOpenDoorRequest{"sim/open_door"};  // queued, program -> simulator
+constexpr Topic<MissionEvent> kSimRun{"sim/run"};  // queued, `picopilot sim` -> program: run started/ended
 
 }  // namespace pp::topics

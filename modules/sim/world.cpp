@@ -222,6 +222,36 @@ const std::vector<Segment>& World::door_sides(int door) const noexcept {
   return doors_[static_cast<size_t>(door)].sides;
 }
 
+bool World::request_open_door(const Pose2& robot) noexcept {
+  bool opened = false;
+  for (Door& d : doors_) {
+    if (!d.closed || d.sides.empty()) continue;
+    // The doorway runs along the door's longest side; measure the robot centre in that frame.
+    const Segment* longest = &d.sides.front();
+    for (const Segment& s : d.sides)
+      if (norm(s.b - s.a) > norm(longest->b - longest->a)) longest = &s;
+    const Vec2 along = (1.0 / norm(longest->b - longest->a)) * (longest->b - longest->a);
+    const Vec2 across{-along.y, along.x};
+    double lo_u = INFINITY, hi_u = -INFINITY, lo_v = INFINITY, hi_v = -INFINITY;
+    for (const Segment& s : d.sides) {
+      for (const Vec2& p : {s.a, s.b}) {
+        lo_u = std::min(lo_u, dot(p, along));
+        hi_u = std::max(hi_u, dot(p, along));
+        lo_v = std::min(lo_v, dot(p, across));
+        hi_v = std::max(hi_v, dot(p, across));
+      }
+    }
+    const Vec2 r = position(robot);
+    const double u = dot(r, along) - 0.5 * (lo_u + hi_u);
+    const double v = dot(r, across) - 0.5 * (lo_v + hi_v);
+    if (std::abs(u) > 0.5 * (hi_u - lo_u) || std::abs(v) > kDoorRequestReach) continue;
+    d.opened_on_request = true;
+    d.closed = false;
+    opened = true;
+  }
+  return opened;
+}
+
 bool World::fault_active(FaultKind kind, int64_t t_ns, double* magnitude) const noexcept {
   for (const FaultWindow& f : faults_)
     if (f.kind == kind && t_ns >= f.from_ns && t_ns <= f.to_ns) {
@@ -298,7 +328,7 @@ void World::step(int64_t dt_ns) noexcept {
 }
 
 void World::update_objects(int64_t t_ns, double dt) noexcept {
-  for (Door& d : doors_) d.closed = d.schedule.closed_at(t_ns);
+  for (Door& d : doors_) d.closed = !d.opened_on_request && d.schedule.closed_at(t_ns);
   for (size_t i = 0; i < actors_.size(); ++i) {
     actors_[i].step(position(pose_), t_ns, dt);
     actor_states_[i] = ActorState{actors_[i].rect(), actors_[i].triggered(), actors_[i].paused(), actors_[i].finished(),

@@ -116,6 +116,14 @@ class World {
   int door_count() const noexcept { return static_cast<int>(doors_.size()); }
   bool door_closed(int door) const noexcept;
   const std::vector<Segment>& door_sides(int door) const noexcept;
+
+  // The course simulator's door bell (emc::IO::sendOpendoorRequest): opens every closed door the
+  // robot centre `robot` stands in front of, i.e. within the door's width along the doorway and at
+  // most kDoorRequestReach from the door's centre line across it (either side). A door opened
+  // this way stays open for the rest of the run, whatever its schedule says. Returns whether a
+  // door opened. No allocation.
+  static constexpr double kDoorRequestReach = 1.0;  // m, as the course simulator
+  bool request_open_door(const Pose2& robot) noexcept;
   const std::vector<BoxState>& boxes() const noexcept { return boxes_; }
   const std::vector<ActorState>& actors() const noexcept { return actor_states_; }
   const std::vector<PersonState>& people() const noexcept { return people_states_; }
@@ -143,6 +151,7 @@ class World {
     double radius = 0.0;
     DoorSchedule schedule;
     bool closed = false;
+    bool opened_on_request = false;  // request_open_door: open for good
   };
   struct FaultWindow {
     scenario::FaultKind kind;

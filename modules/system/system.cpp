@@ -201,14 +201,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     return mission_over || t >= limit_s || g_interrupted.load();
   };
 
-  if (options.external_controller && options.wait_for_controller) {
-    rt::Subscriber<msgs::BaseCommand> controller(bus, topics::kCommandRequest);
-    if (!options.quiet) std::printf("waiting for a program to publish control/cmd (Ctrl-C to stop)\n");
-    std::fflush(stdout);
-    while (!controller.subscribed() && !g_interrupted.load())
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (!options.quiet && !g_interrupted.load()) std::printf("a program connected: the run starts\n");
-  }
+  if (options.before_start) options.before_start(bus);
 
   if (options.clocking == Clocking::lockstep) {
     rt::SimClock clock;
@@ -235,6 +228,8 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     runner.join();
     if (!options.quiet) rt::print_health_table(std::cout, watched, executor.degraded());
   }
+
+  if (options.after_stop) options.after_stop(bus);
 
   g.sim->set_wall_time_s(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());

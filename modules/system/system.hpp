@@ -60,9 +60,11 @@ struct RunOptions {
   // scenario's start pose as for teleop.
   bool external_controller = false;
   std::optional<mission::EscapeStrategy> escape_strategy;  // overrides the configuration's
-  // With external_controller: the clock starts only once a program publishes control/cmd (an emc
-  // program's IO connects), so the time limit and the idle rule do not count the wait.
-  bool wait_for_controller = false;
+  // Called on the main thread with the run's bus just before the clock starts and just after it
+  // stopped (before the report). `picopilot sim` waits there for the program to connect, and
+  // tells it the run ended and lets it disconnect before the bus goes.
+  std::function<void(rt::Bus&)> before_start;
+  std::function<void(rt::Bus&)> after_stop;
   // Called on the main thread at every look at the run (each 0.1 s simulated in lockstep, 50 ms in
   // real time) with the run's time in s: tests drain their own subscribers here (tests/fault).
   std::function<void(double t)> on_watch;
