@@ -127,8 +127,9 @@ const bool registered = register_command({
     "starts then. The program's base references pass through the safety monitor (limits, the\n"
     "5 cm stop); speak() is printed as 'Pico says: ...' and judged by the referee with the true\n"
     "pose; sendOpendoorRequest() opens a closed door the robot stands in front of.\n"
-    "The run ends when the program ends (its IO is destroyed), at the scenario's time_limit_s, or\n"
-    "on Ctrl-C; then the referee's verdict is printed (and written with --report).\n"
+    "The run ends when the program ends (its IO is destroyed, or it leaves the bus), at the\n"
+    "scenario's time_limit_s, or on Ctrl-C; then the program's IO::ok() turns false, it gets 3 s\n"
+    "to let go of the bus, and the referee's verdict is printed (and written with --report).\n"
     "Exit status: 0 success, 1 the run failed (e.g. a collision), 2 bad input.",
     sim_options(),
     "SCENARIO.yaml",
