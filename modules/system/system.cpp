@@ -79,7 +79,20 @@ safety::SafetyParams pico_safety_params() {
   safety::SafetyParams p;
   p.max_speed = 0.497;
   p.max_turn = 1.193;
+  p.min_clearance = 0.06;  // 5 cm plus the laser's noise
   return p;
+}
+
+nodes::ControlNodeConfig pico_control_config() {
+  nodes::ControlNodeConfig c;
+  c.local.stop_clearance = 0.08;
+  return c;
+}
+
+mission::HospitalConfig pico_hospital_config() {
+  mission::HospitalConfig c;
+  c.localize_turn_rate = 0.8;
+  return c;
 }
 
 sensing::ScanParams pico_scan_params() {

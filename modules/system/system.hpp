@@ -37,6 +37,14 @@ safety::SafetyParams pico_safety_params();
 // which is open space, not a broken laser; a scan needs only a few returns to be usable.
 sensing::ScanParams pico_scan_params();
 
+// The hospital mission's defaults for PICO: turning at 0.8 rad/s while localizing shows the laser
+// the whole start area within 4 s (at 0.4 rad/s a start facing a wall took 6 s to converge).
+mission::HospitalConfig pico_hospital_config();
+
+// Control's defaults for PICO: the local planner keeps 8 cm from every laser point, so that laser
+// noise (about 1 cm) and objects that move toward the robot leave the true clearance above 5 cm.
+nodes::ControlNodeConfig pico_control_config();
+
 // Every module's parameters, as the configuration file sets them.
 struct Parameters {
   TaskSpecs tasks;
@@ -47,9 +55,9 @@ struct Parameters {
   localization::LocalizationParams localization;
   obstacles::TrackerParams tracker;
   mission::EscapeConfig escape;
-  mission::HospitalConfig hospital;
+  mission::HospitalConfig hospital = pico_hospital_config();
   nodes::PlanningNodeConfig planning;
-  nodes::ControlNodeConfig control;
+  nodes::ControlNodeConfig control = pico_control_config();
 };
 
 struct RunOptions {

@@ -33,13 +33,13 @@ picopilot_cli_test(version 0 "picopilot 0.1.0" ARGS --version)
 picopilot_cli_test(demo_lockstep 0 "t=1.0s.*t=2.0s.*demo_scan +80 lockstep +61 +0 +0.*scans 61 published, 61 received, 0 missed"
                    ARGS demo --lockstep --duration 2 ROUDI)
 picopilot_cli_test(demo_realtime 0 "health \\(.*demo_scan.*demo_fast.*demo_consume.*health.*0 missed"
-                   ARGS --duration 1 ROUDI)
+                   ARGS demo --duration 1 ROUDI)
 picopilot_cli_test(external_without_roudi 1 "no iceoryx RouDi is running on this machine"
-                   ARGS --bus external ROUDI)
+                   ARGS demo --bus external ROUDI)
 # Ctrl-C: the demo stops cleanly, prints the health table and exits 0.
 add_test(NAME app_cli.ctrl_c
          COMMAND ${CMAKE_COMMAND}
-                 "-DCOMMAND=timeout;--preserve-status;-s;INT;2;$<TARGET_FILE:picopilot>;--duration;0"
+                 "-DCOMMAND=timeout;--preserve-status;-s;INT;2;$<TARGET_FILE:picopilot>;demo;--duration;0"
                  -DEXPECT_RC=0 "-DEXPECT_REGEX=until Ctrl-C.*health \\(.*demo_consume.*stopped by signal"
                  -DWORKDIR=${PICOPILOT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
 set_tests_properties(app_cli.ctrl_c PROPERTIES RESOURCE_LOCK roudi)

@@ -1,5 +1,6 @@
 // The hospital challenge end to end in lockstep: all 7 cabinets in a shuffled order around 3 boxes,
-// 2 moving objects and a door that closes mid-run, for 20 seeds, judged by the referee.
+// 2 moving objects and a door that closes mid-run, for 20 seeds, judged by the referee, which
+// also measures the localization error against the truth.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -43,5 +44,11 @@ TEST_CASE("hospital: 20 seeds, all 7 cabinets in a shuffled order, boxes, actors
     }
     CHECK(r.longest_idle_s <= 25.0);
     CHECK(r.mission_done_t <= 600.0);
+    // Localization against the truth, with the simulator's wheel drift on (issue 5's bar).
+    CHECK(r.localization.converged);
+    CHECK(r.localization.convergence_time_s <= 5.0);
+    CHECK(r.localization.rmse_m <= 0.03);
+    CHECK(r.localization.max_err_m <= 0.10);
+    CHECK(r.localization.rmse_heading_rad <= kPi / 180.0);
   }
 }
