@@ -1,5 +1,5 @@
 # End-to-end runs of shipped scenarios in lockstep (one embedded RouDi per binary).
 picopilot_add_test(system_tests
-  SOURCES system_fixture.cpp drive_test.cpp escape_test.cpp hospital_test.cpp
+  SOURCES system_fixture.cpp drive_test.cpp escape_test.cpp hospital_test.cpp determinism_test.cpp
   LIBS picopilot_system picopilot_scenario picopilot_map
   ROUDI)
