@@ -1,9 +1,26 @@
 // TeleopNode: requests the command from the first cycle for duration_s, then zero (bar injected faults).
 #include "nodes/teleop_node.hpp"
 
+#include <limits>
+
 #include "msgs/topics.hpp"
 
 namespace pp::nodes {
+
+TeleopCommand with_controller_faults(TeleopCommand command,
+                                     const std::vector<scenario::Fault>& faults) {
+  for (const scenario::Fault& f : faults) {
+    if (f.kind == scenario::FaultKind::controller_stall) {
+      command.stall_from_s = f.from_s;
+      command.stall_to_s = f.to_s;
+    } else if (f.kind == scenario::FaultKind::absurd_command) {
+      command.absurd_from_s = f.from_s;
+      command.absurd_to_s = f.to_s;
+      command.absurd_vx = f.magnitude != 0.0 ? f.magnitude : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  return command;
+}
 
 TeleopNode::TeleopNode(rt::Bus& bus, rt::TaskSpec spec, TeleopCommand command)
     : rt::Task(std::move(spec)), pub_(bus, topics::kCommandRequest), command_(command) {}

@@ -2,8 +2,11 @@
 // base) for a given time, then zero. Used by `picopilot drive` and the safety tests.
 #pragma once
 
+#include <vector>
+
 #include "rt/bus.hpp"
 #include "rt/task.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pp::nodes {
 
@@ -20,6 +23,12 @@ struct TeleopCommand {
   double absurd_to_s = -1.0;
   double absurd_vx = 0.0;
 };
+
+// The command with the scenario's controller faults, which the simulator cannot inject, as its
+// fault windows: controller_stall [from_s, to_s) stops publishing; absurd_command [from_s, to_s)
+// requests vx = magnitude, or NaN when the magnitude is 0. The last fault of a kind wins.
+TeleopCommand with_controller_faults(TeleopCommand command,
+                                     const std::vector<scenario::Fault>& faults);
 
 class TeleopNode final : public rt::Task {
  public:

@@ -151,7 +151,8 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
       safety_params.watched_threads = {specs.localization.name};
       if (options.teleop) {
         safety_params.watched_threads.push_back(specs.teleop.name);
-        g.teleop = std::make_unique<nodes::TeleopNode>(bus, specs.teleop, *options.teleop);
+        g.teleop = std::make_unique<nodes::TeleopNode>(
+            bus, specs.teleop, nodes::with_controller_faults(*options.teleop, scenario.faults));
       }
       if (!scenario.random_start) localization_map.start_area = square_around(scenario.start, 0.15);
     }

@@ -2,7 +2,8 @@
 // (drive_wall.yaml) while the fault happens. Each asserts, from ground truth, no contact and at
 // least 5 cm of clearance, and, from the SafetyStatus stream, that the monitor named the fault.
 // Sensor and world faults come from the scenario's `faults:` list (the simulator injects them);
-// controller faults (stall, absurd or NaN requests) from the teleop request's fault windows.
+// controller faults (controller_stall, absurd_command) in the same list become the teleop
+// request's fault windows (nodes::with_controller_faults).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -140,11 +141,10 @@ namespace {
 // command, -> base still (s).
 struct StallFigures { double detect, zero, still; };
 StallFigures check_stall(const system::Parameters& parameters, double command_max_age) {
-  nodes::TeleopCommand teleop = kForward;
-  teleop.stall_from_s = kFault;
-  teleop.stall_to_s = kFault + 0.6;
-  const test::Observed o = test::run_drive("drive_wall.yaml", teleop, {}, system::Clocking::lockstep,
-                                           parameters);
+  const test::Observed o = test::run_drive(
+      "drive_wall.yaml", kForward,
+      [](scenario::Scenario& s) { s.faults = {test::fault(FaultKind::controller_stall, kFault, kFault + 0.6)}; },
+      system::Clocking::lockstep, parameters);
   print("controller stall", o);
   check_safe(o);
   check_stops_at_wall(o);
@@ -186,18 +186,34 @@ TEST_CASE("fault: an absurd request of 50 m/s is refused, not clipped (command_i
   CHECK(o.report.max_speed_mps < 0.01);
 }
 
-TEST_CASE("fault: a NaN request while driving stops the robot (command_invalid)") {
-  nodes::TeleopCommand teleop = kForward;
-  teleop.absurd_from_s = kFault;
-  teleop.absurd_to_s = kFault + 0.5;
-  teleop.absurd_vx = std::numeric_limits<double>::quiet_NaN();
-  const test::Observed o = drive_with({}, teleop);
+void check_nan_request(const test::Observed& o) {
   print("NaN request", o);
   check_safe(o);
   check_stops_at_wall(o);
   check_reason(o, SafetyReason::command_invalid, 0.05 + kCycle);  // the next teleop request
   const double detected = o.first_fault_after(SafetyReason::command_invalid, kFault);
   CHECK(o.first_zero_command_after(detected) - detected <= kSpeed / 2.0 + kCycle);
+}
+
+TEST_CASE("fault: a NaN request while driving stops the robot (command_invalid)") {
+  // absurd_command with magnitude 0: NaN.
+  check_nan_request(drive_with({test::fault(FaultKind::absurd_command, kFault, kFault + 0.5)}));
+}
+
+TEST_CASE("fault: a NaN request set on the teleop command directly stops the robot the same way") {
+  nodes::TeleopCommand teleop = kForward;
+  teleop.absurd_from_s = kFault;
+  teleop.absurd_to_s = kFault + 0.5;
+  teleop.absurd_vx = std::numeric_limits<double>::quiet_NaN();
+  check_nan_request(drive_with({}, teleop));
+}
+
+TEST_CASE("fault: an absurd request of 50 m/s while driving stops the robot (command_invalid)") {
+  const test::Observed o = drive_with({test::fault(FaultKind::absurd_command, kFault, kFault + 0.5, 50.0)});
+  print("absurd 50 m/s while driving", o);
+  check_safe(o);
+  check_stops_at_wall(o);
+  check_reason(o, SafetyReason::command_invalid, 0.05 + kCycle);
 }
 
 TEST_CASE("fault: a person stepping in 0.3 m in front of the robot: it stops at 5 cm or more") {
