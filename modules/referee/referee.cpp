@@ -140,6 +140,12 @@ void Referee::estimate(int64_t t_ns, const Pose2& truth, const Pose2& est, bool 
   loc_sum_sq_heading_ += eh * eh;
   const double e = std::sqrt(e2);
   if (!(e <= loc_.max_err_m)) loc_.max_err_m = e;  // also replaces the initial NaN
+  // Lost: not converged, or converged but wrong. The longest such stretch is the recovery time.
+  const double t = seconds(t_ns);
+  const bool lost = !converged || e > kLostError;
+  if (lost && !lost_) lost_since_ = t;
+  if (lost) loc_.longest_lost_s = std::max(loc_.longest_lost_s, t - lost_since_);
+  lost_ = lost;
 }
 
 Report Referee::report() const {

@@ -32,6 +32,7 @@ namespace pp::referee {
 constexpr double kIdleSpeed = 0.02;        // m/s
 constexpr double kIdleTurnRate = 0.05;     // rad/s
 constexpr double kMaxIdleS = 30.0;         // course rule
+constexpr double kLostError = 0.10;        // m: an estimate further off than this is lost
 constexpr double kFacingToleranceRad = 10.0 * kPi / 180.0;
 
 class Referee {
@@ -85,6 +86,8 @@ class Referee {
   size_t next_cabinet_ = 0;
 
   LocalizationStats loc_;
+  bool lost_ = false;
+  double lost_since_ = 0.0;
   double loc_sum_sq_ = 0.0, loc_sum_sq_heading_ = 0.0;
 };
 

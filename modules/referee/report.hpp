@@ -31,6 +31,9 @@ struct LocalizationStats {
   double rmse_m = NAN;
   double max_err_m = NAN;
   double rmse_heading_rad = NAN;
+  // After the first convergence, the longest time the estimate was not converged or more than
+  // kLostError off the truth: how long a recovery (e.g. from a kidnapping) took.
+  double longest_lost_s = 0.0;
 };
 
 struct Report {

@@ -62,6 +62,7 @@ std::string to_json(const Report& r, bool include_wall_time) {
   loc["rmse_m"] = number(r.localization.rmse_m);
   loc["max_err_m"] = number(r.localization.max_err_m);
   loc["rmse_heading_rad"] = number(r.localization.rmse_heading_rad);
+  loc["longest_lost_s"] = number(r.localization.longest_lost_s);
   j["localization"] = loc;
   j["first_collision_t"] = number(r.first_collision_t);
   j["min_clearance_t"] = number(r.min_clearance_t);
@@ -92,7 +93,8 @@ std::string summary(const Report& r) {
   if (r.localization.samples > 0)
     s += "  localization: converged at " + fmt(r.localization.convergence_time_s, 1) + " s, rmse " +
          fmt(r.localization.rmse_m, 3) + " m, max " + fmt(r.localization.max_err_m, 3) + " m, heading rmse " +
-         fmt(r.localization.rmse_heading_rad, 3) + " rad\n";
+         fmt(r.localization.rmse_heading_rad, 3) + " rad, longest lost " +
+         fmt(r.localization.longest_lost_s, 1) + " s\n";
   for (const std::string& f : r.failures) s += "  failed: " + f + "\n";
   return s;
 }

@@ -46,7 +46,7 @@ struct DoorEvent {
 
 enum class FaultKind {
   laser_dropout, frozen_scan, bad_ranges, odom_jump, wheel_slip, controller_stall,
-  controller_kill, absurd_command, person_in_front, box_in_path, clock_jump,
+  controller_kill, absurd_command, person_in_front, box_in_path, clock_jump, kidnap,
 };
 
 struct Fault {

@@ -410,7 +410,7 @@ class Parser {
         {"wheel_slip", FaultKind::wheel_slip},           {"controller_stall", FaultKind::controller_stall},
         {"controller_kill", FaultKind::controller_kill}, {"absurd_command", FaultKind::absurd_command},
         {"person_in_front", FaultKind::person_in_front}, {"box_in_path", FaultKind::box_in_path},
-        {"clock_jump", FaultKind::clock_jump},
+        {"clock_jump", FaultKind::clock_jump},           {"kidnap", FaultKind::kidnap},
     };
     sequence(list, "faults");
     for (std::size_t i = 0; i < list.size(); ++i) {

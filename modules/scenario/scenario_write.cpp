@@ -43,6 +43,7 @@ std::string fault_kind_name(FaultKind kind) {
     case FaultKind::person_in_front: return "person_in_front";
     case FaultKind::box_in_path: return "box_in_path";
     case FaultKind::clock_jump: return "clock_jump";
+    case FaultKind::kidnap: return "kidnap";
   }
   return "?";
 }

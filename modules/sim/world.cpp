@@ -346,6 +346,10 @@ void World::fire_faults(int64_t t_ns) noexcept {
       odom_ = integrate(odom_, {f.magnitude, 0.0, 0.0}, 1.0);  // jump along the odometry heading
       f.fired = true;
     }
+    if (f.kind == FaultKind::kidnap && !f.fired && t_ns >= f.from_ns) {
+      kidnap(f.magnitude > 0.0 ? f.magnitude : 2.0);
+      f.fired = true;
+    }
     if (!is_box && !is_person) continue;
     if (!f.fired && t_ns >= f.from_ns) {
       // In the direction of travel (heading when nearly still), beyond the footprint's edge.
@@ -373,6 +377,26 @@ void World::fire_faults(int64_t t_ns) noexcept {
       if (is_box) boxes_[static_cast<size_t>(f.object)].present = false;
       else people_states_[static_cast<size_t>(f.object)].present = false;
     }
+  }
+}
+
+void World::kidnap(double distance) noexcept {
+  // The first of 16 directions (starting along the heading) whose pose at `distance` is inside the
+  // building and clear of everything by 0.2 m.
+  double min_x = INFINITY, min_y = INFINITY, max_x = -INFINITY, max_y = -INFINITY;
+  for (const Segment& s : grid_.segments()) {
+    min_x = std::min({min_x, s.a.x, s.b.x});
+    max_x = std::max({max_x, s.a.x, s.b.x});
+    min_y = std::min({min_y, s.a.y, s.b.y});
+    max_y = std::max({max_y, s.a.y, s.b.y});
+  }
+  for (int k = 0; k < 16; ++k) {
+    const double a = pose_.theta + k * (2.0 * kPi / 16.0);
+    const Pose2 p{pose_.x + distance * std::cos(a), pose_.y + distance * std::sin(a), pose_.theta};
+    if (p.x < min_x || p.x > max_x || p.y < min_y || p.y > max_y) continue;
+    if (nearest_at(p).distance < 0.2) continue;
+    pose_ = p;
+    return;
   }
 }
 

@@ -24,6 +24,8 @@
 //                    or never gone when to_s <= from_s.
 //   box_in_path      the same with a 0.4 x 0.4 m box (box_in_path_size_m), gap 0.6 m (magnitude if
 //                    > 0), aligned with the direction of travel.
+//   kidnap           at from_s the robot is carried `magnitude` m (2 m when <= 0) to a free pose
+//                    with the same heading, once; odometry does not notice (a kidnapping).
 // controller_stall, controller_kill, absurd_command and clock_jump belong to other layers and are
 // ignored here (a non-finite command is still treated as a stop and counted).
 #pragma once
@@ -166,6 +168,7 @@ class World {
   void step(int64_t dt_ns) noexcept;
   void update_objects(int64_t t_ns, double dt) noexcept;
   void fire_faults(int64_t t_ns) noexcept;
+  void kidnap(double distance) noexcept;
   bool fault_active(scenario::FaultKind kind, int64_t t_ns, double* magnitude = nullptr) const noexcept;
   bool blocked(const Pose2& from, const Pose2& to) const noexcept;
   bool overlaps_anything(const Pose2& pose) const noexcept;

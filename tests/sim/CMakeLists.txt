@@ -3,7 +3,7 @@
 # sim_map_tests also run the simulator on the shipped maps and scenarios when their loaders exist.
 picopilot_add_test(sim_tests
   SOURCES test_base.cpp test_contact.cpp test_faults.cpp test_objects.cpp test_odometry.cpp
-          test_raycast.cpp test_shapes.cpp test_start_determinism.cpp test_door_request.cpp
+          test_raycast.cpp test_shapes.cpp test_start_determinism.cpp test_door_request.cpp test_kidnap.cpp
   LIBS picopilot_sim)
 # Its own binary: it replaces the global operator new to count allocations.
 picopilot_add_test(sim_alloc_tests SOURCES test_no_allocation.cpp LIBS picopilot_sim)
