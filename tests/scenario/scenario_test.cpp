@@ -290,7 +290,7 @@ TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
     CHECK(error_of(with("faults", "faults: [{kind: gremlins, from_s: 1}]")) ==
           "x.yaml: key 'faults[0].kind': unknown fault 'gremlins' (known: laser_dropout, frozen_scan, bad_ranges, "
           "odom_jump, wheel_slip, controller_stall, controller_kill, absurd_command, person_in_front, box_in_path, "
-          "clock_jump)");
+          "clock_jump, kidnap)");
   }
   SECTION("fault ending before it starts") {
     CHECK(error_of(with("faults", "faults: [{kind: frozen_scan, from_s: 5, to_s: 4}]")) ==
