@@ -1,6 +1,7 @@
 # The hospital challenge at full difficulty: all 7 cabinets, 3 unknown boxes, 2 moving objects
-# shuttling across the hallway and room R2, and R2's south door (6) closing at 40 s, on the route
-# to cabinet 6 from the hallway. The end-to-end test runs it with 20 seeds and shuffled orders.
+# shuttling across the hallway and room R2, and R2's south door (6), the short way from the
+# hallway to cabinet 6, shutting in front of the robot the first time it comes within 1.2 m of it.
+# The end-to-end test runs it with 20 seeds and shuffled orders.
 map: ../hospital.json
 mission: hospital
 cabinets: [4, 0, 6, 2, 5, 1, 3]
@@ -17,4 +18,4 @@ actors:
   - {length: 0.3, width: 0.3, velocity: 0.4, trigger_radius: 1.5, repeat: true,
      init_pose: [3.0, 3.0, 1.57], final_pose: [3.6, 3.0, 1.57]}
 doors:
-  - {index: 6, closed_from_s: 40.0}
+  - {index: 6, close_within_m: 1.2}

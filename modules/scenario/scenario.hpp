@@ -42,6 +42,9 @@ struct DoorEvent {
   std::optional<double> closed_from_s;  // closed from then on
   std::optional<double> open_from_s;    // open from then on (a door closed at start opens)
   bool closed_at_start = false;
+  // Closes for good the first time the robot's centre comes this close to the door: a door that
+  // shuts in front of a robot on its way through it.
+  std::optional<double> close_within_m;
 };
 
 enum class FaultKind {

@@ -376,7 +376,7 @@ class Parser {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string key = item("doors", i);
       const YAML::Node n = mapping(list[i], key);
-      require_keys(n, key, {"index", "closed_from_s", "open_from_s", "closed_at_start"});
+      require_keys(n, key, {"index", "closed_from_s", "open_from_s", "closed_at_start", "close_within_m"});
       if (!n["index"]) invalid(sub(key, "index"), "missing (the map's door number)");
       DoorEvent d;
       const long long index = integer(n["index"], sub(key, "index"));
@@ -393,8 +393,9 @@ class Parser {
       if (n["closed_from_s"]) d.closed_from_s = non_negative(n["closed_from_s"], sub(key, "closed_from_s"));
       if (n["open_from_s"]) d.open_from_s = non_negative(n["open_from_s"], sub(key, "open_from_s"));
       if (n["closed_at_start"]) d.closed_at_start = boolean(n["closed_at_start"], sub(key, "closed_at_start"));
-      if (!d.closed_from_s && !d.open_from_s && !d.closed_at_start) {
-        invalid(key, "does nothing (give closed_at_start: true, closed_from_s or open_from_s)");
+      if (n["close_within_m"]) d.close_within_m = non_negative(n["close_within_m"], sub(key, "close_within_m"));
+      if (!d.closed_from_s && !d.open_from_s && !d.closed_at_start && !d.close_within_m) {
+        invalid(key, "does nothing (give closed_at_start: true, closed_from_s, open_from_s or close_within_m)");
       }
       if (d.closed_from_s && d.open_from_s && *d.closed_from_s == *d.open_from_s) {
         invalid(key, "closed_from_s and open_from_s are both " + fmt(*d.closed_from_s));

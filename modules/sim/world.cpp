@@ -123,8 +123,11 @@ Result<bool> World::init(const map::Map& map, const scenario::Scenario& scenario
     d.centre = c;
     for (const Segment& s : d.sides) d.radius = std::max({d.radius, norm(s.a - c), norm(s.b - c)});
     std::vector<scenario::DoorEvent> events;
-    for (const auto& e : scenario.doors)
-      if (e.index == static_cast<int>(i)) events.push_back(e);
+    for (const auto& e : scenario.doors) {
+      if (e.index != static_cast<int>(i)) continue;
+      events.push_back(e);
+      if (e.close_within_m) d.close_within_m = *e.close_within_m;
+    }
     d.schedule = DoorSchedule(events);
     d.closed = d.schedule.closed_at(0);
     doors_.push_back(std::move(d));
@@ -328,7 +331,10 @@ void World::step(int64_t dt_ns) noexcept {
 }
 
 void World::update_objects(int64_t t_ns, double dt) noexcept {
-  for (Door& d : doors_) d.closed = !d.opened_on_request && d.schedule.closed_at(t_ns);
+  for (Door& d : doors_) {
+    if (d.close_within_m > 0.0 && norm(d.centre - position(pose_)) <= d.close_within_m) d.shut_by_approach = true;
+    d.closed = !d.opened_on_request && (d.shut_by_approach || d.schedule.closed_at(t_ns));
+  }
   for (size_t i = 0; i < actors_.size(); ++i) {
     actors_[i].step(position(pose_), t_ns, dt);
     actor_states_[i] = ActorState{actors_[i].rect(), actors_[i].triggered(), actors_[i].paused(), actors_[i].finished(),

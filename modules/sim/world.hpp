@@ -154,6 +154,8 @@ class World {
     DoorSchedule schedule;
     bool closed = false;
     bool opened_on_request = false;  // request_open_door: open for good
+    double close_within_m = -1.0;    // > 0: closes for good once the robot comes this close
+    bool shut_by_approach = false;
   };
   struct FaultWindow {
     scenario::FaultKind kind;

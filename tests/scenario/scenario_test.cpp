@@ -280,7 +280,7 @@ TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
   }
   SECTION("door entry without effect") {
     CHECK(error_of(with("doors", "doors: [{index: 1}]")) ==
-          "x.yaml: key 'doors[0]': does nothing (give closed_at_start: true, closed_from_s or open_from_s)");
+          "x.yaml: key 'doors[0]': does nothing (give closed_at_start: true, closed_from_s, open_from_s or close_within_m)");
   }
   SECTION("door negative time") {
     CHECK(error_of(with("doors", "doors: [{index: 1, closed_from_s: -1}]")) ==

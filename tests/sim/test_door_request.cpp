@@ -62,3 +62,32 @@ TEST_CASE("door request: from the far side, and the door stays open", "[sim][doo
   CHECK(w.request_open_door({0.45, 2.11, 0.0}));
   CHECK_FALSE(w.door_closed(1));
 }
+
+TEST_CASE("a door set to close on approach shuts once the robot comes within reach, for good",
+          "[sim][doors]") {
+  const map::Map m = MapBuilder()
+                         .room(-5, -5, 5, 5)
+                         .door({{2.0, -0.5}, {2.05, -0.5}, {2.05, 0.5}, {2.0, 0.5}})
+                         .build();
+  scenario::Scenario sc = drive_scenario();
+  scenario::DoorEvent e;
+  e.index = 0;
+  e.close_within_m = 1.0;
+  sc.doors = {e};
+  World w = make_world(m, sc);
+  REQUIRE_FALSE(w.door_closed(0));
+  // Drive towards the door at 0.5 m/s: its centre (2.025, 0) is 1 m away once x = 1.025.
+  for (int64_t t = 0; t <= 2'600'000'000; t += 10'000'000) {
+    w.command(0.5, 0.0, 0.0, t);
+    w.advance_to(t);
+    if (w.pose().x < 1.02) CHECK_FALSE(w.door_closed(0));
+    if (w.pose().x > 1.03) CHECK(w.door_closed(0));
+  }
+  REQUIRE(w.pose().x > 1.1);
+  for (int64_t t = 2'600'000'000; t <= 6'000'000'000; t += 10'000'000) {
+    w.command(-0.5, 0.0, 0.0, t);  // backing away: it stays shut
+    w.advance_to(t);
+  }
+  CHECK(w.pose().x < 0.5);
+  CHECK(w.door_closed(0));
+}

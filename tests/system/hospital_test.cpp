@@ -22,7 +22,7 @@ std::vector<int> shuffled(std::vector<int> v, uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("hospital: 20 seeds, all 7 cabinets in a shuffled order, boxes, actors, a closing door") {
+TEST_CASE("hospital: 20 seeds, all 7 cabinets in a shuffled order, boxes, actors, a door shutting on the route") {
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const std::vector<int> order = shuffled({0, 1, 2, 3, 4, 5, 6}, seed);
     const referee::Report r = test::run_file("hospital_full.yaml", std::nullopt, {}, [&](scenario::Scenario& s) {
