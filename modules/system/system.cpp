@@ -4,6 +4,10 @@
 // stop conditions.
 #include "system/system.hpp"
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -71,6 +75,17 @@ std::string title_of(const scenario::Scenario& s) {
 map::Polygon square_around(const Pose2& p, double h) {
   const Vec2 a{p.x - h, p.y - h}, b{p.x + h, p.y - h}, c{p.x + h, p.y + h}, d{p.x - h, p.y + h};
   return map::Polygon{{{a, b}, {b, c}, {c, d}, {d, a}}};
+}
+
+// Says `text` with espeak-ng if it is installed, without waiting for it (never required).
+void speak(const char* text) {
+  static const bool available = ::access("/usr/bin/espeak-ng", X_OK) == 0;
+  if (!available) return;
+  char* const argv[] = {const_cast<char*>("espeak-ng"), const_cast<char*>(text), nullptr};
+  pid_t pid = 0;
+  if (::posix_spawn(&pid, "/usr/bin/espeak-ng", nullptr, nullptr, argv, environ) == 0) {
+    std::thread([pid] { ::waitpid(pid, nullptr, 0); }).detach();
+  }
 }
 
 }  // namespace
@@ -196,7 +211,11 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   auto watch = [&](double t) {
     if (options.on_watch) options.on_watch(t);
     events.drain([&](const msgs::MissionEvent& e) {
-      if (e.kind == msgs::MissionEventKind::announcement) return;  // the simulator prints speech
+      if (e.kind == msgs::MissionEventKind::announcement) {
+        // The simulator prints the speech; in real time it is also spoken where espeak-ng exists.
+        if (options.clocking == Clocking::realtime) speak(e.text);
+        return;
+      }
       std::printf("[%7.2f s] %s\n", t, e.text);
       if (e.kind == msgs::MissionEventKind::success || e.kind == msgs::MissionEventKind::failure ||
           e.kind == msgs::MissionEventKind::ended) {
