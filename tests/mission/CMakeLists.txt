@@ -5,5 +5,5 @@ picopilot_add_test(mission_tests
   LIBS picopilot_mission picopilot_sensing picopilot_map)
 # Its own binary: it replaces the global operator new to count allocations inside step().
 picopilot_add_test(mission_no_allocation_tests
-  SOURCES mini_world.cpp no_allocation_test.cpp
+  SOURCES mini_world.cpp no_allocation_test.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   LIBS picopilot_mission picopilot_sensing picopilot_map)

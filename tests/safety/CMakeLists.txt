@@ -3,4 +3,4 @@ picopilot_add_test(picopilot_safety_geometry_tests SOURCES test_footprint_sweep.
 picopilot_add_test(picopilot_safety_tests
   SOURCES test_safety_limits.cpp test_safety_stop.cpp test_safety_watchdogs.cpp test_safety_parts.cpp
   LIBS picopilot_safety)
-picopilot_add_test(picopilot_safety_alloc_tests SOURCES test_safety_no_allocation.cpp LIBS picopilot_safety)
+picopilot_add_test(picopilot_safety_alloc_tests SOURCES test_safety_no_allocation.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/allocation_counter.cpp LIBS picopilot_safety)
