@@ -262,6 +262,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     if (!options.quiet) rt::print_health_table(std::cout, watched, executor.degraded());
   }
 
+  if (options.on_stopped) options.on_stopped(watched);
   if (options.after_stop) options.after_stop(bus);
 
   g.sim->set_wall_time_s(

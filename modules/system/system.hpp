@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/result.hpp"
 #include "localization/localization_params.hpp"
@@ -76,6 +77,10 @@ struct RunOptions {
   // Called on the main thread at every look at the run (each 0.1 s simulated in lockstep, 50 ms in
   // real time) with the run's time in s: tests drain their own subscribers here (tests/fault).
   std::function<void(double t)> on_watch;
+  // Called on the main thread once the clock stopped (before after_stop) with every task of the
+  // run, health included, while they still exist: their statistics (cycles, deadline misses,
+  // wake-up and execution histograms, scheduling) for callers that judge timing (tests/stress).
+  std::function<void(const std::vector<const rt::Task*>& tasks)> on_stopped;
   double settle_s = 1.5;                        // drive: keep running this long after the request
   std::string record_dir;                       // PNG (and video) of the run go here; empty: none
   bool video = false;
