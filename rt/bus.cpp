@@ -18,7 +18,9 @@
 #include <thread>
 
 #include "iceoryx_hoofs/log/logmanager.hpp"
+#include "iceoryx_hoofs/posix_wrapper/posix_access_rights.hpp"
 #include "iceoryx_posh/iceoryx_posh_config.hpp"
+#include "iceoryx_posh/internal/mepoo/segment_manager.hpp"
 #include "iceoryx_posh/internal/roudi/roudi.hpp"
 #include "iceoryx_posh/roudi/iceoryx_roudi_components.hpp"
 #include "iceoryx_posh/runtime/posh_runtime.hpp"
@@ -239,6 +241,20 @@ void Bus::settle() noexcept {
     std::this_thread::sleep_for(2 * std::chrono::milliseconds(iox::roudi::DISCOVERY_INTERVAL.toMilliseconds()) +
                                 std::chrono::milliseconds(20));
   }
+}
+
+std::optional<uint64_t> Bus::used_chunks() const {
+  if (!embedded_) return std::nullopt;
+  auto segments = embedded_->components->rouDiMemoryManager.segmentManager();
+  if (!segments.has_value()) return std::nullopt;
+  // Our one segment is the one this process's user writes (start() made it for its group).
+  auto info = (*segments)->getSegmentInformationWithWriteAccessForUser(
+      iox::posix::PosixUser::getUserOfCurrentProcess());
+  if (!info.m_memoryManager.has_value()) return std::nullopt;
+  const iox::mepoo::MemoryManager& memory = info.m_memoryManager->get();
+  uint64_t used = 0;
+  for (uint32_t i = 0; i < memory.getNumberOfMemPools(); ++i) used += memory.getMemPoolInfo(i).m_usedChunks;
+  return used;
 }
 
 bool wait_subscribed(const std::vector<const SubscriberBase*>& subscribers, int64_t timeout_ms) {

@@ -59,6 +59,12 @@ class Bus {
   // and subscribers call it from their destructors in embedded mode, where it is cheap.
   void settle() noexcept;
 
+  // Chunks in use now, summed over this bus's mempools (publishers' histories, subscriber queues,
+  // held samples, loans): with no port alive it is back to its value before the first one, so a
+  // soak can see leaked chunks. Embedded mode only (nullopt when RouDi runs in another process).
+  // Start-up and test code: not for real-time paths.
+  std::optional<uint64_t> used_chunks() const;
+
  private:
   struct Embedded;
   Bus(BusMode mode, std::string app_name);
