@@ -40,6 +40,11 @@ class Histogram {
   // [min(), max()]; p in [0, 100]. Exact for values below 64 ns, within 3.1 % above. 0 when empty.
   Nanos percentile(double p) const noexcept;
 
+  // Values counted in one bucket (for plots and exports of the whole distribution).
+  uint64_t bucket_count(std::size_t bucket) const noexcept {
+    return bucket < kBuckets ? buckets_[bucket].load(std::memory_order_relaxed) : 0;
+  }
+
   static std::size_t bucket_of(Nanos value) noexcept;
   static Nanos bucket_lower(std::size_t bucket) noexcept;
   static Nanos bucket_upper(std::size_t bucket) noexcept;  // inclusive

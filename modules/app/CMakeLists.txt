@@ -7,6 +7,6 @@ target_compile_definitions(picopilot_app_config PRIVATE PICOPILOT_SOURCE_DIR="${
 
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
 add_executable(picopilot main.cpp cli.cpp signals.cpp demo_tasks.cpp run_common.cpp ${command_sources})
-target_link_libraries(picopilot PRIVATE picopilot_app_config picopilot_rt picopilot_system)
+target_link_libraries(picopilot PRIVATE picopilot_app_config picopilot_rt picopilot_system picopilot_bench)
 target_compile_definitions(picopilot PRIVATE PICOPILOT_SOURCE_DIR="${PICOPILOT_SOURCE_DIR}")
 set_target_properties(picopilot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

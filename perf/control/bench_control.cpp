@@ -1,178 +1,19 @@
-// Times LocalPlanner::step on full 1000-beam scans in closed loop: a 1.5 m hallway with a 0.9 m door
-// into a room, a box and a person walking, driven from the hallway into the room to a goal facing a
-// cabinet; then a corridor 8 cm wider than the body on each side (the sweeps' worst case). Also times
-// RecoverySupervisor::step and ScanMemory::update. Reports wall and thread-CPU percentiles; never fails.
+// picopilot_bench_control: One local planner cycle in closed loop, and in a corridor 8 cm wider
+// than the body. Prints the table; the measurement is bench::run_control_cycle in modules/bench,
+// shared with `picopilot bench modules`. Reports, never fails.
+//   picopilot_bench_control [SAMPLES]
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <ctime>
-#include <vector>
+#include <cstdlib>
+#include <string>
 
-#include "control/local_planner.hpp"
-#include "control/recovery_supervisor.hpp"
-#include "control/scan_memory.hpp"
-#include "kinematic_world.hpp"
+#include "bench/module_cycles.hpp"
+#include "bench/report.hpp"
 
-using namespace pp;
-using namespace pp::control;
-using Clock = std::chrono::steady_clock;
-
-namespace {
-
-double cpu_ms() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-void report(const char* what, std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  auto pct = [&](double p) { return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))]; };
-  std::printf("%-36s n=%-6zu p50 %.3f ms  p99 %.3f ms  max %.3f ms\n", what, v.size(), pct(0.5), pct(0.99), v.back());
-}
-
-// Polyline path through the given points, 10 cm spacing.
-msgs::Path polyline(const std::vector<Pose2>& corners) {
-  msgs::Path p;
-  uint32_t n = 0;
-  for (size_t i = 0; i + 1 < corners.size(); ++i) {
-    const Vec2 a = position(corners[i]), b = position(corners[i + 1]);
-    const int k = std::max(1, static_cast<int>(norm(b - a) / 0.1));
-    const double h = std::atan2(b.y - a.y, b.x - a.x);
-    for (int j = 0; j < k && n < msgs::Path::kMaxPoses - 1; ++j) {
-      const Vec2 q = a + (static_cast<double>(j) / k) * (b - a);
-      p.poses[n++] = {q.x, q.y, h};
-    }
-  }
-  p.poses[n++] = corners.back();
-  p.count = n;
-  return p;
-}
-
-}  // namespace
-
-int main() {
-  testing::KinematicWorld world;
-  world.noise = 0.01;
-  // Hallway y in [-0.75, 0.75] along x in [0, 8]; a door (0.9 m) in the upper wall at x in [5, 5.9]
-  // into a room y in [0.75, 3.75]; a cabinet at the room's top wall.
-  world.walls = {{{0.0, -0.75}, {8.0, -0.75}}, {{0.0, 0.75}, {5.0, 0.75}}, {{5.9, 0.75}, {8.0, 0.75}},
-                 {{0.0, -0.75}, {0.0, 0.75}},  {{8.0, -0.75}, {8.0, 0.75}}, {{4.0, 0.75}, {4.0, 3.75}},
-                 {{8.0, 0.75}, {8.0, 3.75}},   {{4.0, 3.75}, {8.0, 3.75}},  {{5.25, 3.35}, {5.65, 3.35}},
-                 {{5.25, 3.35}, {5.25, 3.75}}, {{5.65, 3.35}, {5.65, 3.75}},
-                 {{2.5, -0.75}, {2.5, -0.45}}, {{2.5, -0.45}, {2.8, -0.45}}, {{2.8, -0.45}, {2.8, -0.75}}};
-  const Pose2 goal{5.45, 3.05, kPi / 2};
-  const msgs::Path path = polyline({{0.5, 0.0, 0.0}, {2.65, 0.1, 0.0}, {5.45, 0.0, 0.0}, {5.45, 1.2, kPi / 2},
-                                    {5.45, 2.6, kPi / 2}});
-  msgs::Obstacles obs;
-  obs.count = 1;
-  obs.items[0].length = obs.items[0].width = 0.4;
-  obs.items[0].dynamic = true;
-
-  LocalPlanner lp;
-  RecoverySupervisor rs;
-  ScanMemory memory;
-  msgs::LaserScan scan;
-  std::vector<double> wall, cpu, rs_cpu, mem_cpu;
-  static Vec2 pts[2048];
-  int arrived = 0, runs = 0;
-  for (int run = 0; run < 10; ++run) {
-    lp.reset();
-    lp.set_path(path);
-    rs.reset(0.0);
-    Pose2 pose{0.5, 0.0, 0.0};
-    Twist vel;
-    ++runs;
-    for (double t = 0.0; t < 60.0; t += 0.05) {
-      // The person walks the hallway towards the robot, then away (a shuttle).
-      const double phase = std::fmod(t * 0.4, 12.0);
-      obs.items[0].x = phase < 6.0 ? 7.5 - phase : 1.5 + (phase - 6.0);
-      obs.items[0].y = -0.35;
-      obs.items[0].vx = phase < 6.0 ? -0.4 : 0.4;
-      LocalInput in;
-      in.pose = pose;
-      in.velocity = vel;
-      in.goal = goal;
-      in.point_count = world.scan(pose, pts, 1024);
-      // The same returns as a scan message, for the memory.
-      scan.angle_min = robot::kLaserAngleMin;
-      scan.angle_increment = robot::kLaserAngleIncrement;
-      scan.range_min = 0.01f;
-      scan.range_max = 10.0f;
-      scan.count = robot::kLaserBeams;
-      for (int i = 0; i < robot::kLaserBeams; ++i) scan.ranges[i] = 0.0f;
-      for (uint32_t k = 0; k < in.point_count; ++k) {
-        const int i = static_cast<int>(std::lround((std::atan2(pts[k].y, pts[k].x) + 2.0) / robot::kLaserAngleIncrement));
-        if (i >= 0 && i < robot::kLaserBeams) scan.ranges[i] = static_cast<float>(norm(pts[k]));
-      }
-      const double m0 = cpu_ms();
-      memory.update(pose, scan, t);
-      memory.append_blind(pose, BlindSector{}, pts, &in.point_count, 2048);
-      mem_cpu.push_back(cpu_ms() - m0);
-      in.points = pts;
-      in.obstacles = &obs;
-      in.dt = 0.05;
-      const double c0 = cpu_ms();
-      const auto t0 = Clock::now();
-      const LocalOutput out = lp.step(in);
-      wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-      cpu.push_back(cpu_ms() - c0);
-      RecoveryInput ri;
-      ri.now_s = t;
-      ri.pose = pose;
-      ri.velocity = vel;
-      ri.local = out;
-      ri.points = pts;
-      ri.point_count = in.point_count;
-      const double c1 = cpu_ms();
-      const RecoveryOutput ro = rs.step(ri);
-      rs_cpu.push_back(cpu_ms() - c1);
-      vel = ro.override_command ? ro.cmd : out.cmd;
-      pose = testing::advance(pose, vel, 0.05);
-      if (out.status == LocalStatus::arrived) {
-        ++arrived;
-        break;
-      }
-    }
-  }
-  std::printf("closed-loop runs: %d, arrived: %d (hallway -> door -> cabinet, 1000 beams, 1 cm noise)\n", runs, arrived);
-  report("LocalPlanner::step (wall)", wall);
-  report("LocalPlanner::step (cpu)", cpu);
-  report("RecoverySupervisor::step (cpu)", rs_cpu);
-  std::printf("scan memory: %u points at the end\n", memory.size());
-  report("ScanMemory update + blind (cpu)", mem_cpu);
-
-  // Worst case for the sweeps: a corridor only 0.56 m wide (8 cm beside the body), where every
-  // trajectory runs close to the walls for its whole horizon.
-  {
-    testing::KinematicWorld narrow;
-    narrow.noise = 0.01;
-    narrow.walls = {{{-1.0, -0.28}, {8.0, -0.28}}, {{-1.0, 0.28}, {8.0, 0.28}}};
-    LocalPlanner lp2;
-    lp2.set_path(polyline({{0.0, 0.0, 0.0}, {6.0, 0.0, 0.0}}));
-    Pose2 pose;
-    Twist vel;
-    std::vector<double> w2, c2;
-    for (double t = 0.0; t < 30.0; t += 0.05) {
-      LocalInput in;
-      in.pose = pose;
-      in.velocity = vel;
-      in.goal = {6.0, 0.0, 0.0};
-      in.point_count = narrow.scan(pose, pts, 1024);
-      in.points = pts;
-      in.dt = 0.05;
-      const double c0 = cpu_ms();
-      const auto t0 = Clock::now();
-      const LocalOutput out = lp2.step(in);
-      w2.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-      c2.push_back(cpu_ms() - c0);
-      vel = out.cmd;
-      pose = testing::advance(pose, vel, 0.05);
-      if (out.status == LocalStatus::arrived) break;
-    }
-    std::printf("narrow corridor (8 cm each side): reached x = %.2f m\n", pose.x);
-    report("LocalPlanner::step narrow (wall)", w2);
-    report("LocalPlanner::step narrow (cpu)", c2);
-  }
+int main(int argc, char** argv) {
+  pp::bench::ModuleOptions o;
+  if (argc > 1) o.samples = static_cast<std::size_t>(std::max(1L, std::atol(argv[1])));
+  o.hospital_map = std::string(PICOPILOT_SOURCE_DIR) + "/maps/hospital.json";
+  pp::bench::print_section(stdout, pp::bench::run_control_cycle(o));
   return 0;
 }

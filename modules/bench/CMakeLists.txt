@@ -1,0 +1,25 @@
+# bench: the latency and compute-time benchmarks behind `picopilot bench` and perf/. Unlike the
+# other modules it runs threads and the bus (it measures them); it reports and never fails.
+# The localization and control cycles reuse those modules' test worlds (tests/localization,
+# tests/control), as their benchmarks always did.
+add_library(picopilot_bench STATIC
+  bus_latency.cpp
+  control_cycle.cpp
+  cyclictest.cpp
+  e2e_latency.cpp
+  localization_cycle.cpp
+  loop_latency.cpp
+  modules.cpp
+  planning_cycle.cpp
+  plot.cpp
+  realtime.cpp
+  report.cpp
+  safety_cycle.cpp
+  samples.cpp
+  synthetic_scans.cpp
+  ${PICOPILOT_SOURCE_DIR}/tests/localization/sim_fixture.cpp)
+target_include_directories(picopilot_bench PRIVATE ${OpenCV_INCLUDE_DIRS}
+  ${PICOPILOT_SOURCE_DIR}/tests/localization ${PICOPILOT_SOURCE_DIR}/tests/control)
+target_link_libraries(picopilot_bench
+  PUBLIC picopilot_rt picopilot_system nlohmann_json::nlohmann_json
+  PRIVATE ${OpenCV_LIBS})
