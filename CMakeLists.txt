@@ -27,6 +27,7 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 set(PICOPILOT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(rt)
+add_subdirectory(config)  # installed files: configuration, maps, systemd units
 # Each module folder holds its own CMakeLists.txt; target names are resolved at generate time,
 # so the (sorted) order of the folders does not matter.
 file(GLOB module_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS modules/*/CMakeLists.txt)

@@ -1,9 +1,8 @@
 // The list of sections and tasks picopilot reads, and the conversion to rt::TaskSpec.
 #include "app/app_config.hpp"
 
-#include <sys/stat.h>
-
 #include "app/config_sections.hpp"
+#include "app/data_paths.hpp"
 
 namespace pp::app {
 
@@ -36,12 +35,7 @@ Result<AppConfig> load_app_config(const std::string& path) {
   return config::read_file<AppConfig>(path);
 }
 
-std::string default_config_path() {
-  const std::string local = "config/picopilot.yaml";
-  struct stat st {};
-  if (::stat(local.c_str(), &st) == 0) return local;
-  return std::string(PICOPILOT_SOURCE_DIR) + "/" + local;
-}
+std::string default_config_path() { return config_dir() + "/picopilot.yaml"; }
 
 rt::TaskSpec task_spec(const AppConfig& config, const std::string& name) {
   const config::ThreadParams* p = config.threads.find(name);

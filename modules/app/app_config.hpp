@@ -34,7 +34,8 @@ void read_section(config::Node& root, AppConfig& config);
 
 // Reads and validates the file; the Error names file, line, key and allowed values.
 Result<AppConfig> load_app_config(const std::string& path);
-// config/picopilot.yaml in the current directory if it exists, else the one in the source tree.
+// config/picopilot.yaml in the current directory if it exists, else the installed or the source
+// tree's (data_paths.hpp).
 std::string default_config_path();
 // The task's timing contract from its "threads" entry (name must be one of thread_names()).
 rt::TaskSpec task_spec(const AppConfig& config, const std::string& name);

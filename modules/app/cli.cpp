@@ -133,7 +133,7 @@ const std::vector<OptionSpec>& common_options() {
   static const std::vector<OptionSpec> options = {
       {"--config", "FILE",
        "configuration file (default: config/picopilot.yaml in the current directory, else the "
-       "source tree's)",
+       "installed one (<prefix>/etc/picopilot, /etc/picopilot for /usr), else the source tree's)",
        {}},
       {"--bus", "MODE",
        "embedded: RouDi inside picopilot; external: connect to an iox-roudi started with "
