@@ -1,5 +1,5 @@
 # rt: the runtime (clocks, tasks, executors, histograms, logging, health) and the iceoryx bus.
-# The only place with threads and iceoryx; modules stay plain C++.
+# The only place with threads, iceoryx and systemd; modules stay plain C++.
 add_library(picopilot_rt
   bus.cpp
   clock.cpp
@@ -8,9 +8,10 @@ add_library(picopilot_rt
   lockstep_executor.cpp
   log.cpp
   realtime_executor.cpp
+  service_notify.cpp
   task.cpp
 )
 target_include_directories(picopilot_rt PUBLIC ${PICOPILOT_SOURCE_DIR})
 target_link_libraries(picopilot_rt
   PUBLIC picopilot_msgs iceoryx_posh::iceoryx_posh iceoryx_hoofs::iceoryx_hoofs Threads::Threads
-  PRIVATE iceoryx_posh::iceoryx_posh_roudi)
+  PRIVATE iceoryx_posh::iceoryx_posh_roudi PkgConfig::SYSTEMD)
