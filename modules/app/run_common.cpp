@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "app/app_config.hpp"
+#include "app/data_paths.hpp"
 #include "app/signals.hpp"
 #include "map/map.hpp"
 #include "referee/report_json.hpp"
@@ -27,10 +28,20 @@ std::vector<OptionSpec> run_options() {
   };
 }
 
-std::string maps_dir() {
-  if (std::filesystem::is_directory("maps")) return std::filesystem::absolute("maps").string();
-  return std::string(PICOPILOT_SOURCE_DIR) + "/maps";
+std::vector<OptionSpec> realtime_run_options() {
+  std::vector<OptionSpec> o;
+  for (const OptionSpec& r : run_options()) {
+    if (r.name == "--lockstep") continue;
+    if (r.name == "--realtime") {
+      o.push_back({r.name, "", "real clock, every task on its own thread (the default, and the only clock here)", {}});
+      continue;
+    }
+    o.push_back(r);
+  }
+  return o;
 }
+
+std::string maps_dir() { return data_dir() + "/maps"; }
 
 Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string& path) {
   auto s = scenario::load_scenario(path, maps_dir());
@@ -65,8 +76,10 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
   // `options` holds the subcommand's defaults; the flags given override them.
   if (args.flag("--realtime")) options.clocking = system::Clocking::realtime;
   if (args.flag("--lockstep")) options.clocking = system::Clocking::lockstep;
-  // A program outside picopilot (picopilot sim) runs on the real clock: lockstep cannot pace it.
-  if (options.external_controller) options.clocking = system::Clocking::realtime;
+  // A program outside picopilot (picopilot sim) runs on the real clock: lockstep cannot pace it;
+  // nor can it pace the other process of the two-process setup.
+  const bool split = options.part != system::Part::all;
+  if (options.external_controller || split) options.clocking = system::Clocking::realtime;
   options.record_dir = args.value_or("--record", options.record_dir);
   options.video = args.flag("--video");
   options.view = options.view || args.flag("--view");
@@ -75,7 +88,15 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
     std::fprintf(stderr, "picopilot %s: --video needs --record DIR\n", args.command().c_str());
     return kExitUsage;
   }
-  const auto mode = rt::parse_bus_mode(args.value_or("--bus", config->bus.mode));
+  auto mode = rt::parse_bus_mode(args.value_or("--bus", config->bus.mode));
+  if (split && *mode == rt::BusMode::embedded) {
+    if (args.value("--bus")) {
+      std::fprintf(stderr, "picopilot %s: runs beside another process and needs --bus external\n",
+                   args.command().c_str());
+      return kExitUsage;
+    }
+    mode = rt::BusMode::external;
+  }
 
   install_stop_handlers();
   std::thread stop_watch([] {
@@ -85,7 +106,7 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
   stop_watch.detach();
 
   rt::Logger::global().start();
-  auto bus = rt::Bus::start(*mode, "picopilot");
+  auto bus = rt::Bus::start(*mode, split ? "picopilot-" + args.command() : "picopilot");
   if (!bus) {
     std::fprintf(stderr, "picopilot: %s\n", bus.error().c_str());
     rt::Logger::global().stop();
@@ -101,6 +122,12 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
   if (!report) {
     std::fprintf(stderr, "picopilot: %s\n", report.error().c_str());
     return kExitUsage;
+  }
+  if (options.part == system::Part::controller) {
+    std::printf("\nmission %s (the referee runs in the safety process)\n",
+                report->success ? "succeeded" : "not completed");
+    if (stop_requested()) std::printf("stopped by signal\n");
+    return report->success ? kExitOk : kExitFailure;
   }
   std::printf("\n%s\n", referee::summary(*report).c_str());
   if (auto path = args.value("--report")) {

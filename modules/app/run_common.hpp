@@ -15,6 +15,8 @@ namespace pp::app {
 
 // --lockstep, --realtime, --report, --record, --video, --view, --seed, --quiet.
 std::vector<OptionSpec> run_options();
+// The same without --lockstep, for runs that can only use the real clock (sim, safety, controller).
+std::vector<OptionSpec> realtime_run_options();
 
 // The maps/ folder: next to the working directory's config/ if present, else the source tree's.
 std::string maps_dir();
@@ -24,7 +26,8 @@ Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string
 
 // Runs the scenario with the options given and prints the referee's summary. The map is the
 // scenario's map file unless `map` is given (a generated room). Returns the exit status:
-// 0 success, 1 the mission failed, 2 bad input.
+// 0 success, 1 the mission failed, 2 bad input. options.part other than all (the two-process
+// setup) connects to an external RouDi under the name picopilot-<command>.
 int run_and_judge(const Args& args, const scenario::Scenario& scenario,
                   system::RunOptions options, const map::Map* map = nullptr);
 

@@ -104,20 +104,6 @@ int run_sim(const Args& args) {
   return run_and_judge(args, *scenario, options);
 }
 
-// The common run options, but no --lockstep: an outside program runs on the real clock.
-std::vector<OptionSpec> sim_options() {
-  std::vector<OptionSpec> o;
-  for (const OptionSpec& r : run_options()) {
-    if (r.name == "--lockstep") continue;
-    if (r.name == "--realtime") {
-      o.push_back({r.name, "", "real clock, every task on its own thread (the default, and the only clock here)", {}});
-      continue;
-    }
-    o.push_back(r);
-  }
-  return o;
-}
-
 const bool registered = register_command({
     "sim",
     "simulate a scenario's world for an outside program (a course emc program) to drive",
@@ -131,7 +117,7 @@ const bool registered = register_command({
     "scenario's time_limit_s, or on Ctrl-C; then the program's IO::ok() turns false, it gets 3 s\n"
     "to let go of the bus, and the referee's verdict is printed (and written with --report).\n"
     "Exit status: 0 success, 1 the run failed (e.g. a collision), 2 bad input.",
-    sim_options(),
+    realtime_run_options(),
     "SCENARIO.yaml",
     run_sim,
 });

@@ -29,11 +29,18 @@
 #include "referee/report_json.hpp"
 #include "rt/executor.hpp"
 #include "rt/health.hpp"
+#include "rt/service_notify.hpp"
 
 namespace pp::system {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
+
+// Command-request watchdog for an outside program: course programs often loop at 10 Hz.
+constexpr double kExternalCommandMaxAge = 0.3;
+// A task counts as alive for systemd's watchdog while it started a cycle within two periods plus
+// this (the safety monitor's heartbeat_max_age is of the same size).
+constexpr rt::Nanos kLivenessGrace = rt::from_millis(250);
 
 const char* safety_state_name(msgs::SafetyState s) {
   switch (s) {
@@ -123,6 +130,10 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
                                      const Parameters& parameters, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   g_interrupted.store(false);
+  const bool base = options.part != Part::controller;        // simulator, safety, referee
+  const bool controller = options.part != Part::base;        // everything that decides
+  if (options.part != Part::all && options.clocking != Clocking::realtime)
+    return Error{"the base and controller processes run on the real clock only"};
 
   auto world = sim::World::create(map, scenario, parameters.sim);
   if (!world) return Error{scenario.source + ": " + world.error()};
@@ -145,11 +156,13 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     if (options.video) r.video_path = options.record_dir + "/run.avi";
     sim_options.record = r;
   }
-  g.sim = std::make_unique<nodes::SimNode>(bus, map, scenario, std::move(*world), sim_options);
+  if (base) g.sim = std::make_unique<nodes::SimNode>(bus, map, scenario, std::move(*world), sim_options);
 
   safety::SafetyParams safety_params = parameters.safety;
-  g.sensing = std::make_unique<nodes::SensingNode>(bus, specs.sensing, parameters.scan,
-                                                   parameters.odometry);
+  if (controller) {
+    g.sensing = std::make_unique<nodes::SensingNode>(bus, specs.sensing, parameters.scan,
+                                                     parameters.odometry);
+  }
   if (!options.teleop && !options.external_controller &&
       scenario.mission == scenario::Mission::escape) {
     // The escape room is solved from the laser alone: no map, no localization, no obstacle
@@ -157,7 +170,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     safety_params.watched_threads = {specs.escape.name, specs.sensing.name};
     mission::EscapeConfig escape = parameters.escape;
     if (options.escape_strategy) escape.strategy = *options.escape_strategy;
-    g.escape = std::make_unique<nodes::EscapeNode>(bus, specs.escape, escape);
+    if (controller) g.escape = std::make_unique<nodes::EscapeNode>(bus, specs.escape, escape);
   } else {
     // The safety monitor needs fresh Obstacles to allow more than 0.3 m/s. Teleop knows where the
     // robot starts (as an operator would tell it), so localization starts from a small area
@@ -166,29 +179,36 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
       safety_params.watched_threads = {specs.localization.name};
       if (options.teleop) {
         safety_params.watched_threads.push_back(specs.teleop.name);
-        g.teleop = std::make_unique<nodes::TeleopNode>(
+        if (controller) g.teleop = std::make_unique<nodes::TeleopNode>(
             bus, specs.teleop, nodes::with_controller_faults(*options.teleop, scenario.faults));
       }
       if (!scenario.random_start) localization_map.start_area = square_around(scenario.start, 0.15);
     }
-    g.localization = std::make_unique<nodes::LocalizationNode>(
-        bus, specs.localization, localization_map, parameters.localization);
-    g.obstacles = std::make_unique<nodes::ObstacleNode>(bus, specs.obstacles, map, parameters.scan,
-                                                        parameters.tracker);
+    if (controller) {
+      g.localization = std::make_unique<nodes::LocalizationNode>(
+          bus, specs.localization, localization_map, parameters.localization);
+      g.obstacles = std::make_unique<nodes::ObstacleNode>(bus, specs.obstacles, map,
+                                                          parameters.scan, parameters.tracker);
+    }
     if (!options.teleop && !options.external_controller &&
         scenario.mission == scenario::Mission::hospital) {
       auto mission = mission::HospitalMission::create(map, scenario.cabinets, parameters.hospital);
       if (!mission) return Error{scenario.source + ": " + mission.error()};
       safety_params.watched_threads = {specs.localization.name, specs.control.name, specs.mission.name};
-      g.planning = std::make_unique<nodes::PlanningNode>(bus, specs.planning, map, parameters.planning);
-      g.control = std::make_unique<nodes::ControlNode>(bus, specs.control, map, parameters.control);
-      g.hospital = std::make_unique<nodes::HospitalNode>(bus, specs.mission, std::move(*mission),
-                                                         parameters.scan);
+      if (controller) {
+        g.planning = std::make_unique<nodes::PlanningNode>(bus, specs.planning, map, parameters.planning);
+        g.control = std::make_unique<nodes::ControlNode>(bus, specs.control, map, parameters.control);
+        g.hospital = std::make_unique<nodes::HospitalNode>(bus, specs.mission, std::move(*mission),
+                                                           parameters.scan);
+      }
     }
   }
-  g.safety = std::make_unique<nodes::SafetyNode>(bus, specs.safety, safety_params);
+  // An outside program (an emc program) sends its base references at its own rate, often 10 Hz.
+  if (options.external_controller)
+    safety_params.command_max_age = std::max(safety_params.command_max_age, kExternalCommandMaxAge);
+  if (base) g.safety = std::make_unique<nodes::SafetyNode>(bus, specs.safety, safety_params);
 
-  g.tasks = {&g.sim->base_task(), &g.sim->sensor_task(), g.safety.get()};
+  if (base) g.tasks = {&g.sim->base_task(), &g.sim->sensor_task(), g.safety.get()};
   for (rt::Task* t : std::initializer_list<rt::Task*>{
            g.teleop.get(), g.escape.get(), g.sensing.get(), g.localization.get(), g.obstacles.get(),
            g.planning.get(), g.control.get(), g.hospital.get()}) {
@@ -206,6 +226,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
       options.teleop ? std::min(scenario.time_limit_s, options.teleop->duration_s + options.settle_s)
                      : scenario.time_limit_s;
   bool mission_over = false;
+  bool mission_succeeded = false;
   double next_progress = options.progress_period_s;
   // One look at the run from the main thread: events, progress, stop conditions.
   auto watch = [&](double t) {
@@ -220,15 +241,21 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
       if (e.kind == msgs::MissionEventKind::success || e.kind == msgs::MissionEventKind::failure ||
           e.kind == msgs::MissionEventKind::ended) {
         mission_over = true;
+        mission_succeeded = e.kind == msgs::MissionEventKind::success;
       }
     });
     safety_status.update();
     if (!options.quiet && t >= next_progress) {
       next_progress += options.progress_period_s;
-      const Pose2 p = g.sim->world().pose();
       const msgs::SafetyStatus* s = safety_status.latest();
-      std::printf("[%7.2f s] robot (%.2f, %.2f, %+.2f)  safety %s  clearance %.2f m\n", t, p.x, p.y,
-                  p.theta, s ? safety_state_name(s->state) : "-", s ? s->min_clearance : 0.0);
+      if (g.sim) {
+        const Pose2 p = g.sim->world().pose();
+        std::printf("[%7.2f s] robot (%.2f, %.2f, %+.2f)  safety %s  clearance %.2f m\n", t, p.x,
+                    p.y, p.theta, s ? safety_state_name(s->state) : "-", s ? s->min_clearance : 0.0);
+      } else {
+        std::printf("[%7.2f s] safety %s  clearance %.2f m\n", t,
+                    s ? safety_state_name(s->state) : "-", s ? s->min_clearance : 0.0);
+      }
     }
     std::fflush(stdout);
     return mission_over || t >= limit_s || g_interrupted.load();
@@ -250,13 +277,21 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   } else {
     rt::RealtimeExecutor executor;
     for (rt::Task* t : g.tasks) executor.add(*t);
+    const rt::TaskLiveness liveness(watched, kLivenessGrace);
     std::thread runner([&] { executor.run(); });
     const auto start = std::chrono::steady_clock::now();
+    bool ready = false;
     while (true) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (!ready && liveness.all_started()) {
+        ready = true;
+        rt::notify_ready();
+      }
+      if (ready) rt::notify_watchdog_if_alive(liveness, rt::monotonic_now());
       if (watch(t)) break;
     }
+    rt::notify_stopping();
     executor.request_stop();
     runner.join();
     if (!options.quiet) rt::print_health_table(std::cout, watched, executor.degraded());
@@ -265,6 +300,12 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   if (options.on_stopped) options.on_stopped(watched);
   if (options.after_stop) options.after_stop(bus);
 
+  if (!g.sim) {
+    referee::Report report;
+    report.mission = scenario::mission_name(scenario.mission);
+    report.success = mission_succeeded;
+    return report;
+  }
   g.sim->set_wall_time_s(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   referee::Report report = g.sim->report();

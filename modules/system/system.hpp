@@ -29,6 +29,13 @@ namespace pp::system {
 
 enum class Clocking { lockstep, realtime };
 
+// Which part of the node graph this process runs. `all`: everything in one process (the default).
+// The two-process setup of the robot computer (config/systemd) splits it so that a crash of the
+// controller cannot take the safety monitor down: `base` runs the base (the simulator), the
+// safety monitor and the referee; `controller` runs sensing, perception, planning, control and
+// the mission. Both need an external RouDi and the real clock.
+enum class Part { all, base, controller };
+
 // The safety monitor's defaults for PICO: the commanded limits sit 0.6 % below the robot's limits
 // because real wheels (and the simulated ones) turn up to 0.2 % faster than commanded per wheel,
 // and the limits hold for the true motion, not only for the command.
@@ -63,6 +70,7 @@ struct Parameters {
 
 struct RunOptions {
   Clocking clocking = Clocking::lockstep;
+  Part part = Part::all;
   std::optional<nodes::TeleopCommand> teleop;  // drive: this request instead of the controller
   // `picopilot sim`: no built-in controller; another process (an emc program) publishes
   // control/cmd. Perception still runs (the safety monitor needs Obstacles), localized from the
@@ -91,6 +99,9 @@ struct RunOptions {
 
 // Runs until the mission ends, the teleop request is over, the time limit, or interrupt(). The bus
 // is started once per process (iceoryx has one runtime per process) and may serve several runs.
+// In real time it tells systemd READY=1 once every task has run, and WATCHDOG=1 at every look while
+// every task keeps cycling (rt/service_notify.hpp; nothing happens outside a systemd service).
+// Part::controller has no referee: its report holds only the mission and whether it succeeded.
 Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& scenario,
                                      const map::Map& map,
                                      const Parameters& parameters, const RunOptions& options);
