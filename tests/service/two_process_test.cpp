@@ -1,0 +1,161 @@
+// The two-process setup as the systemd units run it (config/systemd): iox-roudi, `picopilot
+// safety` and `picopilot controller` as separate processes. The controller is killed (SIGKILL)
+// mid-drive: the safety process must begin the stop within 100 ms, brake without ever speeding
+// up again, and bring the base to rest; a new controller then runs the mission to success.
+// Times are the messages' own CLOCK_MONOTONIC stamps, compared with the moment of the kill.
+#include <signal.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+#include "child_process.hpp"
+#include "msgs/topics.hpp"
+#include "rt/bus.hpp"
+#include "safety/safety_params.hpp"
+
+namespace pp {
+namespace {
+
+using msgs::SafetyReason;
+using test::ChildProcess;
+
+constexpr const char* kScenario = PICOPILOT_SOURCE_DIR "/maps/scenarios/hospital_demo.yaml";
+constexpr double kDriving = 0.3;  // m/s of true speed at which the controller is killed
+
+double speed(double vx, double vy) { return std::hypot(vx, vy); }
+
+void sleep_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
+
+struct Stop {
+  double detect_s = -1;  // kill -> first status with command_stale or heartbeat_missed active
+  double zero_s = -1;    // kill -> first zero command
+  double rest_s = -1;    // kill -> true speed below 1 cm/s
+  bool monotonic = true; // the command never grew again after detection
+  double speed_at_kill = 0;
+};
+
+}  // namespace
+
+TEST_CASE("two processes: a killed controller stops the base within 100 ms and a new one completes the mission") {
+  REQUIRE_FALSE(rt::lock_holder(rt::roudi_lock_path()).has_value());
+  const std::string dir = std::filesystem::temp_directory_path().string() + "/picopilot_two_process_" +
+                          std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string report_path = dir + "/report.json";
+
+  ChildProcess roudi({"/usr/bin/iox-roudi", "-c", PICOPILOT_SOURCE_DIR "/config/roudi.toml"},
+                     dir + "/roudi.log");
+  REQUIRE(roudi.started());
+  for (int i = 0; i < 250 && !rt::lock_holder(rt::roudi_lock_path()); ++i) sleep_ms(20);
+  REQUIRE(rt::lock_holder(rt::roudi_lock_path()).has_value());
+
+  ChildProcess safety({PICOPILOT_EXE, "safety", kScenario, "--quiet", "--report", report_path},
+                      dir + "/safety.log");
+  REQUIRE(safety.started());
+  Stop stop;
+  {
+    auto bus = rt::Bus::start(rt::BusMode::external, "picopilot-test");
+    REQUIRE(bus);
+    rt::Subscriber<msgs::SafetyStatus> status(**bus, topics::kSafetyStatus, rt::QueueKind::queued, 512);
+    rt::Subscriber<msgs::GroundTruth> truth(**bus, topics::kGroundTruth, rt::QueueKind::queued, 512);
+    rt::Subscriber<msgs::MissionEvent> events(**bus, topics::kMissionEvent, rt::QueueKind::queued, 64);
+
+    auto controller = std::make_unique<ChildProcess>(
+        std::vector<std::string>{PICOPILOT_EXE, "controller", kScenario, "--quiet"}, dir + "/controller.log");
+    REQUIRE(controller->started());
+
+    // Until the robot drives at kDriving, before it reaches its first cabinet.
+    bool announced = false, driving = false;
+    for (int i = 0; i < 6000 && !driving; ++i) {  // at most 60 s
+      sleep_ms(10);
+      events.drain([&](const msgs::MissionEvent& e) {
+        if (e.kind == msgs::MissionEventKind::announcement) announced = true;
+      });
+      truth.drain([&](const msgs::GroundTruth& g) {
+        if (speed(g.vx, g.vy) >= kDriving) {
+          driving = true;
+          stop.speed_at_kill = speed(g.vx, g.vy);
+        }
+      });
+      status.drain([](const msgs::SafetyStatus&) {});
+      REQUIRE_FALSE(safety.wait(0).has_value());
+    }
+    INFO("controller log:\n" << controller->log_tail());
+    REQUIRE(driving);
+    REQUIRE_FALSE(announced);
+
+    const rt::Nanos kill_time = rt::monotonic_now();
+    controller->signal(SIGKILL);
+    REQUIRE(controller->wait(5.0) == std::optional<int>(-SIGKILL));
+
+    const uint32_t watchdog = safety::reason_bit(SafetyReason::command_stale) |
+                              safety::reason_bit(SafetyReason::heartbeat_missed);
+    double last_command = 1e9;
+    for (int i = 0; i < 300; ++i) {  // 1.5 s
+      sleep_ms(5);
+      status.drain([&](const msgs::SafetyStatus& s) {
+        if (s.header.stamp_ns <= kill_time) return;
+        const double t = rt::to_seconds(s.header.stamp_ns - kill_time);
+        if (stop.detect_s < 0 && (s.active_faults & watchdog) != 0) stop.detect_s = t;
+        if (stop.detect_s < 0) return;
+        const double v = speed(s.vx, s.vy);
+        if (v > last_command + 1e-9) stop.monotonic = false;
+        last_command = v;
+        if (stop.zero_s < 0 && v == 0.0 && s.w == 0.0) stop.zero_s = t;
+      });
+      truth.drain([&](const msgs::GroundTruth& g) {
+        if (g.header.stamp_ns <= kill_time || stop.rest_s >= 0) return;
+        if (speed(g.vx, g.vy) < 0.01 && std::fabs(g.w) < 0.01)
+          stop.rest_s = rt::to_seconds(g.header.stamp_ns - kill_time);
+      });
+    }
+    std::printf("controller killed at %.2f m/s: stop begun after %.0f ms, zero command after %.0f ms, "
+                "base at rest after %.0f ms\n", stop.speed_at_kill, stop.detect_s * 1e3,
+                stop.zero_s * 1e3, stop.rest_s * 1e3);
+    std::fflush(stdout);
+    CHECK(stop.detect_s >= 0);
+    CHECK(stop.detect_s <= 0.1);
+    CHECK(stop.monotonic);
+    CHECK(stop.zero_s >= 0);
+    CHECK(stop.rest_s >= 0);
+
+    // systemd would restart it (Restart=on-abnormal): the new controller localizes again, away
+    // from the start area, and runs the mission from its first cabinet.
+    controller = std::make_unique<ChildProcess>(
+        std::vector<std::string>{PICOPILOT_EXE, "controller", kScenario, "--quiet"}, dir + "/controller2.log");
+    REQUIRE(controller->started());
+    std::optional<int> safety_exit;
+    for (int i = 0; i < 3000 && !safety_exit; ++i) {  // at most 300 s
+      status.drain([](const msgs::SafetyStatus&) {});
+      truth.drain([](const msgs::GroundTruth&) {});
+      events.drain([](const msgs::MissionEvent&) {});
+      safety_exit = safety.wait(0.1);
+    }
+    INFO("safety log:\n" << safety.log_tail() << "\ncontroller log:\n" << controller->log_tail());
+    CHECK(controller->wait(10.0) == std::optional<int>(0));
+    REQUIRE(safety_exit == std::optional<int>(0));
+  }
+  std::ifstream in(report_path);
+  REQUIRE(in);
+  const nlohmann::json report = nlohmann::json::parse(in);
+  std::printf("after the restart: success %d, collisions %d, min clearance %.3f m, done at %.1f s\n",
+              report["success"].get<bool>(), report["collisions"].get<int>(),
+              report["min_clearance_m"].get<double>(), report["mission_done_t"].get<double>());
+  CHECK(report["success"].get<bool>());
+  CHECK(report["collisions"].get<int>() == 0);
+  CHECK(report["min_clearance_m"].get<double>() >= 0.05);
+  // RouDi is not asked to stop: it would SIGTERM every process registered with it, this test
+  // included (iceoryx keeps a process registered until it exits). ~ChildProcess kills it; the
+  // next RouDi purges the shared memory it leaves.
+}
+
+}  // namespace pp
