@@ -15,11 +15,11 @@ struct TaskSpecs {
   rt::TaskSpec sensing{"sensing", rt::kNanosPerSecond / 30, rt::from_millis(10), 80};
   rt::TaskSpec localization{"localization", rt::kNanosPerSecond / 30, rt::from_millis(30), 70};
   rt::TaskSpec obstacles{"obstacles", rt::kNanosPerSecond / 30, rt::from_millis(30), 65};
-  rt::TaskSpec control{"control", rt::from_millis(50), rt::from_millis(20), 60};
+  rt::TaskSpec control{"control", rt::from_millis(20), rt::from_millis(10), 60};
   rt::TaskSpec planning{"planning", rt::from_millis(200), rt::from_millis(100), 50};
   rt::TaskSpec mission{"mission", rt::from_millis(100), rt::from_millis(50), 40};
-  rt::TaskSpec escape{"escape", rt::from_millis(50), rt::from_millis(20), 60};
-  rt::TaskSpec teleop{"teleop", rt::from_millis(50), rt::from_millis(20), 60};
+  rt::TaskSpec escape{"escape", rt::from_millis(20), rt::from_millis(10), 60};
+  rt::TaskSpec teleop{"teleop", rt::from_millis(20), rt::from_millis(10), 60};
   // Fast enough for the safety monitor's heartbeat watchdog (heartbeat_max_age 0.25 s).
   rt::TaskSpec health{"health", rt::from_millis(50), rt::from_millis(20), 20};
 

@@ -140,7 +140,9 @@ namespace {
 // A controller that stops publishing at kFault for 0.6 s; returns stall -> detection, -> zero
 // command, -> base still (s).
 struct StallFigures { double detect, zero, still; };
-StallFigures check_stall(const system::Parameters& parameters, double command_max_age) {
+StallFigures check_stall(const system::Parameters& parameters) {
+  const double command_max_age = parameters.safety.command_max_age;
+  const double request_period = rt::to_seconds(parameters.tasks.teleop.period);
   const test::Observed o = test::run_drive(
       "drive_wall.yaml", kForward,
       [](scenario::Scenario& s) { s.faults = {test::fault(FaultKind::controller_stall, kFault, kFault + 0.6)}; },
@@ -155,10 +157,10 @@ StallFigures check_stall(const system::Parameters& parameters, double command_ma
                        o.first_still_after(detected) - kFault};
   std::printf("  command_max_age %.2f s: stall -> command_stale %.0f ms, -> zero command %.0f ms, "
               "-> base still %.0f ms\n", command_max_age, f.detect * 1e3, f.zero * 1e3, f.still * 1e3);
-  // What the design guarantees: stale once the last request (at most one teleop period, 50 ms,
-  // before the stall) is command_max_age old, seen within a monitor cycle; then the fault ramp
-  // at 2 m/s^2 from 0.4 m/s (0.2 s) to a zero command, and the base (2 m/s^2 too) a cycle later.
-  CHECK(f.detect >= command_max_age - 0.05);
+  // What the design guarantees: stale once the last request (at most one request period before
+  // the stall) is command_max_age old, seen within a monitor cycle; then the fault ramp at
+  // 2 m/s^2 from 0.4 m/s (0.2 s) to a zero command, and the base (2 m/s^2 too) a cycle later.
+  CHECK(f.detect >= command_max_age - request_period - 1e-9);
   CHECK(f.detect <= command_max_age + kCycle);
   CHECK(f.zero - f.detect <= kSpeed / 2.0 + kCycle);
   CHECK(f.still - f.detect <= kSpeed / 2.0 + 2 * kCycle);
@@ -166,15 +168,16 @@ StallFigures check_stall(const system::Parameters& parameters, double command_ma
 }
 }  // namespace
 
-TEST_CASE("fault: a stalled controller (no request for 0.6 s) stops the robot (command_stale)") {
-  check_stall({}, 0.2);
+TEST_CASE("fault: a stalled controller (no request) starts braking within 100 ms (command_stale)") {
+  const StallFigures f = check_stall({});
+  CHECK(f.detect <= 0.1);
 }
 
-TEST_CASE("fault: with command_max_age 0.08 s a stalled controller is caught within 100 ms") {
+TEST_CASE("fault: a longer command_max_age (0.2 s) delays the stop by as much, no more") {
   system::Parameters parameters;
-  parameters.safety.command_max_age = 0.08;  // a 20 Hz controller with 30 ms of slack
-  const StallFigures f = check_stall(parameters, 0.08);
-  CHECK(f.detect <= 0.1);
+  parameters.safety.command_max_age = 0.2;
+  const StallFigures f = check_stall(parameters);
+  CHECK(f.detect > 0.1);
 }
 
 TEST_CASE("fault: an absurd request of 50 m/s is refused, not clipped (command_invalid)") {
@@ -190,7 +193,7 @@ void check_nan_request(const test::Observed& o) {
   print("NaN request", o);
   check_safe(o);
   check_stops_at_wall(o);
-  check_reason(o, SafetyReason::command_invalid, 0.05 + kCycle);  // the next teleop request
+  check_reason(o, SafetyReason::command_invalid, 0.02 + kCycle);  // the next teleop request
   const double detected = o.first_fault_after(SafetyReason::command_invalid, kFault);
   CHECK(o.first_zero_command_after(detected) - detected <= kSpeed / 2.0 + kCycle);
 }
@@ -213,7 +216,7 @@ TEST_CASE("fault: an absurd request of 50 m/s while driving stops the robot (com
   print("absurd 50 m/s while driving", o);
   check_safe(o);
   check_stops_at_wall(o);
-  check_reason(o, SafetyReason::command_invalid, 0.05 + kCycle);
+  check_reason(o, SafetyReason::command_invalid, 0.02 + kCycle);
 }
 
 TEST_CASE("fault: a person stepping in 0.3 m in front of the robot: it stops at 5 cm or more") {
