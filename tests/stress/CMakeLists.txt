@@ -1,0 +1,7 @@
+# Stress tests (issue 7): the hospital mission in real time under stress-ng, and a soak of many
+# missions back to back in lockstep. One embedded RouDi per test process; ROUDI keeps them apart
+# from the other RouDi tests.
+picopilot_add_test(stress_tests
+  SOURCES stress_support.cpp load_test.cpp soak_test.cpp
+  LIBS picopilot_system picopilot_scenario picopilot_map
+  ROUDI)
