@@ -228,24 +228,50 @@ Section run_bus(rt::Bus& bus, const BusOptions& o, const Progress& progress) {
   s.info = {{"bytes", scan_bytes()},        {"rate_hz", o.rate_hz},
             {"samples", o.samples},         {"warmup", kWarmup},
             {"iceoryx_publish", o.in_place ? "in_place" : "copy"},
-            {"mqueue_msgsize_max", msgsize_max}, {"bus", rt::to_string(bus.mode())},
-            {"order", "iceoryx, then uds, then mqueue"}};
+            {"mqueue_msgsize_max", msgsize_max},
+            {"mqueue_msgsize_enough", msgsize_max < 0 || static_cast<std::size_t>(msgsize_max) >= scan_bytes()},
+            {"bus", rt::to_string(bus.mode())}};
 
+  // Rounds, each transport in turn, so a change in the machine's load (it may be shared) falls on
+  // all three alike rather than on whichever ran during it.
+  const std::size_t rounds = o.samples >= 1000 ? 5 : 1;
+  s.info["rounds"] = rounds;
+  s.info["order"] = "rounds of iceoryx, uds, mqueue in turn";
   std::vector<TransportRun> runs;
-  if (progress) progress("bus: iceoryx, " + std::to_string(o.samples) + " samples");
-  runs.push_back(run_iceoryx(bus, o, progress));
-  if (o.uds) {
-    if (progress) progress("bus: Unix domain socket");
-    runs.push_back(run_uds(o, progress));
-  }
-  if (o.mqueue) {
-    if (msgsize_max >= 0 && static_cast<std::size_t>(msgsize_max) < scan_bytes()) {
-      s.notes.push_back("fs.mqueue.msgsize_max is " + std::to_string(msgsize_max) + " bytes, less than the " +
-                        std::to_string(scan_bytes()) +
-                        "-byte scan: an unprivileged mq_open fails (raise it: sysctl -w fs.mqueue.msgsize_max=8192)");
+  std::vector<std::vector<double>> samples;
+  std::size_t done = 0;
+  for (std::size_t r = 0; r < rounds; ++r) {
+    BusOptions chunk = o;
+    chunk.samples = (o.samples - done) / (rounds - r);
+    done += chunk.samples;
+    if (progress) progress("bus: round " + std::to_string(r + 1) + "/" + std::to_string(rounds) + ", " +
+                           std::to_string(chunk.samples) + " samples per transport");
+    std::vector<TransportRun> round;
+    round.push_back(run_iceoryx(bus, chunk, progress));
+    if (o.uds) round.push_back(run_uds(chunk, progress));
+    if (o.mqueue) round.push_back(run_mqueue(chunk, progress));
+    for (std::size_t t = 0; t < round.size(); ++t) {
+      if (r == 0) {
+        runs.push_back(std::move(round[t]));
+        samples.push_back(std::move(runs[t].latency.samples));
+        continue;
+      }
+      TransportRun& acc = runs[t];
+      const std::vector<double>& more = round[t].latency.samples;
+      samples[t].insert(samples[t].end(), more.begin(), more.end());
+      acc.lost += round[t].lost;
+      acc.sender_fifo = acc.sender_fifo && round[t].sender_fifo;
+      acc.receiver_fifo = acc.receiver_fifo && round[t].receiver_fifo;
+      if (acc.error.empty()) acc.error = round[t].error;
     }
-    if (progress) progress("bus: POSIX message queue");
-    runs.push_back(run_mqueue(o, progress));
+  }
+  for (std::size_t t = 0; t < runs.size(); ++t) {
+    runs[t].latency = make_series(runs[t].latency.key, runs[t].latency.label, std::move(samples[t]));
+  }
+  if (o.mqueue && msgsize_max >= 0 && static_cast<std::size_t>(msgsize_max) < scan_bytes()) {
+    s.notes.push_back("fs.mqueue.msgsize_max is " + std::to_string(msgsize_max) + " bytes, less than the " +
+                      std::to_string(scan_bytes()) +
+                      "-byte scan: an unprivileged mq_open fails (raise it: sysctl -w fs.mqueue.msgsize_max=8192)");
   }
   bool all_fifo = true;
   nlohmann::json lost = nlohmann::json::object();

@@ -6,6 +6,7 @@
 
 #include "bench/module_cycles.hpp"
 #include "bench/synthetic_scans.hpp"
+#include "bench/thread_cpu.hpp"
 #include "msgs/all.hpp"
 #include "safety/safety_monitor.hpp"
 
@@ -53,6 +54,7 @@ void run_scene(const Scene& sc, std::size_t iterations, Section& out) {
     localization.header = {now, ++seq};
     ++control.cycles;  // alive: the cycle counts move on
     ++localization.cycles;
+    rest_if_due();
     monitor.on_odometry(odom);
     monitor.on_request(request);
     monitor.on_obstacles(obstacles);
