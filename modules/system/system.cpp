@@ -238,6 +238,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
         return;
       }
       std::printf("[%7.2f s] %s\n", t, e.text);
+      rt::notify_status(e.text);  // systemctl status shows the mission's last decision
       if (e.kind == msgs::MissionEventKind::success || e.kind == msgs::MissionEventKind::failure ||
           e.kind == msgs::MissionEventKind::ended) {
         mission_over = true;
@@ -287,6 +288,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
       if (!ready && liveness.all_started()) {
         ready = true;
         rt::notify_ready();
+        rt::notify_status("running " + title_of(scenario));
       }
       if (ready) rt::notify_watchdog_if_alive(liveness, rt::monotonic_now());
       if (watch(t)) break;
