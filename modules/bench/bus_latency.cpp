@@ -216,6 +216,7 @@ TransportRun run_mqueue(const BusOptions& o, const Progress& progress) {
 Section run_bus(rt::Bus& bus, const BusOptions& o, const Progress& progress) {
   Section s;
   s.name = "bus";
+  s.same_axis = true;
   char title[200];
   std::snprintf(title, sizeof title, "bus: one-way latency of a %zu-byte LaserScan between two threads, %g Hz",
                 scan_bytes(), o.rate_hz);

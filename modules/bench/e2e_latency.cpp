@@ -163,7 +163,8 @@ void run_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2eOpt
   std::size_t from = 0, unanswered = 0;
   for (rt::Nanos st : scan_stamps) {
     const Event* e = first_stamped_after(commands.log, st, from);
-    if (e == nullptr || e->stamp - st > 3 * rt::kNanosPerMilli) {
+    // The next request comes 7 ms after the scan: a command stamped after that answers it instead.
+    if (e == nullptr || e->stamp - st >= 7 * rt::kNanosPerMilli) {
       ++unanswered;
       continue;
     }
@@ -183,7 +184,7 @@ void run_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2eOpt
                       {"last_reason", static_cast<int>(last.reason)}};
   for (const std::string& w : warnings) s.notes.push_back("reflex executor: " + w);
   if (o.realtime && !all_fifo) s.notes.push_back("reflex: SCHED_FIFO refused for some threads: fell back to SCHED_OTHER");
-  if (unanswered != 0) s.notes.push_back("reflex: " + std::to_string(unanswered) + " scans had no command within 3 ms");
+  if (unanswered != 0) s.notes.push_back("reflex: " + std::to_string(unanswered) + " scans had no command before the next request (7 ms)");
 }
 
 void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::Map& map,

@@ -90,6 +90,7 @@ Series series_from_histogram(std::string key, std::string label, const rt::Histo
 Section run_loop(const LoopOptions& o, const Progress& progress) {
   Section s;
   s.name = "loop";
+  s.same_axis = true;
   s.title = "loop: wake-up latency of a periodic SCHED_FIFO thread, " + std::to_string(o.period_us) +
             " us period, priority " + std::to_string(o.priority);
   // Rounds, ours and cyclictest in turn, so a change in the machine's load falls on both alike.

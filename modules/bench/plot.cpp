@@ -22,11 +22,16 @@ struct Rebinned {
   double hi = 1.0;
 };
 
-Rebinned rebin(const Series& s) {
-  Rebinned r;
+// The axis a series would get on its own: a little past its p99.9, or its max if that is nearer.
+double axis_end(const Series& s) {
   const Summary& m = s.summary;
-  r.hi = std::max({m.p999 * 1.3, m.p99 * 1.5, 1e-9});
-  if (m.max < r.hi) r.hi = std::max(m.max * 1.02, 1e-9);
+  const double hi = std::max({m.p999 * 1.3, m.p99 * 1.5, 1e-9});
+  return m.max < hi ? std::max(m.max * 1.02, 1e-9) : hi;
+}
+
+Rebinned rebin(const Series& s, double hi) {
+  Rebinned r;
+  r.hi = hi;
   auto add = [&](double v, double n) {
     if (v > r.hi) {
       r.beyond += n;
@@ -50,8 +55,8 @@ std::string fmt(double v) {
   return buf;
 }
 
-void draw_panel(cv::Mat& img, int y0, const Series& s) {
-  const Rebinned r = rebin(s);
+void draw_panel(cv::Mat& img, int y0, const Series& s, double hi) {
+  const Rebinned r = rebin(s, hi);
   const int x0 = kLeft, x1 = kWidth - kRight - 40;  // room for the "beyond" bar
   const int top = y0 + kTop, bottom = y0 + kPanel - kBottom;
   const cv::Scalar ink(40, 40, 40), grid(220, 220, 220), bar(180, 120, 40);
@@ -110,11 +115,15 @@ Result<std::string> write_plot(const Section& section, const std::string& dir) {
   cv::putText(img, section.title, {10, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   cv::putText(img, "counts on a log scale; green p50, orange p99, red p99.9; the last bar: beyond the axis",
               {10, 38}, cv::FONT_HERSHEY_SIMPLEX, 0.38, cv::Scalar(90, 90, 90), 1, cv::LINE_AA);
-  for (std::size_t i = 0; i < shown.size(); ++i) draw_panel(img, kHeader + static_cast<int>(i) * kPanel, *shown[i]);
+  double shared = 0.0;
+  for (const Series* s : shown) shared = std::max(shared, axis_end(*s));
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    draw_panel(img, kHeader + static_cast<int>(i) * kPanel, *shown[i], section.same_axis ? shared : axis_end(*shown[i]));
+  }
   const std::string path = dir + "/bench_" + section.name + ".png";
   bool ok = false;
   try {
-    ok = cv::imwrite(path, img);
+    ok = cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 9});
   } catch (const cv::Exception& e) {
     return Error{"cannot write " + path + ": " + e.what()};
   }

@@ -25,6 +25,7 @@ struct Section {
   std::vector<Ratio> ratios;
   std::vector<std::string> notes;
   nlohmann::json info = nlohmann::json::object();  // settings and counters
+  bool same_axis = false;  // plot: one x axis for every series (they are compared with each other)
 };
 
 // a / b of both p50 and p99 (0 where b is 0).
