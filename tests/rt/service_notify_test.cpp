@@ -1,14 +1,10 @@
 // What systemd is told: READY only once every task has run, WATCHDOG only while every task keeps
 // cycling (a stalled task stops the pings), and the messages on a real NOTIFY_SOCKET.
-#include <sys/socket.h>
-#include <sys/un.h>
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cstdlib>
-#include <cstring>
 #include <string>
 
+#include "../support/fake_systemd.hpp"
 #include "rt/service_notify.hpp"
 
 namespace pp::rt {
@@ -21,31 +17,6 @@ class Idle final : public Task {
   void ran_at(Nanos t) {
     stats().last_start.store(t);
     stats().cycles.fetch_add(1);
-  }
-};
-
-// A datagram socket standing in for systemd's notification socket.
-struct FakeSystemd {
-  int fd = -1;
-  std::string path = "/tmp/picopilot_notify_test_" + std::to_string(::getpid());
-  FakeSystemd() {
-    fd = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_NONBLOCK, 0);
-    sockaddr_un addr{};
-    addr.sun_family = AF_UNIX;
-    std::strncpy(addr.sun_path, path.c_str(), sizeof(addr.sun_path) - 1);
-    ::unlink(path.c_str());
-    REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0);
-    ::setenv("NOTIFY_SOCKET", path.c_str(), 1);
-  }
-  ~FakeSystemd() {
-    ::unsetenv("NOTIFY_SOCKET");
-    ::close(fd);
-    ::unlink(path.c_str());
-  }
-  std::string receive() {
-    char buf[256];
-    const ssize_t n = ::recv(fd, buf, sizeof(buf), 0);
-    return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
   }
 };
 
@@ -77,7 +48,9 @@ TEST_CASE("liveness: a task counts as alive for the grace plus two of its period
 }
 
 TEST_CASE("service notify: READY=1, WATCHDOG=1 only while alive, STATUS, STOPPING=1 on the socket") {
-  FakeSystemd systemd;
+  test::FakeSystemd systemd("rt");
+  REQUIRE(systemd.bound());
+  ::setenv("NOTIFY_SOCKET", systemd.path().c_str(), 1);
   CHECK(service_notify_enabled());
   Idle task("control", from_millis(20));
   const TaskLiveness live({&task}, from_millis(250));
@@ -92,6 +65,7 @@ TEST_CASE("service notify: READY=1, WATCHDOG=1 only while alive, STATUS, STOPPIN
   CHECK(systemd.receive() == "STATUS=hospital: cabinet 3");
   notify_stopping();
   CHECK(systemd.receive() == "STOPPING=1");
+  ::unsetenv("NOTIFY_SOCKET");
 }
 
 TEST_CASE("service notify: without NOTIFY_SOCKET nothing is sent and nothing fails") {

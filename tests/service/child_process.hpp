@@ -12,8 +12,10 @@ namespace pp::test {
 
 class ChildProcess {
  public:
-  // Starts argv[0] (a path) with its output (stdout and stderr) appended to `log_path`.
-  ChildProcess(const std::vector<std::string>& argv, const std::string& log_path);
+  // Starts argv[0] (a path) with its output (stdout and stderr) appended to `log_path`, in this
+  // process's environment plus `env` ("NAME=value" entries).
+  ChildProcess(const std::vector<std::string>& argv, const std::string& log_path,
+               const std::vector<std::string>& env = {});
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

@@ -2,10 +2,13 @@
 // safety` and `picopilot controller` as separate processes. The controller is killed (SIGKILL)
 // mid-drive: the safety process must begin the stop within 100 ms, brake without ever speeding
 // up again, and bring the base to rest; a new controller then runs the mission to success.
-// Times are the messages' own CLOCK_MONOTONIC stamps, compared with the moment of the kill.
+// Times are the messages' own CLOCK_MONOTONIC stamps, compared with the moment of the kill. Both
+// processes are given a NOTIFY_SOCKET, as Type=notify units are: READY=1 and WATCHDOG=1 must come,
+// and the safety process must go on pinging its watchdog after the controller died.
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
@@ -17,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "../support/fake_systemd.hpp"
 #include "child_process.hpp"
 #include "msgs/topics.hpp"
 #include "rt/bus.hpp"
@@ -58,8 +62,11 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
   for (int i = 0; i < 250 && !rt::lock_holder(rt::roudi_lock_path()); ++i) sleep_ms(20);
   REQUIRE(rt::lock_holder(rt::roudi_lock_path()).has_value());
 
+  test::FakeSystemd safety_systemd("safety"), controller_systemd("controller");
+  REQUIRE(safety_systemd.bound());
+  REQUIRE(controller_systemd.bound());
   ChildProcess safety({PICOPILOT_EXE, "safety", kScenario, "--quiet", "--report", report_path},
-                      dir + "/safety.log");
+                      dir + "/safety.log", {"NOTIFY_SOCKET=" + safety_systemd.path()});
   REQUIRE(safety.started());
   Stop stop;
   {
@@ -70,13 +77,22 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
     rt::Subscriber<msgs::MissionEvent> events(**bus, topics::kMissionEvent, rt::QueueKind::queued, 64);
 
     auto controller = std::make_unique<ChildProcess>(
-        std::vector<std::string>{PICOPILOT_EXE, "controller", kScenario, "--quiet"}, dir + "/controller.log");
+        std::vector<std::string>{PICOPILOT_EXE, "controller", kScenario, "--quiet"}, dir + "/controller.log",
+        std::vector<std::string>{"NOTIFY_SOCKET=" + controller_systemd.path()});
     REQUIRE(controller->started());
+
+    // What the processes tell "systemd", read as it arrives (a datagram queue holds only a few).
+    std::vector<std::string> safety_notes, controller_notes;
+    const auto read_notifications = [&] {
+      for (const std::string& m : safety_systemd.receive_all()) safety_notes.push_back(m);
+      for (const std::string& m : controller_systemd.receive_all()) controller_notes.push_back(m);
+    };
 
     // Until the robot drives at kDriving, before it reaches its first cabinet.
     bool announced = false, driving = false;
     for (int i = 0; i < 6000 && !driving; ++i) {  // at most 60 s
       sleep_ms(10);
+      read_notifications();
       events.drain([&](const msgs::MissionEvent& e) {
         if (e.kind == msgs::MissionEventKind::announcement) announced = true;
       });
@@ -92,6 +108,16 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
     INFO("controller log:\n" << controller->log_tail());
     REQUIRE(driving);
     REQUIRE_FALSE(announced);
+    const auto pings = [](const std::vector<std::string>& m) {
+      return std::count(m.begin(), m.end(), std::string("WATCHDOG=1"));
+    };
+    REQUIRE_FALSE(safety_notes.empty());
+    REQUIRE_FALSE(controller_notes.empty());
+    CHECK(safety_notes.front() == "READY=1");
+    CHECK(controller_notes.front() == "READY=1");
+    CHECK(pings(safety_notes) > 10);  // every 50 ms while driving
+    CHECK(pings(controller_notes) > 10);
+    const std::size_t safety_pings_before_kill = pings(safety_notes);
 
     const rt::Nanos kill_time = rt::monotonic_now();
     controller->signal(SIGKILL);
@@ -102,6 +128,7 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
     double last_command = 1e9;
     for (int i = 0; i < 300; ++i) {  // 1.5 s
       sleep_ms(5);
+      read_notifications();
       status.drain([&](const msgs::SafetyStatus& s) {
         if (s.header.stamp_ns <= kill_time) return;
         const double t = rt::to_seconds(s.header.stamp_ns - kill_time);
@@ -127,6 +154,8 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
     CHECK(stop.monotonic);
     CHECK(stop.zero_s >= 0);
     CHECK(stop.rest_s >= 0);
+    // The safety process's own threads are fine: it keeps telling systemd so (1.5 s: 30 pings).
+    CHECK(pings(safety_notes) - safety_pings_before_kill >= 20);
 
     // systemd would restart it (Restart=on-abnormal): the new controller localizes again, away
     // from the start area, and runs the mission from its first cabinet.
@@ -138,6 +167,7 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
       status.drain([](const msgs::SafetyStatus&) {});
       truth.drain([](const msgs::GroundTruth&) {});
       events.drain([](const msgs::MissionEvent&) {});
+      read_notifications();
       safety_exit = safety.wait(0.1);
     }
     INFO("safety log:\n" << safety.log_tail() << "\ncontroller log:\n" << controller->log_tail());
