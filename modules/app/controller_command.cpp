@@ -10,15 +10,8 @@ namespace pp::app {
 namespace {
 
 int run_controller(const Args& args) {
-  if (args.positionals().size() != 1) {
-    std::fprintf(stderr, "picopilot controller: expected one SCENARIO.yaml (see picopilot controller --help)\n");
-    return kExitUsage;
-  }
-  auto scenario = load_scenario_arg(args, args.positionals()[0]);
-  if (!scenario) {
-    std::fprintf(stderr, "picopilot controller: %s\n", scenario.error().c_str());
-    return kExitUsage;
-  }
+  auto scenario = scenario_positional(args);
+  if (!scenario) return kExitUsage;
   system::RunOptions options;
   options.part = system::Part::controller;
   return run_and_judge(args, *scenario, options);

@@ -7,15 +7,8 @@ namespace pp::app {
 namespace {
 
 int run_run(const Args& args) {
-  if (args.positionals().size() != 1) {
-    std::fprintf(stderr, "picopilot run: expected one SCENARIO.yaml (see picopilot run --help)\n");
-    return kExitUsage;
-  }
-  auto scenario = load_scenario_arg(args, args.positionals()[0]);
-  if (!scenario) {
-    std::fprintf(stderr, "picopilot: %s\n", scenario.error().c_str());
-    return kExitUsage;
-  }
+  auto scenario = scenario_positional(args);
+  if (!scenario) return kExitUsage;
   return run_and_judge(args, *scenario, {});
 }
 

@@ -55,6 +55,21 @@ Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string
   return s;
 }
 
+std::optional<scenario::Scenario> scenario_positional(const Args& args) {
+  const char* command = args.command().c_str();
+  if (args.positionals().size() != 1) {
+    std::fprintf(stderr, "picopilot %s: expected one SCENARIO.yaml (see picopilot %s --help)\n",
+                 command, command);
+    return std::nullopt;
+  }
+  auto scenario = load_scenario_arg(args, args.positionals()[0]);
+  if (!scenario) {
+    std::fprintf(stderr, "picopilot %s: %s\n", command, scenario.error().c_str());
+    return std::nullopt;
+  }
+  return std::move(*scenario);
+}
+
 int run_and_judge(const Args& args, const scenario::Scenario& scenario,
                   system::RunOptions options, const map::Map* given_map) {
   const std::string config_path = args.value_or("--config", default_config_path());

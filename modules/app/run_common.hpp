@@ -3,6 +3,7 @@
 // (summary printed, report JSON written, exit status from the referee).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ std::string maps_dir();
 
 // Loads the scenario file (errors name the file and key); --seed overrides its seed.
 Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string& path);
+// The one SCENARIO.yaml positional of run, sim, safety and controller, loaded; on an error it
+// prints "picopilot COMMAND: ..." and gives nothing (the exit status is then kExitUsage).
+std::optional<scenario::Scenario> scenario_positional(const Args& args);
 
 // Runs the scenario with the options given and prints the referee's summary. The map is the
 // scenario's map file unless `map` is given (a generated room). Returns the exit status:

@@ -87,15 +87,8 @@ struct ProgramLink {
 };
 
 int run_sim(const Args& args) {
-  if (args.positionals().size() != 1) {
-    std::fprintf(stderr, "picopilot sim: expected one SCENARIO.yaml (see picopilot sim --help)\n");
-    return kExitUsage;
-  }
-  auto scenario = load_scenario_arg(args, args.positionals()[0]);
-  if (!scenario) {
-    std::fprintf(stderr, "picopilot sim: %s\n", scenario.error().c_str());
-    return kExitUsage;
-  }
+  auto scenario = scenario_positional(args);
+  if (!scenario) return kExitUsage;
   auto link = std::make_shared<ProgramLink>();
   system::RunOptions options;
   options.external_controller = true;  // the program publishes control/cmd
