@@ -1,6 +1,7 @@
 // The stress tests' support: bus, scenario loading, RSS, the stress-ng child and histogram tables.
 #include "stress_support.hpp"
 
+#include <malloc.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -41,6 +42,9 @@ Loaded load(const std::string& file, const std::function<void(scenario::Scenario
 }
 
 long rss_kb() {
+  // Free heap the allocator keeps for reuse is not growth; give it back first, so that what
+  // stays resident is what is still allocated (a leak survives this, a cache does not).
+  ::malloc_trim(0);
   std::ifstream status("/proc/self/status");
   std::string line;
   while (std::getline(status, line)) {

@@ -26,7 +26,8 @@ struct Loaded {
 // maps/scenarios/<file> and its map; `edit` may change the scenario first.
 Loaded load(const std::string& file, const std::function<void(scenario::Scenario&)>& edit = {});
 
-// VmRSS of this process in kB (from /proc/self/status).
+// VmRSS of this process in kB (from /proc/self/status), after returning the allocator's free
+// heap to the system (malloc_trim).
 long rss_kb();
 
 // The run's task called `name` (REQUIREs that there is one).
