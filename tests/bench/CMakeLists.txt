@@ -2,7 +2,7 @@
 # `picopilot bench` itself run briefly (bus and loop), checking its exit status, the JSON keys and
 # the PNG. Behaviour only: no timing is asserted (benchmarks report, they never fail).
 picopilot_add_test(bench_unit_test
-  SOURCES samples_test.cpp cyclictest_test.cpp report_test.cpp
+  SOURCES samples_test.cpp cyclictest_test.cpp report_test.cpp runners_test.cpp
   LIBS picopilot_bench ${OpenCV_LIBS})
 
 # Starts an embedded RouDi: holds the roudi lock. A few seconds.
