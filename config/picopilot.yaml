@@ -1,6 +1,10 @@
 # picopilot configuration: every parameter, validated at start. An unknown key, a wrong type or a
 # value out of range stops the program with a message naming this file, the line, the key and the
-# allowed values (exit status 2).
+# allowed values (exit status 2). Every key is required; the values shipped here are the program's
+# compiled defaults. "Every parameter" means every one a robotics engineer tunes: speeds, clearances,
+# timeouts, budgets, tolerances, gains, resolutions. What stays in the code: the robot's fixed
+# geometry and laser layout (modules/core/robot.hpp), and numerical internals (filter, search and
+# smoothing constants, buffer sizes, fallback cycle periods).
 
 # Motion limits the safety monitor enforces; never above the robot's 0.5 m/s and 1.2 rad/s.
 # The defaults sit 0.6 % below them: each wheel may turn up to 0.2 % faster than commanded, and
@@ -79,3 +83,159 @@ escape:                   # escape room (modules/mission)
   strategy: gap           # gap: find the exit as a gap in the wall; wall-follow: the seed's wall follower
   max_speed: 0.4          # m/s, [0.05, 0.5]
   stop_travel: 3.5        # m into the corridor where the robot stops (rule: more than 3 m), [3.1, 10]
+
+sensing:                  # checks of the laser and odometry before anyone uses them (modules/sensing)
+  scan:
+    min_valid_fraction: 0.02      # of the beams in range for a usable scan; out of the escape corridor's open end most return nothing, [0.001, 1]
+    frozen_repeats: 1             # identical ranges in this many scans with new stamps: frozen; 0: no check, [0, 100]
+    angle_tolerance: 0.0001       # rad the scan's angle_min and last angle may differ from the laser's, [0, 0.01]
+    increment_tolerance: 0.000001 # rad on the angle increment, [0, 0.0001]
+    range_limit_tolerance: 0.001  # m on range_min and range_max, [0, 0.1]
+  odometry:
+    max_speed: 0.5        # m/s the base can reach; faster apparent motion (times margin) is a jump, [0.05, 5]
+    max_turn: 1.2         # rad/s, [0.05, 10]
+    margin: 2.0           # factor on both before a delta counts as a jump, [1, 10]
+    position_slack: 0.005 # m added to the allowed motion (timestamp jitter), [0, 0.1]
+    angle_slack: 0.005    # rad, [0, 0.1]
+
+obstacles:                # what the laser sees that the map does not explain (modules/obstacles)
+  map_tolerance: 0.10     # m: a point this close to a wall, cabinet side or door is the map, [0.01, 0.5]
+  grid_resolution: 0.025  # m per cell of the distance field to the map, [0.005, 0.2]
+  grid_padding: 1.0       # m around the map; points beyond are ignored, [0, 10]
+  cluster_gap: 0.15       # m between consecutive points of one cluster, [0.01, 1]
+  min_cluster_points: 3   # fewer points: no object, [1, 1000]
+  gate: 0.5               # m from a track's predicted centre (plus half its size) to associate, [0.05, 5]
+  measurement_noise: 0.03 # m, std of a cluster centre, [0.001, 1]
+  accel_noise: 1.0        # m/s^2, std of the constant-velocity model, [0.01, 20]
+  initial_speed_std: 1.0  # m/s, velocity uncertainty of a new track, [0.01, 10]
+  size_shrink_rate: 0.02  # m/s a track's remembered size fades when half of it is in view, [0, 1]
+  dynamic_speed: 0.2      # m/s: faster than this for dynamic_after_s: dynamic, [0.01, 2]
+  dynamic_after_s: 0.5    # s, [0, 10]
+  static_speed: 0.1       # m/s: slower than this for static_after_s: static; below dynamic_speed, [0, 2]
+  static_after_s: 1.0     # s, [0, 10]
+  drop_after_s: 1.0       # s unseen: the track is dropped, [0.05, 10]
+  publish_after_hits: 2   # measurements before a track is published, [1, 100]
+  doors:                  # door states from the laser; a point within map_tolerance of a door is on it
+    min_hits: 5           # points on the door in one scan: closed, [1, 1000]
+    min_passes: 5         # beams through the doorway in one scan (and too few hits): open, [1, 1000]
+    end_margin: 0.05      # m the doorway is shortened by at both jambs, [0, 0.5]
+
+planning:                 # costmap and global planner (modules/planning)
+  resolution: 0.05        # m per costmap cell, [0.01, 0.2]
+  replan_period_s: 3.0    # s between replans of an unblocked path, [0.2, 60]
+  costmap:
+    lethal_radius: 0.15           # m: robot centre this close to an obstacle cannot be there (0.10 half-width + 5 cm), [0.1, 1]
+    circumscribed_radius: 0.274   # m: high but finite cost within (half-diagonal + 5 cm); not below lethal_radius, [0.1, 1.5]
+    preferred_radius: 0.45        # m: the cost falls to 0 here (half-diagonal + 20 cm); not below circumscribed_radius, [0.1, 3]
+    obstacle_decay_s: 30.0        # s a laser mark out of view is remembered, [0.1, 3600]
+    tracked_decay_s: 2.0          # s a mark from the obstacle tracker is remembered, [0.05, 60]
+    mark_dynamic: false           # true: dynamic objects enter the costmap too (the local planner avoids them anyway)
+    mark_range: 4.0               # m: laser endpoints farther than this are not marked, [0.1, 10]
+    clear_range: 6.0              # m ray-trace clearing reaches at most, [0.1, 10]
+    clear_on_no_return: true      # a beam with no return clears up to clear_range
+    static_explained_radius: 0.10 # m: an endpoint this close to the map is the map, [0, 0.5]
+    infer_doors: true             # door states from the laser open and close doors in the costmap
+    door_min_beams: 4             # beams ending in a door (twice those passing) to close it, [1, 1000]
+  planner:
+    cost_weight: 3.0              # weight of the cell cost against distance, [0, 100]
+    goal_region_radius: 0.6       # m around the goal searched for approach points, [0, 3]
+    start_escape_radius: 0.4      # m of lethal cells crossable when starting in one, [0, 2]
+    path_spacing: 0.10            # m between the smoothed path's points, [0.02, 1]
+
+control:                  # local planner and recovery ladder (modules/control)
+  mission_command_max_age_s: 0.3  # s: a mission turn request older than this is over, [0.02, 5]
+  limits:                 # what control asks for, local planner and recovery alike; the safety monitor clips to "robot"
+    max_speed: 0.5        # m/s, [0.05, 0.5]
+    max_turn: 1.2         # rad/s, [0.05, 1.2]
+    accel: 1.0            # m/s^2, [0.05, 10]
+    turn_accel: 3.0       # rad/s^2, [0.05, 30]
+  local:
+    horizon_s: 1.2              # s of constant-velocity sweep checked for collision, [0.1, 5]
+    score_horizon_s: 1.0        # s: where a trajectory's end pose is scored, [0.1, 5]
+    stop_clearance: 0.08        # m the body is never planned closer to a laser point (5 cm + noise + margin), [0.05, 0.5]
+    check_resolution: 0.01      # m sweep step, [0.001, 0.05]
+    preferred_clearance: 0.20   # m kept from obstacles when there is room, [0, 1]
+    dynamic_slow_radius: 0.95   # m footprint to a dynamic object: speed capped to dynamic_speed_cap, [0.8, 5]
+    dynamic_speed_cap: 0.3      # m/s, [0, 0.3]
+    dynamic_keep: 0.8           # m preferred from a dynamic object, [0, 5]
+    lookahead: 0.6              # m along the path for the pursuit point and heading, [0.1, 3]
+    path_width: 0.3             # m that normalises the distance-to-path cost, [0.05, 2]
+    heading_blend: 1.0          # m before the goal where the wanted heading becomes the goal's, [0, 5]
+    blind_angle: 1.75           # rad: translating beyond this (unseen) only back along the trail, [0.5, 3.14159]
+    blind_speed: 0.1            # m/s at most there, [0, 0.5]
+    trail_spacing: 0.05         # m between remembered trail points, [0.01, 0.5]
+    trail_lookback: 0.2         # m: backing heads to where the robot was this far back, [0, 2]
+    trail_cone: 0.8             # rad around that direction, [0.05, 3.14159]
+    final_approach_radius: 0.45 # m to the goal (path nearly done): the pose controller drives, [0.05, 3]
+    final_approach_max: 1.0     # m: ... or path done and goal this close; not below final_approach_radius, [0.05, 5]
+    final_speed: 0.25           # m/s of the pose controller, [0.01, 0.5]
+    final_gain: 1.2             # 1/s on the position error, [0.1, 10]
+    final_turn: 0.8             # rad/s, [0.05, 1.2]
+    final_turn_gain: 1.5        # 1/s on the heading error, [0.1, 10]
+    tolerance_xy: 0.03          # m: arrived, when the goal gives no tolerance, [0.005, 0.5]
+    tolerance_theta: 0.035      # rad (2 degrees), [0.005, 0.5]
+    arrive_speed: 0.02          # m/s: ... and nearly stopped, [0, 0.2]
+    arrive_turn: 0.05           # rad/s, [0, 0.5]
+    weights:                    # trajectory cost weights, each [0, 100]
+      progress: 1.0             # towards the lookahead point
+      path: 0.5                 # distance from the path
+      heading: 0.3              # heading error
+      clearance: 0.3            # closeness to obstacles within preferred_clearance
+      dynamic: 1.5              # closeness to dynamic objects within dynamic_keep
+      speed: 0.1                # slowness
+      collision: 2.0            # time to collision within the horizon
+  recovery:
+    progress_step: 0.10         # m of goal distance (0.2 m per rad of heading) that counts as progress, [0.01, 2]
+    no_progress_s: 8.0          # s without progress: stuck, [0.5, 120]
+    blocked_s: 3.0              # s of the local planner blocked: stuck, [0.1, 60]
+    dynamic_patience_s: 5.0     # s added to both while a dynamic object is near, [0, 120]
+    dynamic_near: 1.2           # m footprint to object: "near", [0, 5]
+    oscillation_flips: 6        # command reversals within oscillation_window_s without progress: stuck, [1, 100]
+    oscillation_window_s: 6.0   # s, [0.5, 120]
+    clear_budget_s: 2.0         # s for the ladder's first step, clearing the costmap, [0, 60]
+    rotate_budget_s: 7.0        # s for rotating in place (about a full turn), [0, 60]
+    back_off_budget_s: 4.0      # s for backing off, [0, 60]
+    alternative_budget_s: 15.0  # s for an alternative route, [0, 300]
+    wait_budget_s: 10.0         # s of waiting, [0, 300]
+    total_budget_s: 90.0        # s of recovery per goal; then the goal has failed, [1, 3600]
+    rotate_speed: 0.9           # rad/s, [0.05, 1.2]
+    back_off_speed: 0.1         # m/s (the safety monitor allows 0.2 backwards), [0.01, 0.2]
+    back_off_distance: 0.2      # m, [0, 1]
+    stop_clearance: 0.06        # m recovery motions keep from every point, [0.05, 0.5]
+    blind_angle: 1.75           # rad: directions beyond are unseen, never backed into, [0.5, 3.14159]
+    block_ahead: 0.6            # m ahead: where the block point goes when no obstacle is seen, [0.1, 3]
+    idle_limit_s: 20.0          # s standing still: a nudge (rule: 25 s), [1, 24]
+    nudge_distance: 0.05        # m, [0.005, 0.5]
+    nudge_speed: 0.1            # m/s, [0.01, 0.5]
+    still_speed: 0.01           # m/s: below this and still_turn the robot stands still, [0, 0.1]
+    still_turn: 0.05            # rad/s, [0, 0.5]
+
+hospital:                 # hospital challenge decisions (modules/mission)
+  converge_hold_s: 1.0        # s converged continuously before the first goal, [0, 30]
+  localize_turn_rate: 0.8     # rad/s turning while not converged (the start area in view within 4 s), [0, 1.2]
+  localize_sweep_s: 15.0      # s, then the turn reverses, [1, 300]
+  localize_report_s: 30.0     # s between "still localizing" events, [1, 3600]
+  lost_debounce_s: 0.5        # s not converged mid-run: lost, [0, 10]
+  goal_tolerance_xy: 0.08     # m at a cabinet (at most a quarter of its front), [0.005, 0.5]
+  goal_tolerance_theta: 0.05  # rad, [0.005, 0.5]
+  facing_tolerance: 0.12      # rad: facing the cabinet by the pose estimate (rule: 10 degrees), [0.01, 0.1745]
+  settle_s: 2.0               # s after arriving to be in the square and facing, [0, 60]
+  turn_after_repositions: 2   # in the square but off the heading after this many: turn in place, [0, 100]
+  turn_gain: 1.0              # 1/s on the heading error while turning to face, [0.1, 10]
+  turn_rate: 0.3              # rad/s at most, [0.01, 1.2]
+  turn_timeout_s: 6.0         # s, then reposition again, [0.5, 120]
+  front_confirm_steps: 3      # consecutive laser checks that the cabinet is in front, [1, 100]
+  front_window_s: 1.5         # s for the front check before a nudge, [0.1, 60]
+  max_nudges: 3               # nudge pattern +a, -2a, +a, [0, 100]
+  nudge_turn_rate: 0.15       # rad/s, [0.01, 1.2]
+  nudge_s: 0.4                # s of one unit of nudge (a = rate * nudge_s), [0.01, 10]
+  nudge_pause_s: 0.6          # s still after each nudge, [0, 10]
+  announce_hold_s: 1.0        # s standing at the cabinet after the announcement, [0, 30]
+  route_retry_s: 3.0          # s after "no route" before asking again, [0.1, 60]
+  blocked_replan_s: 10.0      # s blocked: re-issue the goal (replan), [0.5, 300]
+  nav_timeout_s: 180.0        # s without arriving: re-issue the goal, [1, 3600]
+  idle_limit_s: 20.0          # s standing still: a small safe move (rule: 25 s), [1, 24]
+  idle_move_s: 1.5            # s of that move, [0.1, 10]
+  idle_turn_rate: 0.3         # rad/s, [0.01, 1.2]
+  still_distance: 0.05        # m: moving less than this ... , [0.001, 1]
+  still_angle: 0.10           # rad: ... and turning less than this counts as still, [0.001, 1]

@@ -25,6 +25,15 @@ void read_section(config::Node& root, AppConfig& c) {
   root.section("sim", c.sim);
   root.section("localization", c.localization);
   root.section("escape", c.escape);
+  config::Node sensing = root.child("sensing");
+  if (sensing.ok()) {
+    sensing.section("scan", c.scan);
+    sensing.section("odometry", c.odometry);
+  }
+  root.section("obstacles", c.tracker);
+  root.section("planning", c.planning);
+  root.section("control", c.control);
+  root.section("hospital", c.hospital);
   c.safety.max_speed = c.robot.max_speed;
   c.safety.max_turn = c.robot.max_turn_rate;
   c.safety.max_accel = c.robot.max_accel;
@@ -58,6 +67,12 @@ system::Parameters system_parameters(const AppConfig& config) {
   p.sim = config.sim;
   p.localization = config.localization;
   p.escape = config.escape;
+  p.scan = config.scan;
+  p.odometry = config.odometry;
+  p.tracker = config.tracker;
+  p.planning = config.planning;
+  p.control = config.control;
+  p.hospital = config.hospital;
   return p;
 }
 

@@ -28,6 +28,13 @@ struct AppConfig {
   sim::SimParams sim;
   localization::LocalizationParams localization;
   mission::EscapeConfig escape;
+  // "sensing" holds two mappings: scan and odometry.
+  sensing::ScanParams scan = system::pico_scan_params();
+  sensing::OdometryParams odometry;
+  obstacles::TrackerParams tracker;                               // "obstacles"
+  nodes::PlanningNodeConfig planning;
+  nodes::ControlNodeConfig control = system::pico_control_config();
+  mission::HospitalConfig hospital = system::pico_hospital_config();
 };
 
 void read_section(config::Node& root, AppConfig& config);

@@ -3,9 +3,21 @@
 #pragma once
 
 #include "config/config.hpp"
+#include "control/local_planner.hpp"
+#include "control/recovery_supervisor.hpp"
+#include "control/twist.hpp"
 #include "localization/localization_params.hpp"
 #include "mission/escape_mission.hpp"
+#include "mission/hospital_mission.hpp"
+#include "nodes/control_node.hpp"
+#include "nodes/planning_node.hpp"
+#include "obstacles/door_monitor.hpp"
+#include "obstacles/obstacle_tracker.hpp"
+#include "planning/costmap.hpp"
+#include "planning/global_planner.hpp"
 #include "safety/safety_params.hpp"
+#include "sensing/odometry_interpreter.hpp"
+#include "sensing/scan_interpreter.hpp"
 #include "sim/params.hpp"
 
 namespace pp::safety {
@@ -19,4 +31,27 @@ void read_section(config::Node& n, LocalizationParams& p);
 }
 namespace pp::mission {
 void read_section(config::Node& n, EscapeConfig& p);
+void read_section(config::Node& n, HospitalConfig& p);
+}
+namespace pp::sensing {
+void read_section(config::Node& n, ScanParams& p);
+void read_section(config::Node& n, OdometryParams& p);
+}
+namespace pp::obstacles {
+void read_section(config::Node& n, TrackerParams& p);
+void read_section(config::Node& n, DoorParams& p);
+}
+namespace pp::planning {
+void read_section(config::Node& n, CostmapConfig& p);
+void read_section(config::Node& n, PlannerConfig& p);
+}
+namespace pp::control {
+// The local planner's and the recovery supervisor's limits come from one "control.limits".
+void read_section(config::Node& n, MotionLimits& p);
+void read_section(config::Node& n, LocalPlannerConfig& p);
+void read_section(config::Node& n, RecoveryConfig& p);
+}
+namespace pp::nodes {
+void read_section(config::Node& n, PlanningNodeConfig& p);
+void read_section(config::Node& n, ControlNodeConfig& p);
 }

@@ -2,6 +2,7 @@
 # texts, errors and exit codes, short demo runs; the runs start RouDi and hold the "roudi" lock).
 picopilot_add_test(config_test SOURCES config_test.cpp LIBS picopilot_config)
 picopilot_add_test(config_app_test SOURCES app_config_test.cpp LIBS picopilot_app_config)
+picopilot_add_test(config_shipped_test SOURCES shipped_config_test.cpp LIBS picopilot_app_config yaml-cpp)
 
 # app_cli_<name>: picopilot <args...> must exit with <rc> and print something matching <regex>.
 function(picopilot_cli_test name rc regex)
