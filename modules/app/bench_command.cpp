@@ -49,14 +49,20 @@ int run_bench(const Args& args) {
   const std::string out_dir = args.value_or("--out", "out/bench");
   const std::string json_path = args.value_or("--json", out_dir + "/bench.json");
 
-  const std::string config_path = args.value_or("--config", default_config_path());
-  auto config = load_app_config(config_path);
-  if (!config) {
-    std::fprintf(stderr, "picopilot: %s\n", config.error().c_str());
-    return kExitUsage;
+  // The configuration gives the e2e run its parameters and the bus its default mode; the loop and
+  // module benchmarks need none of it.
+  system::Parameters parameters;
+  std::optional<rt::BusMode> mode = rt::parse_bus_mode(args.value_or("--bus", "embedded"));
+  if (chosen.count("e2e") || (chosen.count("bus") && !args.value("--bus"))) {
+    const std::string config_path = args.value_or("--config", default_config_path());
+    auto config = load_app_config(config_path);
+    if (!config) {
+      std::fprintf(stderr, "picopilot: %s\n", config.error().c_str());
+      return kExitUsage;
+    }
+    mode = rt::parse_bus_mode(args.value_or("--bus", config->bus.mode));
+    parameters = system_parameters(*config);
   }
-  const auto mode = rt::parse_bus_mode(args.value_or("--bus", config->bus.mode));
-  const system::Parameters parameters = system_parameters(*config);
 
   // The e2e pipeline's scenario and map, loaded first so a bad file fails before anything runs.
   std::optional<scenario::Scenario> scenario;
@@ -137,8 +143,9 @@ int run_bench(const Args& args) {
     o.pipeline = scenario.has_value();
     const scenario::Scenario none;
     const map::Map no_map;
-    finish(bench::run_e2e(*bus, scenario ? *scenario : none, map ? *map : no_map, parameters, o, progress));
-    if (!o.pipeline) sections.back().notes.push_back("pipeline not run (--no-pipeline)");
+    bench::Section s = bench::run_e2e(*bus, scenario ? *scenario : none, map ? *map : no_map, parameters, o, progress);
+    if (!o.pipeline) s.notes.push_back("pipeline not run (--no-pipeline)");
+    finish(std::move(s));
   }
   if (chosen.count("modules")) {
     bench::ModuleOptions o;
@@ -196,7 +203,8 @@ const bool registered = register_command({
     "           and a safety cycle (default 2000 samples per case; a minute or two)\n"
     "Threads ask for SCHED_FIFO and mlockall; where refused, they fall back to SCHED_OTHER and\n"
     "the output says so. Progress lines go to stderr. Starts an embedded RouDi for bus and e2e\n"
-    "(use --bus external with a running iox-roudi).",
+    "(use --bus external with a running iox-roudi). The configuration is read only by e2e (the\n"
+    "run's parameters) and by bus without --bus (its bus.mode).",
     {
         {"--samples", "N", "samples per benchmark, instead of each one's default (above)", {}},
         {"--out", "DIR", "where the plots (and by default the JSON) go (default out/bench)", {}},

@@ -44,6 +44,10 @@ struct Watched {
 // upstream topics first, so a command never looks older than the request it answers.
 class Observer {
  public:
+  Observer() = default;
+  Observer(const Observer&) = delete;
+  Observer& operator=(const Observer&) = delete;
+  ~Observer() { stop(); }
   template <typename... W>
   void start(int priority, bool realtime, W&... watched) {
     thread_ = std::thread([this, priority, realtime, &watched...] {
