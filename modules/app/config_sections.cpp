@@ -45,6 +45,26 @@ void read_section(config::Node& n, SafetyParams& p) {
   p.recovery_hold = n.number("recovery_hold", 0.0, 100.0);
   p.min_valid_fraction = n.number("min_valid_fraction", 0.001, 1.0);
   p.min_returns = static_cast<uint32_t>(n.integer("min_returns", 0, 1000));
+  p.fault_brake = n.number("fault_brake", 0.1, 10.0);
+  if (n.ok() && p.fault_brake < p.max_brake)
+    app::fail_order(n, "fault_brake", "not be below", "max_brake", p.max_brake);
+  p.fault_angular_brake = n.number("fault_angular_brake", 0.1, 30.0);
+  if (n.ok() && p.fault_angular_brake < p.max_angular_brake)
+    app::fail_order(n, "fault_angular_brake", "not be below", "max_angular_brake", p.max_angular_brake);
+  p.max_unseen_speed = n.number("max_unseen_speed", 0.0, 0.5);
+  p.self_hit_depth = n.number("self_hit_depth", 0.0, 0.1);
+  p.compensate_motion = n.boolean("compensate_motion");
+  p.actuation_delay = n.number("actuation_delay", 0.0, 0.5);
+  p.rotate_when_blocked = n.boolean("rotate_when_blocked");
+  p.max_sight_age = n.number("max_sight_age", 0.05, 5.0);
+  if (n.ok() && p.max_sight_age < p.scan_max_age)
+    app::fail_order(n, "max_sight_age", "not be below", "scan_max_age", p.scan_max_age);
+  p.frozen_scan_limit = static_cast<uint32_t>(n.integer("frozen_scan_limit", 1, 1000));
+  // At least the robot's limits, so that no commanded motion looks like a jump.
+  p.odom_jump_speed = n.number("odom_jump_speed", robot::kMaxSpeed, 10.0);
+  p.odom_jump_distance = n.number("odom_jump_distance", 0.0, 1.0);
+  p.odom_jump_turn_rate = n.number("odom_jump_turn_rate", robot::kMaxTurnRate, 30.0);
+  p.odom_jump_angle = n.number("odom_jump_angle", 0.0, 1.0);
 }
 
 }  // namespace pp::safety
@@ -88,6 +108,84 @@ void read_section(config::Node& n, EscapeConfig& p) {
   p.strategy = s == "gap" ? EscapeStrategy::gap : EscapeStrategy::wall_follow;
   p.max_speed = n.number("max_speed", 0.05, 0.5);
   p.corridor.stop_travel = n.number("stop_travel", 3.1, 10.0);
+  p.max_turn = n.number("max_turn", 0.05, robot::kMaxTurnRate);
+  p.search_turn_rate = n.number("search_turn_rate", 0.05, robot::kMaxTurnRate);
+  p.search_angle = 2.0 * kPi + n.number("search_overlap", 0.0, kPi);
+  p.search_timeout_s = n.number("search_timeout_s", 1.0, 300.0);
+  p.relocate_speed = n.number("relocate_speed", 0.01, robot::kMaxSpeed);
+  p.relocate_timeout_s = n.number("relocate_timeout_s", 1.0, 300.0);
+  p.approach_speed = n.number("approach_speed", 0.01, robot::kMaxSpeed);
+  p.pre_entrance = n.number("pre_entrance", 0.0, 3.0);
+  p.approach_tolerance = n.number("approach_tolerance", 0.005, 0.5);
+  p.approach_heading_tolerance = n.number("approach_heading_tolerance", 0.005, 0.5);
+  p.approach_timeout_s = n.number("approach_timeout_s", 1.0, 600.0);
+  p.confirm_detections = app::small_int(n, "confirm_detections", 1, 100);
+  p.idle_limit_s = n.number("idle_limit_s", 1.0, 24.0);  // the rule: never 25 s without moving
+  n.section("gap", p.gap);
+  n.section("corridor", p.corridor);
+  n.section("clearance", p.clearance);
+  n.section("wall_follow", p.wall_follow);
+}
+
+void read_section(config::Node& n, GapParams& p) {
+  p.min_width = n.number("min_width", 0.1, 3.0);
+  p.max_width = n.number("max_width", 0.1, 5.0);
+  if (n.ok() && p.max_width < p.min_width)
+    app::fail_order(n, "max_width", "not be below", "min_width", p.min_width);
+  p.collinear_angle = n.number("collinear_angle", 0.0, 1.0);
+  p.collinear_offset = n.number("collinear_offset", 0.0, 1.0);
+  p.min_depth = n.number("min_depth", 0.05, 5.0);
+  p.min_free_beams = app::small_int(n, "min_free_beams", 1, 1000);
+  p.min_free_fraction = n.number("min_free_fraction", 0.0, 1.0);
+  p.occlusion_tolerance = n.number("occlusion_tolerance", 0.0, 1.0);
+  p.min_piece_length = n.number("min_piece_length", 0.0, 3.0);
+  p.perpendicular_tolerance = n.number("perpendicular_tolerance", 0.0, 1.0);
+  p.on_line_tolerance = n.number("on_line_tolerance", 0.0, 0.5);
+  p.edge_margin = n.number("edge_margin", 0.0, 1.0);
+  p.side_margin = n.number("side_margin", 0.0, 1.0);
+}
+
+void read_section(config::Node& n, CorridorParams& p) {
+  // stop_travel is escape.stop_travel (the rule's number, kept at the top of the section).
+  p.speed = n.number("speed", 0.01, robot::kMaxSpeed);
+  p.lateral_gain = n.number("lateral_gain", 0.0, 10.0);
+  p.max_lateral = n.number("max_lateral", 0.0, robot::kMaxSpeed);
+  p.heading_gain = n.number("heading_gain", 0.0, 10.0);
+  p.max_turn = n.number("max_turn", 0.05, robot::kMaxTurnRate);
+  p.sideways_below_width = n.number("sideways_below_width", 0.0, 3.0);
+  p.min_travel = n.number("min_travel", 3.0, 10.0);
+  if (n.ok() && p.min_travel > p.stop_travel) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", p.stop_travel);
+    n.fail("min_travel", std::string("must not exceed escape.stop_travel (") + buf + ")");
+  }
+  p.correction_gain = n.number("correction_gain", 0.0, 1.0);
+  p.front_stop = n.number("front_stop", 0.05, 2.0);
+}
+
+void read_section(config::Node& n, ClearanceParams& p) {
+  p.slow_distance = n.number("slow_distance", 0.0, 1.0);
+  p.stop_distance = n.number("stop_distance", robot::kMinClearance, 0.5);
+  if (n.ok() && p.slow_distance < p.stop_distance)
+    app::fail_order(n, "slow_distance", "not be below", "stop_distance", p.stop_distance);
+  p.push_speed = n.number("push_speed", 0.0, 0.2);
+}
+
+void read_section(config::Node& n, WallFollowParams& p) {
+  p.speed = n.number("speed", 0.01, robot::kMaxSpeed);
+  p.wall_distance = n.number("wall_distance", 0.25, 2.0);
+  p.detect_distance = n.number("detect_distance", 0.25, 3.0);
+  p.front_half_cone = n.number("front_half_cone", 0.01, 1.5);
+  p.side_half_cone = n.number("side_half_cone", 0.01, 1.5);
+  p.exit_free_extra = n.number("exit_free_extra", 0.0, 5.0);
+  p.exit_cone_beams = app::small_int(n, "exit_cone_beams", 1, 1000);
+  p.exit_free_range = n.number("exit_free_range", 0.1, 10.0);
+  p.corridor_max_width = n.number("corridor_max_width", 0.3, 5.0);
+  p.turn_rate = n.number("turn_rate", 0.05, robot::kMaxTurnRate);
+  p.max_turn_s = n.number("max_turn_s", 0.5, 60.0);
+  p.find_wall_timeout_s = n.number("find_wall_timeout_s", 1.0, 600.0);
+  p.max_pass_distance = n.number("max_pass_distance", 0.1, 10.0);
+  p.follow_timeout_s = n.number("follow_timeout_s", 1.0, 600.0);
 }
 
 void read_section(config::Node& n, HospitalConfig& p) {

@@ -8,6 +8,7 @@
 #include "control/twist.hpp"
 #include "localization/localization_params.hpp"
 #include "mission/escape_mission.hpp"
+#include "mission/wall_follower.hpp"
 #include "mission/hospital_mission.hpp"
 #include "nodes/control_node.hpp"
 #include "nodes/planning_node.hpp"
@@ -31,6 +32,10 @@ void read_section(config::Node& n, LocalizationParams& p);
 }
 namespace pp::mission {
 void read_section(config::Node& n, EscapeConfig& p);
+void read_section(config::Node& n, GapParams& p);
+void read_section(config::Node& n, CorridorParams& p);
+void read_section(config::Node& n, ClearanceParams& p);
+void read_section(config::Node& n, WallFollowParams& p);
 void read_section(config::Node& n, HospitalConfig& p);
 }
 namespace pp::sensing {
