@@ -151,6 +151,7 @@ int run_bench(const Args& args) {
     bench::ModuleOptions o;
     if (given_samples) o.samples = n;
     o.plan_repetitions = given_samples ? std::max(1, static_cast<int>(n / 100)) : 20;
+    o.realtime = realtime;
     o.hospital_map = maps_dir() + "/hospital.json";
     finish(bench::run_modules(o, progress));
   }
@@ -200,20 +201,21 @@ const bool registered = register_command({
     "           the safety monitor in process, and the whole pipeline in real time on the\n"
     "           scenario (default 600 scans: 6 s and 20 s)\n"
     "  modules  compute time of a localization update, a global plan, a local planner cycle\n"
-    "           and a safety cycle (default 2000 samples per case; a minute or two)\n"
+    "           and a safety cycle (default 2000 samples per case, the safety cycle 10 times\n"
+    "           that, 20 plans per place pair; about 15 s)\n"
     "Threads ask for SCHED_FIFO and mlockall; where refused, they fall back to SCHED_OTHER and\n"
     "the output says so. Progress lines go to stderr. Starts an embedded RouDi for bus and e2e\n"
     "(use --bus external with a running iox-roudi). The configuration is read only by e2e (the\n"
     "run's parameters) and by bus without --bus (its bus.mode).",
     {
-        {"--samples", "N", "samples per benchmark, instead of each one's default (above)", {}},
+        {"--samples", "N", "samples per benchmark instead of each one's default (modules: N per case, N/100 plans per pair)", {}},
         {"--out", "DIR", "where the plots (and by default the JSON) go (default out/bench)", {}},
         {"--json", "F", "write the JSON document to F (default DIR/bench.json)", {}},
         {"--with-samples", "", "also put every sample into the JSON", {}},
         {"--rate", "HZ", "bus: messages per second (default 1000)", {}},
         {"--copy", "", "bus: iceoryx publishes a copy instead of filling the loaned chunk", {}},
         {"--priority", "P", "SCHED_FIFO priority of the bus sender (receiver P+1) and of the loop (default 80)", {}},
-        {"--no-realtime", "", "do not ask for SCHED_FIFO or mlockall (cyclictest still asks)", {}},
+        {"--no-realtime", "", "our benchmark threads stay SCHED_OTHER (cyclictest and the e2e pipeline's nodes still ask)", {}},
         {"--no-cyclictest", "", "loop: measure only picopilot's thread", {}},
         {"--cyclictest", "PATH", "loop: the cyclictest to run (default /usr/bin/cyclictest)", {}},
         {"--scenario", "F", "e2e: the pipeline's scenario (default maps/scenarios/hospital_demo.yaml)", {}},

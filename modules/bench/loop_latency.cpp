@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "bench/cyclictest.hpp"
+#include "bench/realtime.hpp"
 #include "rt/executor.hpp"
 #include "rt/task.hpp"
 
@@ -91,8 +92,7 @@ Section run_loop(const LoopOptions& o, const Progress& progress) {
   Section s;
   s.name = "loop";
   s.same_axis = true;
-  s.title = "loop: wake-up latency of a periodic SCHED_FIFO thread, " + std::to_string(o.period_us) +
-            " us period, priority " + std::to_string(o.priority);
+  s.title = "loop: wake-up latency of a periodic thread, " + std::to_string(o.period_us) + " us period";
   // Rounds, ours and cyclictest in turn, so a change in the machine's load falls on both alike.
   const std::size_t rounds = o.cycles >= 2000 ? 5 : 1;
   s.info = {{"period_us", o.period_us}, {"priority", o.priority}, {"cycles", o.cycles},
@@ -141,6 +141,8 @@ Section run_loop(const LoopOptions& o, const Progress& progress) {
   }
 
   s.series.push_back(series_from_histogram("rt_executor", "RealtimeExecutor 1 kHz task (rt/)", ours));
+  s.title += ", ours " + sched_text(o.realtime, our_round.mode == rt::SchedMode::fifo, o.priority) +
+             (o.cyclictest ? ", cyclictest SCHED_FIFO " + std::to_string(o.priority) : "");
   s.info["rt_executor_sched"] = rt::to_string(our_round.mode);
   s.info["rt_executor_degraded"] = our_round.degraded;
   s.info["rt_executor_skipped_cycles"] = skipped;
