@@ -1,10 +1,11 @@
 # picopilot configuration: every parameter, validated at start. An unknown key, a wrong type or a
 # value out of range stops the program with a message naming this file, the line, the key and the
-# allowed values (exit status 2). Every key is required; the values shipped here are the program's
-# compiled defaults. "Every parameter" means every one a robotics engineer tunes: speeds, clearances,
-# timeouts, budgets, tolerances, gains, resolutions. What stays in the code: the robot's fixed
-# geometry and laser layout (modules/core/robot.hpp), and numerical internals (filter, search and
-# smoothing constants, buffer sizes, fallback cycle periods).
+# allowed values (exit status 2). "Every parameter" is every one a robotics engineer tunes: speeds,
+# clearances, timeouts, budgets, tolerances, gains, resolutions. The module sections ship the
+# program's compiled defaults (tests/config/shipped_config_test.cpp). What stays in the code:
+# the robot's fixed geometry and laser layout (modules/core/robot.hpp), what the program sets per
+# run (which threads the safety monitor watches), and numerical internals (particle filter and
+# scan-matching constants, path smoothing weights, line extraction, sweep steps, buffer sizes).
 
 # Motion limits the safety monitor enforces; never above the robot's 0.5 m/s and 1.2 rad/s.
 # The defaults sit 0.6 % below them: each wheel may turn up to 0.2 % faster than commanded, and
@@ -83,6 +84,12 @@ sim:                      # the built-in simulator (modules/sim)
   wheel_factor_period_s: 6.0  # s between re-draws of the wheel factors, [0.1, 1000]
   odom_noise_xy: 0.0      # m/sqrt(m) extra odometry noise, [0, 0.1]
   odom_noise_theta: 0.0   # rad/sqrt(rad), [0, 0.1]
+  actor_pause_margin_m: 0.3     # m beyond their half-diagonal: people pause while the robot is this close; negative: never, [-1, 2]
+  start_clearance_m: 0.1        # m a random start keeps the footprint from everything, [0, 1]
+  person_in_front_gap_m: 0.3    # m ahead of the footprint where the person_in_front fault appears (unless the fault gives one), [0, 5]
+  person_in_front_radius_m: 0.2 # m, [0.05, 1]
+  box_in_path_gap_m: 0.6        # m ahead of the footprint where the box_in_path fault appears, [0, 5]
+  box_in_path_size_m: 0.4       # m, side of the box, [0.05, 2]
 
 localization:             # particle filter and scan-to-map refinement (modules/localization)
   min_particles: 300      # [50, 100000]
@@ -91,6 +98,32 @@ localization:             # particle filter and scan-to-map refinement (modules/
   refine_beams: 1000      # beams for the refinement, [10, 1024]
   agreement_distance: 0.05  # m: a beam agrees with the map this close to it, [0.005, 0.5]
   agreement_converged: 0.6  # fraction of agreeing beams needed for "converged", [0.05, 1]
+  field_resolution: 0.02  # m per cell of the likelihood field, [0.005, 0.2]
+  free_clearance: 0.10    # m from static walls for particles sampled in free space, [0, 0.5]
+  min_filter_beams: 30    # beams per particle at least; not above filter_beams, [1, 1000]
+  max_beam_evaluations: 150000  # particles x beams per update at most (the time budget); at least min_filter_beams x min_particles, [1000, 100000000]
+  sigma_hit_min: 0.05     # m: sensor model std once converged, [0.005, 1]
+  sigma_hit_max: 0.20     # m: ... while the cloud is wide; not below sigma_hit_min, [0.005, 2]
+  alpha_xx: 0.10          # m of x (y) error per m of x (y) motion, [0, 1]
+  alpha_xy: 0.05          # m of x (y) error per m of y (x) motion, [0, 1]
+  alpha_xt: 0.02          # m of x, y error per rad of rotation, [0, 1]
+  alpha_tt: 0.10          # rad per rad, [0, 1]
+  alpha_tx: 0.05          # rad per m, [0, 1]
+  jitter_xy: 0.01         # m added per update while not converged, [0, 0.2]
+  jitter_theta: 0.01      # rad, [0, 0.2]
+  update_min_translation: 0.02  # m of motion before the filter runs again once converged, [0, 1]
+  update_min_rotation: 0.0349   # rad (2 deg), [0, 1]
+  refine_max_correction: 0.5    # m: a refinement moving further is rejected, [0.01, 5]
+  agreement_lost: 0.4     # fraction below which a converged track is a bad scan; below agreement_converged, [0, 1]
+  converged_spread_xy: 0.10     # m of particle spread at most for "converged", [0.005, 2]
+  converged_spread_theta: 0.0873  # rad (5 deg), [0.005, 1]
+  consistency_xy: 0.20    # m between refined pose and filter mode at most, [0.01, 2]
+  consistency_theta: 0.10 # rad, [0.01, 1]
+  converge_count: 5       # consecutive good scans to declare converged, [1, 1000]
+  suspect_count: 3        # consecutive bad scans that drop "converged", [1, 1000]
+  lost_count: 10          # consecutive bad scans to give the track up (global search); not below suspect_count, [1, 10000]
+  min_valid_beams: 30     # fewer valid beams: the scan is not used, [3, 1000]
+  stuck_count: 30         # scans a tight cloud may fail the convergence gate before a global restart, [1, 10000]
 
 escape:                   # escape room (modules/mission)
   strategy: gap           # gap: find the exit as a gap in the wall; wall-follow: the seed's wall follower
@@ -154,13 +187,13 @@ escape:                   # escape room (modules/mission)
     follow_timeout_s: 150.0       # s, then give up (the caller falls back), [1, 600]
 
 sensing:                  # checks of the laser and odometry before anyone uses them (modules/sensing)
-  scan:
+  scan:                   # the laser (its layout is the robot's, modules/core/robot.hpp)
     min_valid_fraction: 0.02      # of the beams in range for a usable scan; out of the escape corridor's open end most return nothing, [0.001, 1]
     frozen_repeats: 1             # identical ranges in this many scans with new stamps: frozen; 0: no check, [0, 100]
     angle_tolerance: 0.0001       # rad the scan's angle_min and last angle may differ from the laser's, [0, 0.01]
     increment_tolerance: 0.000001 # rad on the angle increment, [0, 0.0001]
     range_limit_tolerance: 0.001  # m on range_min and range_max, [0, 0.1]
-  odometry:
+  odometry:               # jump detection on the wheel odometry
     max_speed: 0.5        # m/s the base can reach; faster apparent motion (times margin) is a jump, [0.05, 5]
     max_turn: 1.2         # rad/s, [0.05, 10]
     margin: 2.0           # factor on both before a delta counts as a jump, [1, 10]
@@ -192,7 +225,7 @@ obstacles:                # what the laser sees that the map does not explain (m
 planning:                 # costmap and global planner (modules/planning)
   resolution: 0.05        # m per costmap cell, [0.01, 0.2]
   replan_period_s: 3.0    # s between replans of an unblocked path, [0.2, 60]
-  costmap:
+  costmap:                # inflation, obstacle marking and clearing, doors
     lethal_radius: 0.15           # m: robot centre this close to an obstacle cannot be there (0.10 half-width + 5 cm), [0.1, 1]
     circumscribed_radius: 0.274   # m: high but finite cost within (half-diagonal + 5 cm); not below lethal_radius, [0.1, 1.5]
     preferred_radius: 0.45        # m: the cost falls to 0 here (half-diagonal + 20 cm); not below circumscribed_radius, [0.1, 3]
@@ -205,7 +238,7 @@ planning:                 # costmap and global planner (modules/planning)
     static_explained_radius: 0.10 # m: an endpoint this close to the map is the map, [0, 0.5]
     infer_doors: true             # door states from the laser open and close doors in the costmap
     door_min_beams: 4             # beams ending in a door (twice those passing) to close it, [1, 1000]
-  planner:
+  planner:                # the path search on the costmap
     cost_weight: 3.0              # weight of the cell cost against distance, [0, 100]
     goal_region_radius: 0.6       # m around the goal searched for approach points, [0, 3]
     start_escape_radius: 0.4      # m of lethal cells crossable when starting in one, [0, 2]
@@ -218,7 +251,7 @@ control:                  # local planner and recovery ladder (modules/control)
     max_turn: 1.2         # rad/s, [0.05, 1.2]
     accel: 1.0            # m/s^2, [0.05, 10]
     turn_accel: 3.0       # rad/s^2, [0.05, 30]
-  local:
+  local:                  # the local planner: sampled velocities, swept for collision, scored
     horizon_s: 1.2              # s of constant-velocity sweep checked for collision, [0.1, 5]
     score_horizon_s: 1.0        # s: where a trajectory's end pose is scored, [0.1, 5]
     stop_clearance: 0.08        # m the body is never planned closer to a laser point (5 cm + noise + margin), [0.05, 0.5]
@@ -245,15 +278,15 @@ control:                  # local planner and recovery ladder (modules/control)
     tolerance_theta: 0.035      # rad (2 degrees), [0.005, 0.5]
     arrive_speed: 0.02          # m/s: ... and nearly stopped, [0, 0.2]
     arrive_turn: 0.05           # rad/s, [0, 0.5]
-    weights:                    # trajectory cost weights, each [0, 100]
-      progress: 1.0             # towards the lookahead point
-      path: 0.5                 # distance from the path
-      heading: 0.3              # heading error
-      clearance: 0.3            # closeness to obstacles within preferred_clearance
-      dynamic: 1.5              # closeness to dynamic objects within dynamic_keep
-      speed: 0.1                # slowness
-      collision: 2.0            # time to collision within the horizon
-  recovery:
+    weights:                    # trajectory cost weights (no unit)
+      progress: 1.0             # towards the lookahead point, [0, 100]
+      path: 0.5                 # distance from the path, [0, 100]
+      heading: 0.3              # heading error, [0, 100]
+      clearance: 0.3            # closeness to obstacles within preferred_clearance, [0, 100]
+      dynamic: 1.5              # closeness to dynamic objects within dynamic_keep, [0, 100]
+      speed: 0.1                # slowness, [0, 100]
+      collision: 2.0            # time to collision within the horizon, [0, 100]
+  recovery:               # stuck detection and the ladder: clear, rotate, back off, alternative route, wait
     progress_step: 0.10         # m of goal distance (0.2 m per rad of heading) that counts as progress, [0.01, 2]
     no_progress_s: 8.0          # s without progress: stuck, [0.5, 120]
     blocked_s: 3.0              # s of the local planner blocked: stuck, [0.1, 60]

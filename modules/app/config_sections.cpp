@@ -83,6 +83,12 @@ void read_section(config::Node& n, SimParams& p) {
   p.wheel_factor_period_s = n.number("wheel_factor_period_s", 0.1, 1000.0);
   p.odom_noise_xy = n.number("odom_noise_xy", 0.0, 0.1);
   p.odom_noise_theta = n.number("odom_noise_theta", 0.0, 0.1);
+  p.actor_pause_margin_m = n.number("actor_pause_margin_m", -1.0, 2.0);
+  p.start_clearance_m = n.number("start_clearance_m", 0.0, 1.0);
+  p.person_in_front_gap_m = n.number("person_in_front_gap_m", 0.0, 5.0);
+  p.person_in_front_radius_m = n.number("person_in_front_radius_m", 0.05, 1.0);
+  p.box_in_path_gap_m = n.number("box_in_path_gap_m", 0.0, 5.0);
+  p.box_in_path_size_m = n.number("box_in_path_size_m", 0.05, 2.0);
 }
 
 }  // namespace pp::sim
@@ -97,6 +103,44 @@ void read_section(config::Node& n, LocalizationParams& p) {
   p.refine_beams = static_cast<int>(n.integer("refine_beams", 10, 1024));
   p.agreement_distance = n.number("agreement_distance", 0.005, 0.5);
   p.agreement_converged = n.number("agreement_converged", 0.05, 1.0);
+  p.field_resolution = n.number("field_resolution", 0.005, 0.2);
+  p.free_clearance = n.number("free_clearance", 0.0, 0.5);
+  p.min_filter_beams = static_cast<int>(n.integer("min_filter_beams", 1, 1000));
+  if (n.ok() && p.filter_beams < p.min_filter_beams)
+    app::fail_order(n, "min_filter_beams", "not exceed", "filter_beams", p.filter_beams);
+  p.max_beam_evaluations = static_cast<int>(n.integer("max_beam_evaluations", 1000, 100000000));
+  if (n.ok() && p.max_beam_evaluations < static_cast<int64_t>(p.min_filter_beams) * p.min_particles) {
+    n.fail("max_beam_evaluations", "must be at least min_filter_beams * min_particles (" +
+                                       std::to_string(p.min_filter_beams * p.min_particles) + ")");
+  }
+  p.sigma_hit_min = n.number("sigma_hit_min", 0.005, 1.0);
+  p.sigma_hit_max = n.number("sigma_hit_max", 0.005, 2.0);
+  if (n.ok() && p.sigma_hit_max < p.sigma_hit_min)
+    app::fail_order(n, "sigma_hit_max", "not be below", "sigma_hit_min", p.sigma_hit_min);
+  p.alpha_xx = n.number("alpha_xx", 0.0, 1.0);
+  p.alpha_xy = n.number("alpha_xy", 0.0, 1.0);
+  p.alpha_xt = n.number("alpha_xt", 0.0, 1.0);
+  p.alpha_tt = n.number("alpha_tt", 0.0, 1.0);
+  p.alpha_tx = n.number("alpha_tx", 0.0, 1.0);
+  p.jitter_xy = n.number("jitter_xy", 0.0, 0.2);
+  p.jitter_theta = n.number("jitter_theta", 0.0, 0.2);
+  p.update_min_translation = n.number("update_min_translation", 0.0, 1.0);
+  p.update_min_rotation = n.number("update_min_rotation", 0.0, 1.0);
+  p.refine_max_correction = n.number("refine_max_correction", 0.01, 5.0);
+  p.agreement_lost = n.number("agreement_lost", 0.0, 1.0);
+  if (n.ok() && p.agreement_lost >= p.agreement_converged)
+    app::fail_order(n, "agreement_lost", "be below", "agreement_converged", p.agreement_converged);
+  p.converged_spread_xy = n.number("converged_spread_xy", 0.005, 2.0);
+  p.converged_spread_theta = n.number("converged_spread_theta", 0.005, 1.0);
+  p.consistency_xy = n.number("consistency_xy", 0.01, 2.0);
+  p.consistency_theta = n.number("consistency_theta", 0.01, 1.0);
+  p.converge_count = static_cast<int>(n.integer("converge_count", 1, 1000));
+  p.suspect_count = static_cast<int>(n.integer("suspect_count", 1, 1000));
+  p.lost_count = static_cast<int>(n.integer("lost_count", 1, 10000));
+  if (n.ok() && p.lost_count < p.suspect_count)
+    app::fail_order(n, "lost_count", "not be below", "suspect_count", p.suspect_count);
+  p.min_valid_beams = static_cast<int>(n.integer("min_valid_beams", 3, 1000));
+  p.stuck_count = static_cast<int>(n.integer("stuck_count", 1, 10000));
 }
 
 }  // namespace pp::localization
