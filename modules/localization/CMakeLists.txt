@@ -3,6 +3,7 @@ add_library(picopilot_localization
   likelihood_field.cpp
   particle_filter.cpp
   scan_refiner.cpp
+  global_check.cpp
   localizer.cpp
   localization_params.cpp)
 target_include_directories(picopilot_localization PUBLIC ${PICOPILOT_SOURCE_DIR}/modules)

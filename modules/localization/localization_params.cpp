@@ -41,8 +41,22 @@ Result<LocalizationParams> validate_params(const LocalizationParams& p) {
   if (!(p.see_through_margin >= 0.0)) return bad("see_through_margin", ">= 0");
   if (!(p.see_through_converged >= 0.0 && p.see_through_converged <= p.see_through_lost && p.see_through_lost <= 1.0))
     return bad("see_through_converged/lost", "0 <= converged <= lost <= 1");
+  if (!positive(p.far_range)) return bad("far_range", "> 0");
+  if (!(p.far_fraction_converged >= 0.0 && p.far_fraction_converged <= 1.0)) return bad("far_fraction_converged", "in [0, 1]");
   if (p.stuck_count < 1) return bad("stuck_count", ">= 1");
   if (p.min_valid_beams < 3) return bad("min_valid_beams", ">= 3");
+  if (!(p.global_check_step >= p.field_resolution && p.global_check_step <= 2.0))
+    return bad("global_check_step", "in [field_resolution, 2] m");
+  if (p.global_check_headings < 4 || p.global_check_headings > 720) return bad("global_check_headings", "in [4, 720]");
+  if (p.global_check_scans < 1) return bad("global_check_scans", ">= 1");
+  if (p.global_check_beams < 4 || p.global_check_beams > 1000) return bad("global_check_beams", "in [4, 1000]");
+  if (!positive(p.global_check_sigma)) return bad("global_check_sigma", "> 0");
+  if (p.global_check_candidates < 1 || p.global_check_candidates > 64) return bad("global_check_candidates", "in [1, 64]");
+  if (!positive(p.global_check_separation)) return bad("global_check_separation", "> 0");
+  if (p.global_check_refine_beams < 10) return bad("global_check_refine_beams", ">= 10");
+  if (!(p.global_check_agreement > 0.0 && p.global_check_agreement <= 1.0)) return bad("global_check_agreement", "in (0, 1]");
+  if (!(p.global_check_margin >= 0.0 && p.global_check_margin < 1.0)) return bad("global_check_margin", "in [0, 1)");
+  if (p.global_check_confirm < 1) return bad("global_check_confirm", ">= 1");
   return p;
 }
 

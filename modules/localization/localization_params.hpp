@@ -77,7 +77,25 @@ struct LocalizationParams {
   double see_through_margin = 0.05;    // m short of the beam's end where the check stops
   double see_through_converged = 0.03; // fraction allowed to converge
   double see_through_lost = 0.15;      // fraction that counts as a bad scan when converged
+  double far_range = 1.0;               // m
+  double far_fraction_converged = 0.10; // valid beams longer than far_range needed to converge
   int stuck_count = 30;                // scans a tight cloud may fail the convergence gate before a global restart
+
+  // Global check of a converged hypothesis (global_check.hpp): a coarse sweep over the whole map,
+  // a slice per scan; a distinct pose whose refined agreement beats the track's by the margin on
+  // global_check_confirm consecutive scans takes over (the filter restarts around it).
+  bool global_check = true;
+  double global_check_step = 0.25;       // m between lattice positions
+  int global_check_headings = 60;        // headings per position (6 deg apart)
+  int global_check_scans = 30;           // scans per sweep (one second at 30 Hz)
+  int global_check_beams = 24;           // beams scored per pose
+  double global_check_sigma = 0.25;      // m: std of the sweep's Gaussian agreement
+  int global_check_candidates = 8;       // distinct poses kept per sweep
+  double global_check_separation = 0.5;  // m: candidates closer than this (and 0.35 rad) are one
+  int global_check_refine_beams = 200;   // beams for refining and comparing candidates
+  double global_check_agreement = 0.85;  // agreement a challenger needs at least (a near box fits many corners)
+  double global_check_margin = 0.15;     // agreement a challenger must beat the track's by
+  int global_check_confirm = 10;         // consecutive scans it must do so
 
   Pose2 laser_offset{};  // laser pose in the robot frame (PICO: at the base centre)
   uint64_t seed = 1;

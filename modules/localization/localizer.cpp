@@ -38,6 +38,7 @@ Localizer::Localizer(const map::Map& map, const LocalizationParams& params)
       field_(map::static_segments(map), all_door_segments(map), map.bounds, map.start_area, params_),
       filter_(field_, params_, map.start_area),
       refiner_(field_, params_),
+      check_(field_, params_),
       rng_(params.seed) {
   filter_.init_start_area(rng_);
   filter_stats_ = filter_.stats();
@@ -77,6 +78,10 @@ void Localizer::on_odometry(const msgs::Odometry& odom) noexcept {
     odom_at_filter_ = compose(cur, inverse(pending));
     odom_count_ = 0;  // the records before the jump are in another frame
     record(cur);
+    // The global check's candidates are corrections of the old odometry frame.
+    check_.reset();
+    drop_challenger();
+    pending_count_ = 0;
     return;
   }
   last_odom_ = cur;
@@ -121,12 +126,14 @@ int Localizer::prepare_beams(const msgs::LaserScan& scan) noexcept {
   const double rmin = std::max(static_cast<double>(scan.range_min), 1e-3);
   const double rmax = static_cast<double>(scan.range_max);
   const Pose2& off = params_.laser_offset;
+  far_beams_ = 0;
   const double oc = std::cos(off.theta), os = std::sin(off.theta);
   int n = 0;
   for (uint32_t i = 0; i < count; ++i) {
     const double r = scan.ranges[i];
     // No return (below range_min, at or above range_max, NaN, inf): skipped, never an obstacle.
     if (!(r >= rmin && r < rmax)) continue;
+    if (r > params_.far_range) ++far_beams_;
     const double lx = r * beam_cos_[i], ly = r * beam_sin_[i];
     bx_[n] = off.x + oc * lx - os * ly;
     by_[n] = off.y + os * lx + oc * ly;
@@ -224,7 +231,13 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
     bad_scans_ = bad ? bad_scans_ + 1 : 0;
     if (bad_scans_ >= params_.lost_count) {
       ++stats_.lost_events;
-      relocalize_global();
+      // A challenger of the global check that was winning is a better restart than the whole map.
+      if (have_challenger_) {
+        ++stats_.global_switches;
+        restart_around(compose(challenger_, odom_scan), odom_scan, scan_to_now, match_);
+      } else {
+        relocalize_global();
+      }
       return;
     }
     if (bad_scans_ >= params_.suspect_count && converged_) {
@@ -238,11 +251,15 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
     }
   }
   if (!converged_) {
-    const bool good = r.ok && tight && consistent && match_ >= params_.agreement_converged &&
+    // A scan that ends close round the robot (boxed in, or inside an unknown obstacle) fits
+    // countless places on the map: it may keep a track but never starts one.
+    const bool open = far_beams_ >= params_.far_fraction_converged * n;
+    const bool good = r.ok && tight && consistent && open && match_ >= params_.agreement_converged &&
                       through <= params_.see_through_converged;
     good_scans_ = good ? good_scans_ + 1 : 0;
     if (good_scans_ >= params_.converge_count) {
       converged_ = true;
+      ever_converged_ = true;
       tracking_ = true;
       bad_scans_ = 0;
       stuck_scans_ = 0;
@@ -260,7 +277,85 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
       return;
     }
   }
+  if (params_.global_check && ever_converged_ && check_globally(odom_scan, at_scan, through, scan_to_now, n)) return;
   publish_from_filter();
+}
+
+void Localizer::drop_challenger() noexcept {
+  have_challenger_ = false;
+  challenger_wins_ = 0;
+}
+
+void Localizer::restart_around(const Pose2& at_scan, const Pose2& odom_scan, const Pose2& scan_to_now,
+                               double agreement) noexcept {
+  // The usual convergence gate then decides: the new pose is not trusted blindly either.
+  filter_.init_around(at_scan, 0.05, 0.03, 4 * params_.min_particles, rng_);
+  filter_stats_ = filter_.stats();
+  odom_at_filter_ = odom_scan;
+  converged_ = false;
+  tracking_ = false;
+  good_scans_ = 0;
+  bad_scans_ = 0;
+  stuck_scans_ = 0;
+  w_slow_ = w_fast_ = 0.0;
+  drop_challenger();
+  check_.reset();
+  pending_count_ = 0;
+  pose_ = compose(at_scan, scan_to_now);
+  match_ = agreement;
+  publish_from_filter();
+}
+
+bool Localizer::check_globally(const Pose2& odom_scan, const Pose2& at_scan, double through, const Pose2& scan_to_now,
+                               int n) noexcept {
+  // The sweep pauses while the filter itself runs near its full particle count (a global search's
+  // first updates), so the two never add up to more than the filter's own worst case.
+  if (filter_.size() <= params_.max_particles / 2 && check_.step(bx_, by_, n, odom_scan)) {
+    ++stats_.global_sweeps;
+    pending_count_ = std::min(check_.candidate_count(), kMaxPending);
+    for (int i = 0; i < pending_count_; ++i) pending_[i] = check_.candidates()[i].correction;
+  }
+  if (pending_count_ == 0 && !have_challenger_) return false;
+  // Challenger and track are compared on the same beams, refined the same way.
+  const int cn = subsample(bx_, by_, n, std::min(n, params_.global_check_refine_beams), 0.25, cx_, cy_);
+  // A track that sends beams through walls is no rival, however well its beams end on walls.
+  const double track = through <= params_.see_through_lost ? refiner_.agreement(at_scan, cx_, cy_, cn) : 0.0;
+  const double sep = params_.global_check_separation;
+  const auto near = [&](const Pose2& a, const Pose2& b) {
+    return std::hypot(a.x - b.x, a.y - b.y) <= sep && std::fabs(wrap_angle(a.theta - b.theta)) <= 0.35;
+  };
+  RefineResult best;
+  bool found = false;
+  const auto consider = [&](const Pose2& start) {
+    const RefineResult r = refiner_.refine(start, cx_, cy_, cn);
+    // A challenger: a distinct pose that agrees with the map well, clearly better than the track,
+    // and sends no beam through a wall (the negative information aliases usually violate).
+    if (!r.ok || near(r.pose, at_scan) || (found && r.agreement <= best.agreement)) return;
+    if (r.agreement < params_.global_check_agreement || r.agreement < track + params_.global_check_margin) return;
+    if (see_through(r.pose, n) > params_.see_through_converged) return;
+    best = r;
+    found = true;
+  };
+  const Pose2 previous = compose(challenger_, odom_scan);
+  if (have_challenger_) consider(previous);
+  // The sweep's candidates are refined a few per scan (bounded time), following the odometry.
+  for (int k = 0; k < kPendingPerScan && pending_count_ > 0; ++k) consider(compose(pending_[--pending_count_], odom_scan));
+  if (!found) {
+    drop_challenger();
+    return false;
+  }
+  if (!have_challenger_) {
+    ++stats_.global_challenges;
+  } else if (!near(best.pose, previous)) {
+    challenger_wins_ = 0;  // another pose took over: its run of wins starts now
+  }
+  have_challenger_ = true;
+  challenger_ = compose(best.pose, inverse(odom_scan));
+  if (++challenger_wins_ < params_.global_check_confirm) return false;
+  // The challenger explained the scans clearly better for long enough: restart the filter there.
+  ++stats_.global_switches;
+  restart_around(best.pose, odom_scan, scan_to_now, best.agreement);
+  return true;
 }
 
 void Localizer::relocalize_global() noexcept {
@@ -275,6 +370,9 @@ void Localizer::relocalize_global() noexcept {
   stuck_scans_ = 0;
   w_slow_ = w_fast_ = 0.0;
   match_ = 0.0;
+  check_.reset();
+  drop_challenger();
+  pending_count_ = 0;
   pose_ = filter_stats_.mode;
   publish_from_filter();
 }

@@ -3,7 +3,10 @@
 // published pose precise; odometry propagates it between scans, so the pose is available at the
 // odometry rate. Convergence is judged from the particle spread AND the scan's agreement with
 // the map, sustained over several scans; it drops when the agreement collapses (lost), which
-// also starts a global re-localization.
+// also starts a global re-localization. Once it has converged, a global check (global_check.hpp)
+// sweeps the whole map a slice per scan and replaces a track that another pose explains clearly
+// better: a confidently wrong pose (a kidnapping in a self-similar hallway) is caught too. A scan
+// that ends close round the robot (boxed in) never starts a track: it fits countless places.
 //
 // Call pattern (one thread, the localization node): on_odometry() for each odometry sample,
 // on_scan() for each validated scan, estimate() any time. The scan is placed in time by its
@@ -16,6 +19,7 @@
 #include <memory>
 
 #include "core/geometry.hpp"
+#include "localization/global_check.hpp"
 #include "localization/likelihood_field.hpp"
 #include "localization/localization_params.hpp"
 #include "localization/particle_filter.hpp"
@@ -50,6 +54,9 @@ struct LocalizerStats {
   uint64_t lost_events = 0;        // converged track lost (agreement collapsed)
   uint64_t global_relocalizations = 0;
   uint64_t stuck_restarts = 0;     // tight cloud the scan kept rejecting: global restart
+  uint64_t global_sweeps = 0;      // global check sweeps completed
+  uint64_t global_challenges = 0;  // a distinct pose beat the track by the margin (first scan of a run of wins)
+  uint64_t global_switches = 0;    // ... on global_check_confirm scans in a row: the filter restarted there
   double last_injection = 0.0;     // fraction injected at the last resampling
   double last_see_through = 0.0;   // fraction of checked beams ending off the map beyond a static wall
 };
@@ -70,6 +77,7 @@ class Localizer {
   const LocalizerStats& stats() const noexcept { return stats_; }
   const LikelihoodField& field() const noexcept { return field_; }
   const ParticleFilter& filter() const noexcept { return filter_; }
+  const GlobalCheck& global_check() const noexcept { return check_; }
 
  private:
   int prepare_beams(const msgs::LaserScan& scan) noexcept;
@@ -78,11 +86,20 @@ class Localizer {
   Pose2 odom_at(int64_t stamp_ns) const noexcept;
   void publish_from_filter() noexcept;
   double see_through(const Pose2& pose, int n) const noexcept;
+  // One scan of the global check; true when it replaced the track (the filter restarted around
+  // the winner, pose_ set from it).
+  // through: the track's see-through fraction.
+  bool check_globally(const Pose2& odom_scan, const Pose2& at_scan, double through, const Pose2& scan_to_now,
+                      int n) noexcept;
+  // Restarts the filter around at_scan (map pose at the scan's instant), not converged.
+  void restart_around(const Pose2& at_scan, const Pose2& odom_scan, const Pose2& scan_to_now, double agreement) noexcept;
+  void drop_challenger() noexcept;
 
   LocalizationParams params_;
   LikelihoodField field_;
   ParticleFilter filter_;
   ScanRefiner refiner_;
+  GlobalCheck check_;
   Rng rng_;
 
   // Beam geometry cache (recomputed when the scan's metadata changes).
@@ -94,7 +111,9 @@ class Localizer {
   double bx_[msgs::LaserScan::kMaxBeams] = {}, by_[msgs::LaserScan::kMaxBeams] = {};
   double fx_[msgs::LaserScan::kMaxBeams] = {}, fy_[msgs::LaserScan::kMaxBeams] = {};
   double rx_[msgs::LaserScan::kMaxBeams] = {}, ry_[msgs::LaserScan::kMaxBeams] = {};
+  double cx_[msgs::LaserScan::kMaxBeams] = {}, cy_[msgs::LaserScan::kMaxBeams] = {};  // global check's beams
   uint32_t beam_phase_ = 0;
+  int far_beams_ = 0;  // valid beams of the current scan longer than far_range
 
   struct OdomRecord {
     int64_t stamp_ns = 0;
@@ -111,6 +130,14 @@ class Localizer {
   Pose2 pose_{};            // published pose, map frame, at last_odom_
   bool tracking_ = false;   // pose_ comes from a converged track
   bool converged_ = false;
+  bool ever_converged_ = false;  // the global check runs from the first convergence on
+  bool have_challenger_ = false;
+  Pose2 challenger_{};           // correction of odometry (map pose = challenger_ o odometry)
+  int challenger_wins_ = 0;
+  static constexpr int kMaxPending = 64;     // global_check_candidates at most
+  static constexpr int kPendingPerScan = 2;  // sweep candidates refined per scan
+  Pose2 pending_[kMaxPending] = {};          // the last sweep's candidates not refined yet (corrections)
+  int pending_count_ = 0;
   int good_scans_ = 0;
   int bad_scans_ = 0;
   int stuck_scans_ = 0;

@@ -123,6 +123,16 @@ void ParticleFilter::init_free_space(Rng& rng) noexcept {
   compute_stats();
 }
 
+void ParticleFilter::init_around(const Pose2& pose, double sigma_xy, double sigma_theta, int count, Rng& rng) noexcept {
+  n_ = std::clamp(count, params_.min_particles, params_.max_particles);
+  for (int i = 0; i < n_; ++i) {
+    set(i, pose.x + rng.normal(sigma_xy), pose.y + rng.normal(sigma_xy), wrap_angle(pose.theta + rng.normal(sigma_theta)));
+    w_[i] = 1.0 / n_;
+    logw_[i] = -std::log(static_cast<double>(n_));
+  }
+  compute_stats();
+}
+
 void ParticleFilter::set_particles(const Pose2* poses, int count) noexcept {
   n_ = std::max(1, std::min(count, params_.max_particles));
   for (int i = 0; i < n_; ++i) {

@@ -35,6 +35,9 @@ class ParticleFilter {
   void init_start_area(Rng& rng) noexcept;
   // max_particles uniform over the free space of the map, headings uniform.
   void init_free_space(Rng& rng) noexcept;
+  // `count` particles (clamped to [min_particles, max_particles]) normally distributed around
+  // pose: a restart on a hypothesis found elsewhere (the global check).
+  void init_around(const Pose2& pose, double sigma_xy, double sigma_theta, int count, Rng& rng) noexcept;
   // Moves every particle by the robot-frame delta plus sampled noise; `jitter` adds the
   // configured floor (used while updating without motion).
   void predict(const Pose2& delta, bool jitter, Rng& rng) noexcept;
