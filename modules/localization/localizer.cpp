@@ -231,13 +231,9 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
     bad_scans_ = bad ? bad_scans_ + 1 : 0;
     if (bad_scans_ >= params_.lost_count) {
       ++stats_.lost_events;
-      // A challenger of the global check that was winning is a better restart than the whole map.
-      if (have_challenger_) {
-        ++stats_.global_switches;
-        restart_around(compose(challenger_, odom_scan), odom_scan, scan_to_now, match_);
-      } else {
-        relocalize_global();
-      }
+      // The global check carries on (sweep, candidates, a challenger and its run of wins): it
+      // usually finds the robot before the filter's global search does.
+      start_global_search(true);
       return;
     }
     if (bad_scans_ >= params_.suspect_count && converged_) {
@@ -273,7 +269,7 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
     stuck_scans_ = rejected ? stuck_scans_ + 1 : 0;
     if (stuck_scans_ >= params_.stuck_count) {
       ++stats_.stuck_restarts;
-      relocalize_global();
+      start_global_search(true);
       return;
     }
   }
@@ -358,7 +354,9 @@ bool Localizer::check_globally(const Pose2& odom_scan, const Pose2& at_scan, dou
   return true;
 }
 
-void Localizer::relocalize_global() noexcept {
+void Localizer::relocalize_global() noexcept { start_global_search(false); }
+
+void Localizer::start_global_search(bool keep_check) noexcept {
   ++stats_.global_relocalizations;
   filter_.init_free_space(rng_);
   filter_stats_ = filter_.stats();
@@ -370,9 +368,11 @@ void Localizer::relocalize_global() noexcept {
   stuck_scans_ = 0;
   w_slow_ = w_fast_ = 0.0;
   match_ = 0.0;
-  check_.reset();
-  drop_challenger();
-  pending_count_ = 0;
+  if (!keep_check) {
+    check_.reset();
+    drop_challenger();
+    pending_count_ = 0;
+  }
   pose_ = filter_stats_.mode;
   publish_from_filter();
 }

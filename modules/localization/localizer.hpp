@@ -94,6 +94,8 @@ class Localizer {
   // Restarts the filter around at_scan (map pose at the scan's instant), not converged.
   void restart_around(const Pose2& at_scan, const Pose2& odom_scan, const Pose2& scan_to_now, double agreement) noexcept;
   void drop_challenger() noexcept;
+  // relocalize_global(); keep_check: the global check's sweep, candidates and challenger survive.
+  void start_global_search(bool keep_check) noexcept;
 
   LocalizationParams params_;
   LikelihoodField field_;
