@@ -144,6 +144,7 @@ int Localizer::prepare_beams(const msgs::LaserScan& scan) noexcept {
 
 void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
   ++stats_.scans;
+  filter_evaluations_ = 0;
   const int n = prepare_beams(scan);
   if (n < params_.min_valid_beams) {
     ++stats_.scans_rejected;
@@ -167,6 +168,7 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
     beam_phase_ = (beam_phase_ + 1) % 1000003u;
     const double phase = std::fmod(beam_phase_ * kGolden, 1.0);
     const int nb = subsample(bx_, by_, n, want, phase, fx_, fy_);
+    filter_evaluations_ = filter_.size() * nb;
     const double sigma = std::clamp(params_.sigma_spread_gain * filter_stats_.spread_xy, params_.sigma_hit_min,
                                     params_.sigma_hit_max);
     const double w_avg = filter_.weigh(fx_, fy_, nb, sigma);
@@ -304,9 +306,9 @@ void Localizer::restart_around(const Pose2& at_scan, const Pose2& odom_scan, con
 
 bool Localizer::check_globally(const Pose2& odom_scan, const Pose2& at_scan, double through, const Pose2& scan_to_now,
                                int n) noexcept {
-  // The sweep pauses while the filter itself runs near its full particle count (a global search's
-  // first updates), so the two never add up to more than the filter's own worst case.
-  if (filter_.size() <= params_.max_particles / 2 && check_.step(bx_, by_, n, odom_scan)) {
+  // The sweep pauses while the filter used more than half its beam budget on this scan (a global
+  // search's first updates), so the two never add up to much more than the filter's worst case.
+  if (2 * filter_evaluations_ <= params_.max_beam_evaluations && check_.step(bx_, by_, n, odom_scan)) {
     ++stats_.global_sweeps;
     pending_count_ = std::min(check_.candidate_count(), kMaxPending);
     for (int i = 0; i < pending_count_; ++i) pending_[i] = check_.candidates()[i].correction;

@@ -115,6 +115,7 @@ class Localizer {
   double rx_[msgs::LaserScan::kMaxBeams] = {}, ry_[msgs::LaserScan::kMaxBeams] = {};
   double cx_[msgs::LaserScan::kMaxBeams] = {}, cy_[msgs::LaserScan::kMaxBeams] = {};  // global check's beams
   uint32_t beam_phase_ = 0;
+  int filter_evaluations_ = 0;  // particles x beams of this scan's filter update (0: none)
   int far_beams_ = 0;  // valid beams of the current scan longer than far_range
 
   struct OdomRecord {

@@ -227,7 +227,7 @@ TEST_CASE("global check: a kidnapping into a room is recovered within 2 s of a s
   CHECK(without.wrong_converged <= 2);
   CHECK(without.switches == 0);
   // With it, a sweep (30 scans) finds the room, the challenger wins 10 scans in a row, the filter
-  // restarts there and converges again (34 scans when written).
+  // restarts there and converges again (54 scans when written).
   const KidnapRun with = kidnap_into_l3(true, 300);
   std::printf("[kidnap into L3, global check] recovered after %d scans, wrong and converged for %d, %lu switches\n",
               with.recovered_after, with.wrong_converged, static_cast<unsigned long>(with.switches));

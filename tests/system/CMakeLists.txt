@@ -3,3 +3,9 @@ picopilot_add_test(system_tests
   SOURCES system_fixture.cpp drive_test.cpp escape_test.cpp hospital_test.cpp determinism_test.cpp
   LIBS picopilot_system picopilot_scenario picopilot_map
   ROUDI)
+
+# Kidnapping recovery (issue 5), its own binary so it can run alone (also a RouDi test).
+picopilot_add_test(system_kidnap_tests
+  SOURCES system_fixture.cpp kidnap_test.cpp
+  LIBS picopilot_system picopilot_scenario picopilot_map
+  ROUDI)
