@@ -214,12 +214,14 @@ TEST_CASE("a small odometry step within what the base can do is no jump", "[safe
   CHECK(w.speed() == Approx(0.5));
 }
 
-TEST_CASE("silent controller: no request for 0.2 s stops the robot", "[safety][watchdog]") {
+TEST_CASE("silent controller: no request for command_max_age (0.08 s) stops the robot", "[safety][watchdog]") {
+  const double max_age = SafetyParams{}.command_max_age;
+  REQUIRE(max_age == 0.08);
   World w = cruising();
   w.send_requests = false;  // the last request (0.5 m/s) is not repeated
   const Stop s = watch_stop(w, SafetyReason::command_stale);
-  check_safe_stop(s, 0.2 + 0.02);
-  CHECK(s.detected_after >= 0.19);  // not before the deadline
+  check_safe_stop(s, max_age + 0.02);
+  CHECK(s.detected_after >= max_age - 0.01);  // not before the deadline
   w.send_requests = true;
   w.run(0.01);
   check_recovery(w, SafetyReason::command_stale);
