@@ -1,5 +1,6 @@
-// PlanningNode: the costmap follows the laser only while the pose is trusted (converged); plans go
-// from the believed pose to the goal. A goal inside the inflation is planned to its approach point.
+// PlanningNode: the costmap follows the laser only while the pose is trusted (converged), and
+// forgets what it learned when the estimate is replaced (relocalization_watch.hpp); plans go from
+// the believed pose to the goal. A goal inside the inflation is planned to its approach point.
 #include "nodes/planning_node.hpp"
 
 #include "msgs/topics.hpp"
@@ -34,8 +35,14 @@ void PlanningNode::step(rt::Nanos now) noexcept {
   pose_.update();
   goal_.update();
   const msgs::PoseEstimate* pose = pose_.latest();
-  if (pose == nullptr || !pose->converged) return;
+  if (pose == nullptr) return;
   const Pose2 robot{pose->x, pose->y, pose->theta};
+  if (relocalization_.relocalized(robot, pose->converged)) {
+    // Scans marked under the old estimate lie at the wrong place: forget them and plan anew.
+    costmap_->clear_obstacles();
+    last_plan_s_ = -1e9;
+  }
+  if (!pose->converged) return;
   if (scan_.update()) costmap_->mark_scan(robot, *scan_.latest(), t);
   if (obstacles_.update()) costmap_->mark_obstacles(*obstacles_.latest(), t);
 

@@ -7,6 +7,7 @@
 
 #include "planning/costmap.hpp"
 #include "planning/global_planner.hpp"
+#include "planning/relocalization_watch.hpp"
 #include "rt/bus.hpp"
 #include "rt/task.hpp"
 
@@ -37,6 +38,7 @@ class PlanningNode final : public rt::Task {
   std::unique_ptr<planning::GlobalPlanner> planner_;
   std::unique_ptr<msgs::Path> path_;  // 12 KB: not on the thread's stack
   uint64_t planned_goal_ = 0;
+  planning::RelocalizationWatch relocalization_;
   double last_plan_s_ = -1e9;
   uint32_t request_seq_ = 0;
 };

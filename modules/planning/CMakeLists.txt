@@ -5,6 +5,7 @@ add_library(picopilot_planning STATIC
   distance_transform.cpp
   global_planner.cpp
   path_check.cpp
+  relocalization_watch.cpp
   route_block.cpp
   path_smoother.cpp
 )
