@@ -124,6 +124,14 @@ localization:             # particle filter and scan-to-map refinement (modules/
   lost_count: 10          # consecutive bad scans to give the track up (global search); not below suspect_count, [1, 10000]
   min_valid_beams: 30     # fewer valid beams: the scan is not used, [3, 1000]
   stuck_count: 30         # scans a tight cloud may fail the convergence gate before a global restart, [1, 10000]
+  far_range: 1.0          # m: a beam longer than this sees past the robot's surroundings, [0.1, 10]
+  far_fraction_converged: 0.10  # of the valid beams must be that long to converge (boxed in: no), [0, 1]
+  # Global check (kidnapping): the whole map is swept a slice per scan; a distinct pose that
+  # explains the scan better than the track for global_check_confirm scans in a row takes over.
+  global_check: true
+  global_check_agreement: 0.85  # fraction of agreeing beams a challenger needs at least, [0.5, 1]
+  global_check_margin: 0.15     # by which it must beat the track's agreement, [0, 0.99]
+  global_check_confirm: 10      # consecutive scans, [1, 1000]
 
 escape:                   # escape room (modules/mission)
   strategy: gap           # gap: find the exit as a gap in the wall; wall-follow: the seed's wall follower

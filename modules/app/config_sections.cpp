@@ -141,6 +141,12 @@ void read_section(config::Node& n, LocalizationParams& p) {
     app::fail_order(n, "lost_count", "not be below", "suspect_count", p.suspect_count);
   p.min_valid_beams = static_cast<int>(n.integer("min_valid_beams", 3, 1000));
   p.stuck_count = static_cast<int>(n.integer("stuck_count", 1, 10000));
+  p.far_range = n.number("far_range", 0.1, 10.0);
+  p.far_fraction_converged = n.number("far_fraction_converged", 0.0, 1.0);
+  p.global_check = n.boolean("global_check");
+  p.global_check_agreement = n.number("global_check_agreement", 0.5, 1.0);
+  p.global_check_margin = n.number("global_check_margin", 0.0, 0.99);
+  p.global_check_confirm = static_cast<int>(n.integer("global_check_confirm", 1, 1000));
 }
 
 }  // namespace pp::localization

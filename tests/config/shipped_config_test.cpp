@@ -110,6 +110,12 @@ const std::vector<Field>& fields() {
       FIELD("localization.lost_count", localization.lost_count),
       FIELD("localization.min_valid_beams", localization.min_valid_beams),
       FIELD("localization.stuck_count", localization.stuck_count),
+      FIELD("localization.far_range", localization.far_range),
+      FIELD("localization.far_fraction_converged", localization.far_fraction_converged),
+      FIELD("localization.global_check", localization.global_check),
+      FIELD("localization.global_check_agreement", localization.global_check_agreement),
+      FIELD("localization.global_check_margin", localization.global_check_margin),
+      FIELD("localization.global_check_confirm", localization.global_check_confirm),
       // escape
       FIELD("escape.strategy", escape.strategy),
       FIELD("escape.max_speed", escape.max_speed),
