@@ -1,5 +1,7 @@
-// The fault tests' fixture: the bus, scenario loading and the recording of the monitor's status.
+// The fault tests' fixture: the recording of the monitor's status.
 #include "fault_fixture.hpp"
+
+#include "../support/shipped_scenario.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -12,12 +14,6 @@
 
 namespace pp::test {
 
-rt::Bus& fault_bus() {
-  static auto bus = rt::Bus::start(rt::BusMode::embedded, "fault_tests");
-  INFO(bus.error());
-  REQUIRE(bus.ok());
-  return **bus;
-}
 
 bool Observed::saw(msgs::SafetyReason r) const {
   return ((faults_seen | reasons_seen) & safety::reason_bit(r)) != 0;
@@ -65,19 +61,12 @@ double Observed::first_still_after(double t_s) const {
 Observed run_drive(const std::string& file, const nodes::TeleopCommand& teleop,
                    const std::function<void(scenario::Scenario&)>& edit, system::Clocking clocking,
                    const system::Parameters& parameters) {
-  const std::string root = PICOPILOT_SOURCE_DIR;
-  auto s = scenario::load_scenario(root + "/maps/scenarios/" + file, root + "/maps");
-  INFO(s.error());
-  REQUIRE(s.ok());
-  if (edit) edit(*s);
-  auto m = map::load_map(s->map_path);
-  INFO(m.error());
-  REQUIRE(m.ok());
+  const Loaded run = load_shipped(file, edit);
 
   Observed seen;
   seen.statuses.reserve(20000);
   seen.truth.reserve(20000);
-  rt::Bus& bus = fault_bus();
+  rt::Bus& bus = test::bus();
   // Deep enough for 0.1 s of lockstep (the monitor runs at 100 Hz and on every scan and request).
   rt::Subscriber<msgs::SafetyStatus> status(bus, topics::kSafetyStatus, rt::QueueKind::queued, 200);
   rt::Subscriber<msgs::GroundTruth> truth(bus, topics::kGroundTruth, rt::QueueKind::queued, 200);
@@ -94,7 +83,7 @@ Observed run_drive(const std::string& file, const nodes::TeleopCommand& teleop,
   options.teleop = teleop;
   options.quiet = true;
   options.on_watch = [&](double) { drain(); };
-  auto r = system::run_scenario(bus, *s, *m, parameters, options);
+  auto r = system::run_scenario(bus, run.scenario, run.map, parameters, options);
   INFO(r.error());
   REQUIRE(r.ok());
   drain();

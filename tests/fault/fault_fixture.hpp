@@ -19,8 +19,6 @@
 
 namespace pp::test {
 
-rt::Bus& fault_bus();
-
 struct Observed {
   referee::Report report;
   std::vector<msgs::SafetyStatus> statuses;  // in order; none missed (checked)

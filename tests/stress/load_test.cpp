@@ -53,7 +53,7 @@ TEST_CASE("stress: hospital demo in real time with stress-ng loading every CPU a
          "This test needs it to load the machine and does not pass without it.");
   }
   // The demo takes about 55 s; a run that has not ended in 240 s has failed anyway.
-  test::Loaded run = test::load("hospital_demo.yaml", [](scenario::Scenario& s) { s.time_limit_s = 240.0; });
+  test::Loaded run = test::load_shipped("hospital_demo.yaml", [](scenario::Scenario& s) { s.time_limit_s = 240.0; });
   rt::Bus& bus = test::bus();  // started before the load: the bus's start-up is not under test
 
   const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());

@@ -27,7 +27,7 @@ TEST_CASE("soak: 6 full hospital missions back to back in lockstep on one bus (o
   long rss_warm_kb = 0, rss_kb = 0;
   for (int mission = 1; mission <= kMissions; ++mission) {
     const uint64_t seed = static_cast<uint64_t>(mission);
-    test::Loaded run = test::load("hospital_full.yaml", [&](scenario::Scenario& s) { s.seed = seed; });
+    test::Loaded run = test::load_shipped("hospital_full.yaml", [&](scenario::Scenario& s) { s.seed = seed; });
     system::RunOptions options;
     options.quiet = true;
     uint64_t peak_chunks = 0;

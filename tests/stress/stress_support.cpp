@@ -1,4 +1,4 @@
-// The stress tests' support: bus, scenario loading, RSS, the stress-ng child and histogram tables.
+// The stress tests' support: RSS, the stress-ng child and histogram tables.
 #include "stress_support.hpp"
 
 #include <malloc.h>
@@ -21,25 +21,6 @@
 #include "rt/histogram.hpp"
 
 namespace pp::test {
-
-rt::Bus& bus() {
-  static auto bus = rt::Bus::start(rt::BusMode::embedded, "stress_tests");
-  INFO(bus.error());
-  REQUIRE(bus.ok());
-  return **bus;
-}
-
-Loaded load(const std::string& file, const std::function<void(scenario::Scenario&)>& edit) {
-  const std::string root = PICOPILOT_SOURCE_DIR;
-  auto s = scenario::load_scenario(root + "/maps/scenarios/" + file, root + "/maps");
-  INFO(s.error());
-  REQUIRE(s.ok());
-  if (edit) edit(*s);
-  auto m = map::load_map(s->map_path);
-  INFO(m.error());
-  REQUIRE(m.ok());
-  return Loaded{std::move(*s), std::move(*m)};
-}
 
 long rss_kb() {
   // Free heap the allocator keeps for reuse is not growth; give it back first, so that what

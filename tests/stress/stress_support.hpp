@@ -1,4 +1,4 @@
-// What the stress tests share: the bus, loading a shipped scenario, the process's resident memory,
+// What the stress tests share (besides ../support/shipped_scenario.hpp): the process's resident memory,
 // a stress-ng child that cannot outlive the test, and the latency histograms of a run's tasks.
 #pragma once
 
@@ -9,22 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "../support/shipped_scenario.hpp"
 #include "map/map.hpp"
 #include "rt/bus.hpp"
 #include "rt/task.hpp"
 #include "scenario/scenario.hpp"
 
 namespace pp::test {
-
-// The embedded RouDi of this test process (iceoryx has one runtime per process).
-rt::Bus& bus();
-
-struct Loaded {
-  scenario::Scenario scenario;
-  map::Map map;
-};
-// maps/scenarios/<file> and its map; `edit` may change the scenario first.
-Loaded load(const std::string& file, const std::function<void(scenario::Scenario&)>& edit = {});
 
 // VmRSS of this process in kB (from /proc/self/status), after returning the allocator's free
 // heap to the system (malloc_trim).

@@ -6,15 +6,13 @@
 #include <optional>
 #include <string>
 
+#include "../support/shipped_scenario.hpp"
 #include "map/map.hpp"
 #include "referee/report.hpp"
 #include "rt/bus.hpp"
 #include "system/system.hpp"
 
 namespace pp::test {
-
-// The embedded RouDi of this test binary (iceoryx has one runtime per process).
-rt::Bus& bus();
 
 // Runs maps/scenarios/<file> in lockstep; with `teleop`, as `picopilot drive` does.
 // `edit` may change the loaded scenario first (seed, order).

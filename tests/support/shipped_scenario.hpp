@@ -1,0 +1,26 @@
+// What the end-to-end test binaries (system, fault, stress) share: the one embedded bus of the
+// test process and loading a shipped scenario with its map, failing the test with the loader's
+// message when either does not load.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "map/map.hpp"
+#include "rt/bus.hpp"
+#include "scenario/scenario.hpp"
+
+namespace pp::test {
+
+// The embedded RouDi of this test process, started on first use (iceoryx has one runtime per
+// process).
+rt::Bus& bus();
+
+struct Loaded {
+  scenario::Scenario scenario;
+  map::Map map;
+};
+// maps/scenarios/<file> and its map; `edit` may change the scenario before its map is loaded.
+Loaded load_shipped(const std::string& file, const std::function<void(scenario::Scenario&)>& edit = {});
+
+}  // namespace pp::test
