@@ -279,6 +279,17 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
   publish_from_filter();
 }
 
+void Localizer::begin_new_track(const Pose2& odom_at_init) noexcept {
+  filter_stats_ = filter_.stats();
+  odom_at_filter_ = odom_at_init;
+  converged_ = false;
+  tracking_ = false;
+  good_scans_ = 0;
+  bad_scans_ = 0;
+  stuck_scans_ = 0;
+  w_slow_ = w_fast_ = 0.0;
+}
+
 void Localizer::drop_challenger() noexcept {
   have_challenger_ = false;
   challenger_wins_ = 0;
@@ -288,14 +299,7 @@ void Localizer::restart_around(const Pose2& at_scan, const Pose2& odom_scan, con
                                double agreement) noexcept {
   // The usual convergence gate then decides: the new pose is not trusted blindly either.
   filter_.init_around(at_scan, 0.05, 0.03, 4 * params_.min_particles, rng_);
-  filter_stats_ = filter_.stats();
-  odom_at_filter_ = odom_scan;
-  converged_ = false;
-  tracking_ = false;
-  good_scans_ = 0;
-  bad_scans_ = 0;
-  stuck_scans_ = 0;
-  w_slow_ = w_fast_ = 0.0;
+  begin_new_track(odom_scan);
   drop_challenger();
   check_.reset();
   pending_count_ = 0;
@@ -361,14 +365,7 @@ void Localizer::relocalize_global() noexcept { start_global_search(false); }
 void Localizer::start_global_search(bool keep_check) noexcept {
   ++stats_.global_relocalizations;
   filter_.init_free_space(rng_);
-  filter_stats_ = filter_.stats();
-  odom_at_filter_ = last_odom_;
-  converged_ = false;
-  tracking_ = false;
-  good_scans_ = 0;
-  bad_scans_ = 0;
-  stuck_scans_ = 0;
-  w_slow_ = w_fast_ = 0.0;
+  begin_new_track(last_odom_);
   match_ = 0.0;
   if (!keep_check) {
     check_.reset();

@@ -93,6 +93,9 @@ class Localizer {
                       int n) noexcept;
   // Restarts the filter around at_scan (map pose at the scan's instant), not converged.
   void restart_around(const Pose2& at_scan, const Pose2& odom_scan, const Pose2& scan_to_now, double agreement) noexcept;
+  // After the filter was re-initialised (odom_at_init: the odometry it starts from): no track,
+  // convergence judged afresh, recovery averages reset.
+  void begin_new_track(const Pose2& odom_at_init) noexcept;
   void drop_challenger() noexcept;
   // relocalize_global(); keep_check: the global check's sweep, candidates and challenger survive.
   void start_global_search(bool keep_check) noexcept;
