@@ -38,6 +38,15 @@ const msgs::LaserScan& source_scan() {
   return scan;
 }
 
+// What every transport sends: the source scan's beams, copied into the outgoing message (the copy
+// is part of each one's cost), stamped last, just before it goes.
+void fill_outgoing(msgs::LaserScan& out) noexcept {
+  const msgs::LaserScan& src = source_scan();
+  out.count = src.count;
+  std::memcpy(out.ranges, src.ranges, sizeof src.ranges);
+  out.header.stamp_ns = rt::monotonic_now();
+}
+
 // Sends samples + kWarmup messages at the rate; the receiver keeps the latencies after the
 // warm-up. send(seq) stamps and sends one message; poll(on) waits up to 100 ms and calls
 // on(stamp, seq, arrival) for each message that arrived.
@@ -116,12 +125,7 @@ TransportRun run_iceoryx(rt::Bus& bus, const BusOptions& o, const Progress& prog
   msgs::LaserScan copy = source_scan();
   auto send = [&](uint64_t) {
     if (o.in_place) {
-      pub.publish_in_place([&](msgs::LaserScan& s) {
-        const msgs::LaserScan& src = source_scan();
-        s.count = src.count;
-        std::memcpy(s.ranges, src.ranges, sizeof src.ranges);
-        s.header.stamp_ns = rt::monotonic_now();
-      });
+      pub.publish_in_place([](msgs::LaserScan& s) { fill_outgoing(s); });
     } else {
       copy.header.stamp_ns = rt::monotonic_now();
       pub.publish(copy);
@@ -152,11 +156,8 @@ TransportRun run_uds(const BusOptions& o, const Progress& progress) {
   setsockopt(sv[1], SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   msgs::LaserScan out{}, in{};
   auto send = [&](uint64_t seq) {
-    const msgs::LaserScan& src = source_scan();
-    out.count = src.count;
-    std::memcpy(out.ranges, src.ranges, sizeof src.ranges);
     out.header.seq = seq;
-    out.header.stamp_ns = rt::monotonic_now();
+    fill_outgoing(out);
     (void)!::send(sv[0], &out, sizeof out, 0);
   };
   auto poll = [&](auto&& on) -> std::size_t {
@@ -188,11 +189,8 @@ TransportRun run_mqueue(const BusOptions& o, const Progress& progress) {
   mq_unlink(name.c_str());  // gone with the descriptor
   msgs::LaserScan out{}, in{};
   auto send = [&](uint64_t seq) {
-    const msgs::LaserScan& src = source_scan();
-    out.count = src.count;
-    std::memcpy(out.ranges, src.ranges, sizeof src.ranges);
     out.header.seq = seq;
-    out.header.stamp_ns = rt::monotonic_now();
+    fill_outgoing(out);
     mq_send(q, reinterpret_cast<const char*>(&out), sizeof out, 0);
   };
   auto poll = [&](auto&& on) -> std::size_t {
