@@ -95,6 +95,30 @@ void speak(const char* text) {
   }
 }
 
+// The simulated base with the scenario's world, and its recorder when the run is recorded.
+Result<std::unique_ptr<nodes::SimNode>> make_sim(rt::Bus& bus, const map::Map& map,
+                                                 const scenario::Scenario& scenario,
+                                                 const Parameters& parameters, const RunOptions& options) {
+  auto world = sim::World::create(map, scenario, parameters.sim);
+  if (!world) return Error{scenario.source + ": " + world.error()};
+  nodes::SimNodeOptions sim_options;
+  sim_options.base = parameters.tasks.sim_base;
+  sim_options.sensors = parameters.tasks.sim_sensors;
+  if (!options.record_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.record_dir, ec);
+    if (ec) return Error{"--record " + options.record_dir + ": " + ec.message()};
+    record::Options r;
+    r.title = title_of(scenario);
+    r.finish_line = scenario.finish_line;
+    r.cabinets = scenario.cabinets;
+    r.view = options.view;
+    if (options.video) r.video_path = options.record_dir + "/run.avi";
+    sim_options.record = r;
+  }
+  return std::make_unique<nodes::SimNode>(bus, map, scenario, std::move(*world), sim_options);
+}
+
 }  // namespace
 
 safety::SafetyParams pico_safety_params() {
@@ -135,28 +159,14 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   if (options.part != Part::all && options.clocking != Clocking::realtime)
     return Error{"the base and controller processes run on the real clock only"};
 
-  auto world = sim::World::create(map, scenario, parameters.sim);
-  if (!world) return Error{scenario.source + ": " + world.error()};
-
   const TaskSpecs& specs = parameters.tasks;
   map::Map localization_map = map;  // declared before the nodes: outlives them
   Graph g;
-  nodes::SimNodeOptions sim_options;
-  sim_options.base = specs.sim_base;
-  sim_options.sensors = specs.sim_sensors;
-  if (!options.record_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(options.record_dir, ec);
-    if (ec) return Error{"--record " + options.record_dir + ": " + ec.message()};
-    record::Options r;
-    r.title = title_of(scenario);
-    r.finish_line = scenario.finish_line;
-    r.cabinets = scenario.cabinets;
-    r.view = options.view;
-    if (options.video) r.video_path = options.record_dir + "/run.avi";
-    sim_options.record = r;
+  if (base) {
+    auto sim = make_sim(bus, map, scenario, parameters, options);
+    if (!sim) return Error{sim.error()};
+    g.sim = std::move(*sim);
   }
-  if (base) g.sim = std::make_unique<nodes::SimNode>(bus, map, scenario, std::move(*world), sim_options);
 
   safety::SafetyParams safety_params = parameters.safety;
   if (controller) {
