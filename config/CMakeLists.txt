@@ -7,6 +7,7 @@ include(GNUInstallDirs)
 find_program(IOX_ROUDI iox-roudi PATHS /usr/bin REQUIRED)
 
 install(FILES picopilot.yaml roudi.toml DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/picopilot)
+install(DIRECTORY robots DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/picopilot)
 install(DIRECTORY ${PICOPILOT_SOURCE_DIR}/maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/picopilot/maps
         PATTERN tools EXCLUDE)
 install(FILES ${PICOPILOT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

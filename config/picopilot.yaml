@@ -34,8 +34,16 @@ threads:
   mission:      {period_ms: 100, deadline_ms: 50, priority: 40, cpu: -1}      # hospital decisions, 10 Hz
   escape:       {period_ms: 20, deadline_ms: 10, priority: 60, cpu: -1}       # escape room, 50 Hz
   teleop:       {period_ms: 20, deadline_ms: 10, priority: 60, cpu: -1}       # picopilot drive, 50 Hz
+  ros_link:     {period_ms: 20, deadline_ms: 10, priority: 30, cpu: -1}       # is the robot over ROS still there? (base ros)
   # Heartbeats: fast enough for safety.heartbeat_max_age.
   health:       {period_ms: 50, deadline_ms: 20, priority: 20, cpu: -1}
+
+# What picopilot drives (--base and --robot override): sim, the built-in simulator with the
+# scenario's world; or ros, the robot over ROS 1 (ROS_MASTER_URI), its topics, frames, limits and
+# link timeouts in the robot profile named here (relative to this file's folder).
+base:
+  kind: sim
+  robot: robots/pico.yaml
 
 bus:
   mode: embedded          # embedded: RouDi inside picopilot; external: iox-roudi -c config/roudi.toml

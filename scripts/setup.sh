@@ -9,6 +9,10 @@ packages=(
   iceoryx libiceoryx-posh-dev libiceoryx-hoofs-dev libacl1-dev  # the iceoryx headers need acl
   libeigen3-dev libopencv-dev catch2 libyaml-cpp-dev nlohmann-json3-dev libsystemd-dev
   rt-tests stress-ng systemd
+  # ROS 1 for the robot interface (--base ros, ros-sim): roscpp, the message packages, and
+  # ros-core for roscore, rostopic and rosbag.
+  ros-core libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
+  libtf2-msgs-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -19,6 +19,7 @@ const std::vector<std::string>& thread_names() {
 void read_section(config::Node& root, AppConfig& c) {
   root.section("robot", c.robot);
   root.section("threads", c.threads);
+  root.section("base", c.base);
   root.section("bus", c.bus);
   root.section("health", c.health);
   root.section("safety", c.safety);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "config/base_params.hpp"
 #include "config/bus_params.hpp"
 #include "config/health_params.hpp"
 #include "config/robot_limits.hpp"
@@ -22,6 +23,7 @@ const std::vector<std::string>& thread_names();
 struct AppConfig {
   config::RobotLimits robot;
   config::ThreadsConfig threads{thread_names()};
+  config::BaseParams base;
   config::BusParams bus;
   config::HealthParams health;
   safety::SafetyParams safety = system::pico_safety_params();

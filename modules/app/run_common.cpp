@@ -1,6 +1,7 @@
 // The shared body of the simulated-run subcommands.
 #include "app/run_common.hpp"
 
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "app/signals.hpp"
 #include "map/map.hpp"
 #include "referee/report_json.hpp"
+#include "ros_link/robot_profile.hpp"
 #include "rt/log.hpp"
 
 namespace pp::app {
@@ -25,6 +27,8 @@ std::vector<OptionSpec> run_options() {
       {"--view", "", "show the run live in a window (needs a display)", {}},
       {"--seed", "N", "override the scenario's seed", {}},
       {"--quiet", "", "no progress lines and no health table", {}},
+      {"--base", "B", "sim: the built-in simulator (default, base.kind); ros: the robot over ROS 1 at ROS_MASTER_URI", {"sim", "ros"}},
+      {"--robot", "F", "with --base ros: the robot profile (default base.robot, config/robots/pico.yaml)", {}},
   };
 }
 
@@ -42,6 +46,14 @@ std::vector<OptionSpec> realtime_run_options() {
 }
 
 std::string maps_dir() { return data_dir() + "/maps"; }
+
+std::string robot_profile_path(const Args& args, const std::string& config_path,
+                               const std::string& configured) {
+  if (auto given = args.value("--robot")) return *given;
+  const std::filesystem::path p(configured);
+  if (p.is_absolute()) return configured;
+  return (std::filesystem::path(config_path).parent_path() / p).string();
+}
 
 Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string& path) {
   auto s = scenario::load_scenario(path, maps_dir());
@@ -88,6 +100,34 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
                  args.command().c_str());
     return kExitUsage;
   }
+  // The robot over ROS: real time only, and no pictures (they are drawn from a simulator's truth).
+  if (args.value_or("--base", config->base.kind) == "ros") {
+    const std::string& command = args.command();
+    if (args.flag("--lockstep")) {
+      std::fprintf(stderr, "picopilot %s: --base ros runs on the real clock: lockstep has no meaning against a real robot\n",
+                   command.c_str());
+      return kExitUsage;
+    }
+    if (args.value("--record") || args.flag("--video") || args.flag("--view")) {
+      std::fprintf(stderr, "picopilot %s: --record, --video and --view draw the simulator's world; with --base ros, "
+                   "record the run with rosbag and watch it in rviz (README, \"The robot over ROS\")\n", command.c_str());
+      return kExitUsage;
+    }
+    const std::string robot_path = robot_profile_path(args, config_path, config->base.robot);
+    auto robot = ros_link::load_robot_profile(robot_path);
+    if (!robot) {
+      std::fprintf(stderr, "picopilot %s: %s\n", command.c_str(), robot.error().c_str());
+      return kExitUsage;
+    }
+    options.base = system::BaseKind::ros;
+    options.robot = *robot;
+    options.clocking = system::Clocking::realtime;
+    options.record_dir.clear();
+    options.view = false;
+  } else if (args.value("--robot")) {
+    std::fprintf(stderr, "picopilot %s: --robot needs --base ros\n", args.command().c_str());
+    return kExitUsage;
+  }
   // `options` holds the subcommand's defaults; the flags given override them.
   if (args.flag("--realtime")) options.clocking = system::Clocking::realtime;
   if (args.flag("--lockstep")) options.clocking = system::Clocking::lockstep;
@@ -127,9 +167,16 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
     rt::Logger::global().stop();
     return kExitFailure;
   }
-  std::printf("picopilot %s: %s, map %s, %s clock\n", args.command().c_str(), scenario.source.c_str(),
-              scenario.map_path.c_str(),
-              options.clocking == system::Clocking::lockstep ? "simulated (lockstep)" : "real-time");
+  if (options.base == system::BaseKind::ros && options.part != system::Part::controller) {
+    std::printf("picopilot %s: %s mission, map %s, the robot '%s' over ROS at %s, real-time clock\n",
+                args.command().c_str(), scenario::mission_name(scenario.mission).c_str(),
+                scenario.map_path.empty() ? "none" : scenario.map_path.c_str(), options.robot.name.c_str(),
+                std::getenv("ROS_MASTER_URI") ? std::getenv("ROS_MASTER_URI") : "http://localhost:11311");
+  } else {
+    std::printf("picopilot %s: %s, map %s, %s clock\n", args.command().c_str(), scenario.source.c_str(),
+                scenario.map_path.c_str(),
+                options.clocking == system::Clocking::lockstep ? "simulated (lockstep)" : "real-time");
+  }
   std::fflush(stdout);
   system::Parameters parameters = system_parameters(*config);
   auto report = system::run_scenario(**bus, scenario, *map, parameters, options);
@@ -138,9 +185,10 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
     std::fprintf(stderr, "picopilot: %s\n", report.error().c_str());
     return kExitUsage;
   }
-  if (options.part == system::Part::controller) {
-    std::printf("\nmission %s (the referee runs in the safety process)\n",
-                report->success ? "succeeded" : "not completed");
+  if (options.part == system::Part::controller || options.base == system::BaseKind::ros) {
+    std::printf("\nmission %s (%s)\n", report->success ? "succeeded" : "not completed",
+                options.base == system::BaseKind::ros ? "a referee, if any, judges where the robot is simulated"
+                                                      : "the referee runs in the safety process");
     if (stop_requested()) std::printf("stopped by signal\n");
     return report->success ? kExitOk : kExitFailure;
   }

@@ -14,13 +14,17 @@
 
 namespace pp::app {
 
-// --lockstep, --realtime, --report, --record, --video, --view, --seed, --quiet.
+// --lockstep, --realtime, --report, --record, --video, --view, --seed, --quiet, --base, --robot.
 std::vector<OptionSpec> run_options();
 // The same without --lockstep, for runs that can only use the real clock (sim, safety, controller).
 std::vector<OptionSpec> realtime_run_options();
 
 // The maps/ folder: next to the working directory's config/ if present, else the source tree's.
 std::string maps_dir();
+
+// The robot profile for --base ros: --robot, else base.robot relative to the configuration's folder.
+std::string robot_profile_path(const Args& args, const std::string& config_path,
+                               const std::string& configured);
 
 // Loads the scenario file (errors name the file and key); --seed overrides its seed.
 Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string& path);

@@ -35,4 +35,33 @@ struct SafetyStatus {
   uint32_t active_faults = 0;   // bit i set: SafetyReason i is active
 };
 
+inline const char* to_string(SafetyState s) noexcept {
+  switch (s) {
+    case SafetyState::ok: return "ok";
+    case SafetyState::limiting: return "limiting";
+    case SafetyState::stopping: return "stopping";
+    case SafetyState::stopped: return "stopped";
+  }
+  return "?";
+}
+
+inline const char* to_string(SafetyReason r) noexcept {
+  switch (r) {
+    case SafetyReason::none: return "none";
+    case SafetyReason::speed_limit: return "speed_limit";
+    case SafetyReason::accel_limit: return "accel_limit";
+    case SafetyReason::dynamic_near: return "dynamic_near";
+    case SafetyReason::clearance: return "clearance";
+    case SafetyReason::scan_stale: return "scan_stale";
+    case SafetyReason::scan_invalid: return "scan_invalid";
+    case SafetyReason::odom_stale: return "odom_stale";
+    case SafetyReason::odom_jump: return "odom_jump";
+    case SafetyReason::command_stale: return "command_stale";
+    case SafetyReason::command_invalid: return "command_invalid";
+    case SafetyReason::heartbeat_missed: return "heartbeat_missed";
+    case SafetyReason::deadline_misses: return "deadline_misses";
+  }
+  return "?";
+}
+
 }  // namespace pp::msgs

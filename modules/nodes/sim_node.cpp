@@ -122,16 +122,20 @@ void SimNode::Impl::step_sensors(rt::Nanos now) noexcept {
 }
 
 void SimNode::Impl::record_frame(double t) {
+  std::optional<Pose2> estimate;
+  if (const msgs::PoseEstimate* e = pose_sub.latest(); e && e->converged) estimate = Pose2{e->x, e->y, e->theta};
+  recorder->add_frame(world_frame(world, t, estimate, have_scan ? &last_scan : nullptr));
+}
+
+record::Frame world_frame(const sim::World& world, double t, const std::optional<Pose2>& estimate,
+                          const msgs::LaserScan* scan) {
   record::Frame f;
   f.t = t;
   f.truth = world.pose();
-  if (const msgs::PoseEstimate* e = pose_sub.latest(); e && e->converged) {
-    f.estimate = Pose2{e->x, e->y, e->theta};
-  }
-  if (have_scan) {
-    record::scan_to_world(last_scan.ranges, last_scan.count, last_scan.angle_min,
-                          last_scan.angle_increment, last_scan.range_min, last_scan.range_max,
-                          f.truth, f.scan_world);
+  f.estimate = estimate;
+  if (scan != nullptr) {
+    record::scan_to_world(scan->ranges, scan->count, scan->angle_min, scan->angle_increment,
+                          scan->range_min, scan->range_max, f.truth, f.scan_world);
   }
   for (int d = 0; d < world.door_count(); ++d) f.doors_closed.push_back(world.door_closed(d));
   for (const sim::BoxState& b : world.boxes()) {
@@ -143,7 +147,7 @@ void SimNode::Impl::record_frame(double t) {
   for (const sim::PersonState& p : world.people()) {
     if (p.present) f.people.push_back({p.disc.centre, p.disc.radius});
   }
-  recorder->add_frame(f);
+  return f;
 }
 
 namespace {

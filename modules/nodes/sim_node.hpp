@@ -25,6 +25,11 @@ struct SimNodeOptions {
   bool print_speech = true;               // "Pico says: ..." for every announcement
 };
 
+// One picture frame of the world at t (s): the truth, the estimate if any, `scan` drawn from the
+// true pose, and the doors, boxes, actors and people as they are now.
+record::Frame world_frame(const sim::World& world, double t, const std::optional<Pose2>& estimate,
+                          const msgs::LaserScan* scan);
+
 class SimNode {
  public:
   SimNode(rt::Bus& bus, const map::Map& map, const scenario::Scenario& scenario, sim::World world,

@@ -29,6 +29,9 @@
 #include "referee/report_json.hpp"
 #include "rt/executor.hpp"
 #include "rt/health.hpp"
+#include "ros_link/ros_base.hpp"
+#include "ros_link/ros_session.hpp"
+#include "ros_link/ros_watch.hpp"
 #include "rt/service_notify.hpp"
 
 namespace pp::system {
@@ -38,23 +41,17 @@ std::atomic<bool> g_interrupted{false};
 
 // Command-request watchdog for an outside program: course programs often loop at 10 Hz.
 constexpr double kExternalCommandMaxAge = 0.3;
+// How long a run with base ros waits for the ROS master before it gives up.
+constexpr double kMasterWaitS = 10.0;
 // A task counts as alive for systemd's watchdog while it started a cycle within two periods plus
 // this (the safety monitor's heartbeat_max_age is of the same size).
 constexpr rt::Nanos kLivenessGrace = rt::from_millis(250);
 
-const char* safety_state_name(msgs::SafetyState s) {
-  switch (s) {
-    case msgs::SafetyState::ok: return "ok";
-    case msgs::SafetyState::limiting: return "limiting";
-    case msgs::SafetyState::stopping: return "stopping";
-    case msgs::SafetyState::stopped: return "stopped";
-  }
-  return "?";
-}
-
 // The controller-side graph, built for the scenario's mission.
 struct Graph {
   std::unique_ptr<nodes::SimNode> sim;
+  std::unique_ptr<ros_link::RosBase> ros;
+  std::unique_ptr<ros_link::RosWatch> ros_watch;
   std::unique_ptr<nodes::SafetyNode> safety;
   std::unique_ptr<nodes::TeleopNode> teleop;
   std::unique_ptr<nodes::EscapeNode> escape;
@@ -158,17 +155,28 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   const bool controller = options.part != Part::base;        // everything that decides
   if (options.part != Part::all && options.clocking != Clocking::realtime)
     return Error{"the base and controller processes run on the real clock only"};
+  const bool ros_base = base && options.base == BaseKind::ros;
+  if (ros_base && options.clocking != Clocking::realtime)
+    return Error{"--base ros runs on the real clock: lockstep has no meaning against a real robot"};
 
   const TaskSpecs& specs = parameters.tasks;
   map::Map localization_map = map;  // declared before the nodes: outlives them
   Graph g;
-  if (base) {
+  safety::SafetyParams safety_params = parameters.safety;
+  if (ros_base) {
+    auto ros = ros_link::start_ros("picopilot", kMasterWaitS);
+    if (!ros) return Error{ros.error()};
+    g.ros = std::make_unique<ros_link::RosBase>(bus, options.robot, specs.ros_link);
+    g.ros_watch = std::make_unique<ros_link::RosWatch>(
+        bus, options.robot, scenario.mission == scenario::Mission::hospital ? &map : nullptr);
+    safety_params.max_speed = std::min(safety_params.max_speed, options.robot.max_speed);
+    safety_params.max_turn = std::min(safety_params.max_turn, options.robot.max_turn_rate);
+  } else if (base) {
     auto sim = make_sim(bus, map, scenario, parameters, options);
     if (!sim) return Error{sim.error()};
     g.sim = std::move(*sim);
   }
 
-  safety::SafetyParams safety_params = parameters.safety;
   if (controller) {
     g.sensing = std::make_unique<nodes::SensingNode>(bus, specs.sensing, parameters.scan,
                                                      parameters.odometry);
@@ -218,7 +226,8 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     safety_params.command_max_age = std::max(safety_params.command_max_age, kExternalCommandMaxAge);
   if (base) g.safety = std::make_unique<nodes::SafetyNode>(bus, specs.safety, safety_params);
 
-  if (base) g.tasks = {&g.sim->base_task(), &g.sim->sensor_task(), g.safety.get()};
+  if (g.sim) g.tasks = {&g.sim->base_task(), &g.sim->sensor_task(), g.safety.get()};
+  if (g.ros) g.tasks = {&g.ros->link_task(), g.safety.get()};
   for (rt::Task* t : std::initializer_list<rt::Task*>{
            g.teleop.get(), g.escape.get(), g.sensing.get(), g.localization.get(), g.obstacles.get(),
            g.planning.get(), g.control.get(), g.hospital.get()}) {
@@ -237,6 +246,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
                      : scenario.time_limit_s;
   bool mission_over = false;
   bool mission_succeeded = false;
+  ros_link::LinkState link = ros_link::LinkState::waiting;
   double next_progress = options.progress_period_s;
   // One look at the run from the main thread: events, progress, stop conditions.
   auto watch = [&](double t) {
@@ -256,16 +266,26 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
       }
     });
     safety_status.update();
+    if (g.ros && g.ros->state() != link) {
+      link = g.ros->state();
+      const std::string line = std::string("robot link: ") + ros_link::to_string(link);
+      std::printf("[%7.2f s] %s\n", t, line.c_str());
+      rt::notify_status(line);  // systemctl status shows that the robot went away, or came back
+    }
     if (!options.quiet && t >= next_progress) {
       next_progress += options.progress_period_s;
       const msgs::SafetyStatus* s = safety_status.latest();
       if (g.sim) {
         const Pose2 p = g.sim->world().pose();
         std::printf("[%7.2f s] robot (%.2f, %.2f, %+.2f)  safety %s  clearance %.2f m\n", t, p.x,
-                    p.y, p.theta, s ? safety_state_name(s->state) : "-", s ? s->min_clearance : 0.0);
+                    p.y, p.theta, s ? msgs::to_string(s->state) : "-", s ? s->min_clearance : 0.0);
+      } else if (g.ros) {
+        std::printf("[%7.2f s] robot link %s  safety %s  clearance %.2f m\n", t,
+                    ros_link::to_string(link), s ? msgs::to_string(s->state) : "-",
+                    s ? s->min_clearance : 0.0);
       } else {
         std::printf("[%7.2f s] safety %s  clearance %.2f m\n", t,
-                    s ? safety_state_name(s->state) : "-", s ? s->min_clearance : 0.0);
+                    s ? msgs::to_string(s->state) : "-", s ? s->min_clearance : 0.0);
       }
     }
     std::fflush(stdout);
@@ -309,6 +329,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     if (!options.quiet) rt::print_health_table(std::cout, watched, executor.degraded());
   }
 
+  if (g.ros && !options.quiet) std::printf("%s\n", g.ros->summary().c_str());
   if (options.on_stopped) options.on_stopped(watched);
   if (options.after_stop) options.after_stop(bus);
 

@@ -17,6 +17,7 @@
 #include "nodes/teleop_node.hpp"
 #include "obstacles/obstacle_tracker.hpp"
 #include "referee/report.hpp"
+#include "ros_link/robot_profile.hpp"
 #include "rt/bus.hpp"
 #include "safety/safety_params.hpp"
 #include "scenario/scenario.hpp"
@@ -35,6 +36,10 @@ enum class Clocking { lockstep, realtime };
 // safety monitor and the referee; `controller` runs sensing, perception, planning, control and
 // the mission. Both need an external RouDi and the real clock.
 enum class Part { all, base, controller };
+
+// What the base is: the built-in simulator (the scenario's world, judged by the referee), or the
+// robot over ROS 1 (modules/ros_link; its referee, if any, is wherever the robot is simulated).
+enum class BaseKind { sim, ros };
 
 // The safety monitor's defaults for PICO: the commanded limits sit 0.6 % below the robot's limits
 // because real wheels (and the simulated ones) turn up to 0.2 % faster than commanded per wheel,
@@ -71,6 +76,8 @@ struct Parameters {
 struct RunOptions {
   Clocking clocking = Clocking::lockstep;
   Part part = Part::all;
+  BaseKind base = BaseKind::sim;
+  ros_link::RobotProfile robot;  // base ros: the robot's topics, frames, limits and link timeouts
   std::optional<nodes::TeleopCommand> teleop;  // drive: this request instead of the controller
   // `picopilot sim`: no built-in controller; another process (an emc program) publishes
   // control/cmd. Perception still runs (the safety monitor needs Obstacles), localized from the
@@ -101,7 +108,8 @@ struct RunOptions {
 // is started once per process (iceoryx has one runtime per process) and may serve several runs.
 // In real time it tells systemd READY=1 once every task has run, and WATCHDOG=1 at every look while
 // every task keeps cycling (rt/service_notify.hpp; nothing happens outside a systemd service).
-// Part::controller has no referee: its report holds only the mission and whether it succeeded.
+// Part::controller and BaseKind::ros have no referee: the report holds only the mission and whether
+// it succeeded. BaseKind::ros needs the real clock and a ROS master (ROS_MASTER_URI).
 Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& scenario,
                                      const map::Map& map,
                                      const Parameters& parameters, const RunOptions& options);

@@ -20,12 +20,14 @@ struct TaskSpecs {
   rt::TaskSpec mission{"mission", rt::from_millis(100), rt::from_millis(50), 40};
   rt::TaskSpec escape{"escape", rt::from_millis(20), rt::from_millis(10), 60};
   rt::TaskSpec teleop{"teleop", rt::from_millis(20), rt::from_millis(10), 60};
+  // Judges whether the robot over ROS is still there (base ros only); reads atomics, never ROS.
+  rt::TaskSpec ros_link{"ros_link", rt::from_millis(20), rt::from_millis(10), 30};
   // Fast enough for the safety monitor's heartbeat watchdog (heartbeat_max_age 0.25 s).
   rt::TaskSpec health{"health", rt::from_millis(50), rt::from_millis(20), 20};
 
   std::vector<rt::TaskSpec*> all() {
     return {&safety, &sim_base, &sim_sensors, &sensing, &localization, &obstacles, &control,
-            &planning, &mission, &escape, &teleop, &health};
+            &planning, &mission, &escape, &teleop, &ros_link, &health};
   }
 };
 
