@@ -6,7 +6,7 @@
 include(GNUInstallDirs)
 find_program(IOX_ROUDI iox-roudi PATHS /usr/bin REQUIRED)
 
-install(FILES picopilot.yaml roudi.toml DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/picopilot)
+install(FILES picopilot.yaml roudi.toml ros.env picopilot.rviz DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/picopilot)
 install(DIRECTORY robots DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/picopilot)
 install(DIRECTORY ${PICOPILOT_SOURCE_DIR}/maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/picopilot/maps
         PATTERN tools EXCLUDE)

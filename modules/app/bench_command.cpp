@@ -14,6 +14,7 @@
 #include "bench/loop_latency.hpp"
 #include "bench/module_cycles.hpp"
 #include "bench/report.hpp"
+#include "ros_link/robot_profile.hpp"
 #include "rt/bus.hpp"
 #include "rt/log.hpp"
 
@@ -53,6 +54,8 @@ int run_bench(const Args& args) {
   // module benchmarks need none of it.
   system::Parameters parameters;
   std::optional<rt::BusMode> mode = rt::parse_bus_mode(args.value_or("--bus", "embedded"));
+  std::optional<ros_link::RobotProfile> ros;
+  if (args.value_or("--base", "sim") == "ros" && !chosen.count("e2e")) return usage("--base ros is for e2e");
   if (chosen.count("e2e") || (chosen.count("bus") && !args.value("--bus"))) {
     const std::string config_path = args.value_or("--config", default_config_path());
     auto config = load_app_config(config_path);
@@ -62,6 +65,11 @@ int run_bench(const Args& args) {
     }
     mode = rt::parse_bus_mode(args.value_or("--bus", config->bus.mode));
     parameters = system_parameters(*config);
+    if (args.value_or("--base", "sim") == "ros") {
+      auto robot = ros_link::load_robot_profile(robot_profile_path(args, config_path, config->base.robot));
+      if (!robot) return usage(robot.error());
+      ros = *robot;
+    }
   }
 
   // The e2e pipeline's scenario and map, loaded first so a bad file fails before anything runs.
@@ -141,6 +149,8 @@ int run_bench(const Args& args) {
     if (given_samples) o.samples = n;
     o.realtime = realtime;
     o.pipeline = scenario.has_value();
+    o.ros = ros;
+    o.ros_scenario = maps_dir() + "/scenarios/drive_open.yaml";
     const scenario::Scenario none;
     const map::Map no_map;
     bench::Section s = bench::run_e2e(*bus, scenario ? *scenario : none, map ? *map : no_map, parameters, o, progress);
@@ -199,7 +209,9 @@ const bool registered = register_command({
     "           (default 10000 cycles each, about 20 s)\n"
     "  e2e      scan published -> gated base/cmd: the SafetyNode alone on the bus (100 Hz),\n"
     "           the safety monitor in process, and the whole pipeline in real time on the\n"
-    "           scenario (default 600 scans: 6 s and 20 s)\n"
+    "           scenario (default 600 scans: 6 s and 20 s); with --base ros also the reflex over\n"
+    "           ROS: /pico/laser published by `picopilot ros-sim` (started here, on the ROS master\n"
+    "           at ROS_MASTER_URI) -> ROS base -> safety monitor -> the Twist ros-sim receives\n"
     "  modules  compute time of a localization update, a global plan, a local planner cycle\n"
     "           and a safety cycle (default 2000 samples per case, the safety cycle 10 times\n"
     "           that, 20 plans per place pair; about 15 s)\n"
@@ -220,6 +232,8 @@ const bool registered = register_command({
         {"--cyclictest", "PATH", "loop: the cyclictest to run (default /usr/bin/cyclictest)", {}},
         {"--scenario", "F", "e2e: the pipeline's scenario (default maps/scenarios/hospital_demo.yaml)", {}},
         {"--no-pipeline", "", "e2e: only the safety reflex and the in-process reaction", {}},
+        {"--base", "B", "e2e: ros adds the reflex over ROS (needs a ROS master); sim: not (default)", {"sim", "ros"}},
+        {"--robot", "F", "e2e --base ros: the robot profile (default base.robot, config/robots/pico.yaml)", {}},
         {"--quiet", "", "no progress lines", {}},
     },
     "[all|bus|loop|e2e|modules]...",

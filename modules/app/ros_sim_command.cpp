@@ -41,6 +41,7 @@ int run_ros_sim(const Args& args) {
   }
   ros_link::RosSimOptions options;
   options.quiet = args.flag("--quiet");
+  options.latency_path = args.value_or("--latency", "");
   const std::string record_dir = args.value_or("--record", "");
   if (!record_dir.empty()) {
     std::error_code ec;
@@ -105,7 +106,7 @@ const bool registered = register_command({
     "-2..2 rad; /pico/cmd_vel held until the next; /pico/open_door; /pico/speak, judged as an\n"
     "announcement) on the ROS master at ROS_MASTER_URI. picopilot --base ros, or any ROS program\n"
     "written for PICO, drives it. The clock starts with the first base reference. The run ends\n"
-    "1 s after the referee judged the mission done, at the scenario's time_limit_s, or on\n"
+    "3 s after the referee judged the mission done, at the scenario's time_limit_s, or on\n"
     "SIGINT/SIGTERM; then the referee's verdict is printed (and written with --report).\n"
     "There is no safety monitor in here: like the robot, it obeys whatever reference it gets.\n"
     "Exit status: 0 success, 1 the run failed or no ROS master answered, 2 bad input.",
@@ -113,6 +114,7 @@ const bool registered = register_command({
      {"--record", "DIR", "write a picture of the run (DIR/run.png) into DIR", {}},
      {"--robot", "F", "the robot profile (default base.robot, config/robots/pico.yaml)", {}},
      {"--seed", "N", "override the scenario's seed", {}},
+     {"--latency", "F", "write, per scan, the microseconds from its publication to the next base reference to F", {}},
      {"--quiet", "", "no progress lines", {}}},
     "SCENARIO.yaml",
     run_ros_sim,

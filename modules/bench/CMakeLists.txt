@@ -7,6 +7,7 @@ add_library(picopilot_bench STATIC
   control_cycle.cpp
   cyclictest.cpp
   e2e_latency.cpp
+  ros_reflex.cpp
   localization_cycle.cpp
   loop_latency.cpp
   modules.cpp

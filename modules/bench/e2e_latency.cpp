@@ -10,6 +10,7 @@
 
 #include "bench/module_cycles.hpp"
 #include "bench/realtime.hpp"
+#include "bench/ros_reflex.hpp"
 #include "bench/synthetic_scans.hpp"
 #include "msgs/topics.hpp"
 #include "nodes/safety_node.hpp"
@@ -318,6 +319,10 @@ Section run_e2e(rt::Bus& bus, const scenario::Scenario& scenario, const map::Map
         s.series.push_back(std::move(series));
       }
     }
+  }
+  if (o.ros) {
+    if (progress) progress("e2e: reflex over ROS against ros-sim (" + o.ros_scenario + ")");
+    run_ros_reflex(bus, parameters, o, progress, s);
   }
   if (o.pipeline) {
     if (progress) progress("e2e: full pipeline in real time on " + scenario.source);

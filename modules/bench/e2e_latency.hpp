@@ -12,9 +12,12 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
+#include <string>
 
 #include "bench/section.hpp"
 #include "map/map.hpp"
+#include "ros_link/robot_profile.hpp"
 #include "rt/bus.hpp"
 #include "scenario/scenario.hpp"
 #include "system/system.hpp"
@@ -27,8 +30,15 @@ struct E2eOptions {
   int observer_priority = 95;
   bool reflex = true;
   bool pipeline = true;
+  // --base ros: also the reflex over ROS against a stand-in robot (`picopilot ros-sim` started
+  // from this executable on the room of ros_scenario): /pico/laser published -> ROS base ->
+  // SafetyNode -> the Twist on /pico/cmd_vel received by the robot. Needs a ROS master.
+  std::optional<ros_link::RobotProfile> ros;
+  std::string ros_scenario;
 };
 
+// - over ROS (with options.ros): the same reflex with the robot in another process, timed by the
+//   robot itself: its scan's publication -> the first base reference it received after it.
 // scenario, map and parameters: the pipeline's run (e.g. maps/scenarios/hospital_demo.yaml with
 // the configuration's parameters); the reflex uses parameters.safety and parameters.tasks.safety.
 Section run_e2e(rt::Bus& bus, const scenario::Scenario& scenario, const map::Map& map,

@@ -1,15 +1,20 @@
-// RosSim: one loop at 100 Hz on the calling thread: ROS callbacks (spinOnce: base reference,
-// speech, door bell), the world advanced to now, the referee fed from the truth; every 1/30 s a
-// scan and an odometry sample go out, stamped with the wall clock as the course simulator did.
+// RosSim: one loop at 100 Hz on the calling thread: ROS callbacks (spinOnce: speech, door bell),
+// the base references that arrived since (taken on a spinner thread of their own, so their
+// arrival time is exact), the world advanced to now, the referee fed from the truth; every 1/30 s
+// a scan and an odometry sample go out, stamped with the wall clock as the course simulator did.
 #include "ros_link/ros_sim.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <mutex>
 #include <thread>
+#include <vector>
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Empty.h>
@@ -34,7 +39,16 @@ struct RosSim::Impl {
     const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
     laser_pub = nh.advertise<sensor_msgs::LaserScan>(profile.topics.laser, 2);
     odom_pub = nh.advertise<nav_msgs::Odometry>(profile.topics.odom, 4);
-    cmd_sub = nh.subscribe(profile.topics.cmd_vel, 8, &Impl::on_cmd, this, hints);
+    ros::NodeHandle cmd_nh;
+    cmd_nh.setCallbackQueue(&cmd_queue);
+    cmd_sub = cmd_nh.subscribe(profile.topics.cmd_vel, 64, &Impl::on_cmd, this, hints);
+    pending.reserve(256);
+    if (!options.latency_path.empty()) {
+      scan_times.reserve(1 << 16);
+      command_times.reserve(1 << 18);
+    }
+    cmd_spinner = std::make_unique<ros::AsyncSpinner>(1, &cmd_queue);
+    cmd_spinner->start();
     speak_sub = nh.subscribe(profile.topics.speak, 16, &Impl::on_speak, this);
     door_sub = nh.subscribe(profile.topics.open_door, 8, &Impl::on_door, this);
   }
@@ -43,15 +57,44 @@ struct RosSim::Impl {
     return started ? rt::monotonic_now() - origin : 0;
   }
 
+  ~Impl() { cmd_spinner->stop(); }
+
+  // Spinner thread: only notes the reference and when it came.
   void on_cmd(const geometry_msgs::Twist::ConstPtr& t) {
-    if (!started) {
-      started = true;
-      origin = rt::monotonic_now();
-      std::printf("ros-sim: first base reference: the clock starts\n");
-      std::fflush(stdout);
+    const rt::Nanos arrival = rt::monotonic_now();
+    std::lock_guard<std::mutex> lock(mutex);
+    if (pending.size() < pending.capacity()) pending.push_back({arrival, *t});
+    if (!options.latency_path.empty() && command_times.size() < command_times.capacity())
+      command_times.push_back(arrival);
+  }
+
+  // Loop thread: applies the references at their arrival times. The course simulator:
+  // holonomic, each reference held until the next; the world clips it to the limits.
+  void apply_commands() {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const Pending& p : pending) {
+      if (!started) {
+        started = true;
+        origin = p.arrival;
+        std::printf("ros-sim: first base reference: the clock starts\n");
+        std::fflush(stdout);
+      }
+      world.command(p.twist.linear.x, p.twist.linear.y, p.twist.angular.z, p.arrival - origin);
     }
-    // The course simulator: holonomic, each reference held until the next; the world clips it.
-    world.command(t->linear.x, t->linear.y, t->angular.z, world_now());
+    pending.clear();
+  }
+
+  // Per scan: publication -> first reference that arrived after it (before the next scan).
+  void write_latencies() const {
+    std::ofstream out(options.latency_path);
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < scan_times.size(); ++i) {
+      const rt::Nanos next = i + 1 < scan_times.size() ? scan_times[i + 1] : INT64_MAX;
+      while (c < command_times.size() && command_times[c] < scan_times[i]) ++c;
+      if (c < command_times.size() && command_times[c] < next)
+        out << (command_times[c] - scan_times[i]) / 1000.0 << "\n";
+    }
+    if (!out) std::fprintf(stderr, "picopilot ros-sim: cannot write %s\n", options.latency_path.c_str());
   }
 
   void on_speak(const std_msgs::String::ConstPtr& s) {
@@ -86,6 +129,10 @@ struct RosSim::Impl {
       out.header.stamp = stamp;
       out.header.frame_id = profile.frames.laser;
       out.header.seq = ++laser_seq;
+      if (!options.latency_path.empty()) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (scan_times.size() < scan_times.capacity()) scan_times.push_back(rt::monotonic_now());
+      }
       laser_pub.publish(out);
       last_scan = scan;
       have_scan = true;
@@ -111,8 +158,17 @@ struct RosSim::Impl {
   referee::Referee referee;
   double time_limit_s;
   std::unique_ptr<record::Recorder> recorder;
+  ros::CallbackQueue cmd_queue;  // before the subscriber that puts callbacks on it
   ros::Publisher laser_pub, odom_pub;
   ros::Subscriber cmd_sub, speak_sub, door_sub;
+  std::unique_ptr<ros::AsyncSpinner> cmd_spinner;
+  struct Pending {
+    rt::Nanos arrival;
+    geometry_msgs::Twist twist;
+  };
+  std::mutex mutex;  // pending and the latency logs, between the spinner and the loop
+  std::vector<Pending> pending;
+  std::vector<rt::Nanos> scan_times, command_times;
   bool started = false;
   rt::Nanos origin = 0;
   uint32_t laser_seq = 0, odom_seq = 0;
@@ -144,6 +200,7 @@ referee::Report RosSim::run(const std::atomic<bool>& stop) {
     if (next < now) next = now;  // a late loop skips ahead instead of catching up
     std::this_thread::sleep_for(std::chrono::nanoseconds(next - now));
     ros::spinOnce();
+    s.apply_commands();
     const int64_t t = s.world_now();
     s.world.advance_to(t);
     if (s.started) {
@@ -171,6 +228,7 @@ referee::Report RosSim::run(const std::atomic<bool>& stop) {
     if (std::isfinite(done_at) && ts >= done_at + s.options.settle_s) break;
     if (ts >= s.time_limit_s) break;
   }
+  if (!s.options.latency_path.empty()) s.write_latencies();
   s.referee.set_wall_time_s(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   return s.referee.report();

@@ -38,12 +38,16 @@ nav_msgs::OccupancyGrid occupancy_grid(const map::Map& map, const std::string& f
   return g;
 }
 
+std::string tf_name(const std::string& frame) {
+  return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame;
+}
+
 geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child,
                                           const Pose2& p, const ros::Time& stamp) {
   geometry_msgs::TransformStamped t;
-  t.header.frame_id = parent;
+  t.header.frame_id = tf_name(parent);
   t.header.stamp = stamp;
-  t.child_frame_id = child;
+  t.child_frame_id = tf_name(child);
   t.transform.translation.x = p.x;
   t.transform.translation.y = p.y;
   t.transform.rotation = quaternion_of(p.theta);
@@ -98,6 +102,8 @@ struct RosWatch::Impl {
         const Pose2 odom_pose{odom->x, odom->y, odom->theta};
         const ros::Time stamp = ros_time_of(odom->header.stamp_ns, mono, now);
         tf.transforms.push_back(transform(profile.frames.odom, profile.frames.base, odom_pose, stamp));
+        // The laser sits at the centre. tf2 takes no leading '/', which the course's frame has.
+        tf.transforms.push_back(transform(profile.frames.base, tf_name(profile.frames.laser), Pose2{}, stamp));
         pose_sub.update();
         if (const msgs::PoseEstimate* e = pose_sub.latest()) {
           // map -> odom such that map -> odom -> base_link is the estimate.

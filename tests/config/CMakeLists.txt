@@ -21,7 +21,7 @@ picopilot_cli_test(help_subcommand 0 "Usage: picopilot demo.*--duration S.*--loc
                    ARGS help demo)
 picopilot_cli_test(demo_help 0 "Usage: picopilot demo.*--no-realtime" ARGS demo --help)
 picopilot_cli_test(unknown_option 2 "picopilot hospital: unknown option '--frobnicate'" ARGS --frobnicate)
-picopilot_cli_test(unknown_subcommand 2 "unknown subcommand 'fly' \\(subcommands: bench, controller, demo, drive, escape, gen, hospital, run, safety, sim\\)" ARGS fly)
+picopilot_cli_test(unknown_subcommand 2 "unknown subcommand 'fly' \\(subcommands: bench, controller, demo, drive, escape, gen, hospital, ros-sim, run, safety, sim\\)" ARGS fly)
 picopilot_cli_test(missing_value 2 "option --duration needs a value" ARGS demo --duration)
 picopilot_cli_test(bad_bus 2 "--bus must be embedded or external, got 'shared'" ARGS --bus shared)
 picopilot_cli_test(bad_duration 2 "--duration must be a number in \\[0, 1e\\+07\\], got 'long'"
@@ -44,3 +44,11 @@ add_test(NAME app_cli.ctrl_c
                  -DEXPECT_RC=0 "-DEXPECT_REGEX=until Ctrl-C.*health \\(.*demo_consume.*stopped by signal"
                  -DWORKDIR=${PICOPILOT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
 set_tests_properties(app_cli.ctrl_c PROPERTIES RESOURCE_LOCK roudi)
+# --base ros: what makes no sense against a real robot is refused before anything starts.
+picopilot_cli_test(ros_lockstep 2 "--base ros runs on the real clock: lockstep has no meaning against a real robot"
+                   ARGS escape --base ros --lockstep)
+picopilot_cli_test(ros_record 2 "--record, --video and --view draw the simulator's world; with --base ros, record the run with rosbag"
+                   ARGS hospital --base ros --record out/ros)
+picopilot_cli_test(ros_bad_robot 2 "picopilot escape: nope.yaml: cannot read the file" ARGS escape --base ros --robot nope.yaml)
+picopilot_cli_test(robot_without_ros 2 "--robot needs --base ros" ARGS escape --robot config/robots/pico.yaml)
+picopilot_cli_test(ros_sim_help 0 "Usage: picopilot ros-sim.*/pico/laser.*--report F.*--robot F" ARGS ros-sim --help)

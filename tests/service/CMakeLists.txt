@@ -2,7 +2,8 @@
 # two-process setup (iox-roudi, picopilot safety, picopilot controller) with a controller killed
 # mid-drive. Both hold the roudi lock: the first connects to whatever RouDi runs, the second starts one.
 picopilot_add_test(service_test
-  SOURCES two_process_test.cpp child_process.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/fake_systemd.cpp
+  SOURCES two_process_test.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/child_process.cpp
+          ${PICOPILOT_SOURCE_DIR}/tests/support/fake_systemd.cpp
   LIBS picopilot_rt picopilot_safety nlohmann_json::nlohmann_json
   ROUDI)
 target_compile_definitions(service_test PRIVATE PICOPILOT_EXE="$<TARGET_FILE:picopilot>")

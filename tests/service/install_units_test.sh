@@ -11,10 +11,12 @@ fail() { echo "FAIL: $*"; exit 1; }
 rm -rf "$prefix"
 cmake --install "$build" --prefix "$prefix" > "$prefix.log" 2>&1 || { cat "$prefix.log"; fail "cmake --install"; }
 units="$prefix/lib/systemd/system"
-for u in picopilot.service picopilot-roudi.service picopilot-safety.service picopilot-controller.service; do
+for u in picopilot.service picopilot-roudi.service picopilot-safety.service picopilot-controller.service \
+         picopilot-roscore.service; do
   [ -f "$units/$u" ] || fail "$u not installed"
 done
-for f in bin/picopilot etc/picopilot/picopilot.yaml etc/picopilot/roudi.toml \
+for f in bin/picopilot etc/picopilot/picopilot.yaml etc/picopilot/roudi.toml etc/picopilot/ros.env \
+         etc/picopilot/robots/pico.yaml etc/picopilot/picopilot.rviz \
          share/picopilot/maps/hospital.json share/picopilot/maps/scenarios/hospital_demo.yaml; do
   [ -e "$prefix/$f" ] || fail "$f not installed"
 done

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "../support/fake_systemd.hpp"
-#include "child_process.hpp"
+#include "../support/child_process.hpp"
 #include "msgs/topics.hpp"
 #include "rt/bus.hpp"
 #include "safety/safety_params.hpp"
