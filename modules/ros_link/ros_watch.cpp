@@ -89,9 +89,9 @@ struct RosWatch::Impl {
   void loop() {
     const auto period = std::chrono::duration<double>(1.0 / profile.watch_rate_hz);
     auto next = std::chrono::steady_clock::now();
-    uint64_t path_seq = 0;
     while (!stop.load()) {
       next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+      if (next < std::chrono::steady_clock::now()) next = std::chrono::steady_clock::now();  // skip, no burst
       std::this_thread::sleep_until(next);
       const rt::Nanos mono = rt::monotonic_now();
       const ros::Time now = ros::Time::now();
@@ -124,9 +124,8 @@ struct RosWatch::Impl {
         }
         tf_pub.publish(tf);
       }
-      if (path_sub.update() && path_sub.latest()->header.seq != path_seq) {
+      if (path_sub.update()) {
         const msgs::Path& in = *path_sub.latest();
-        path_seq = in.header.seq;
         nav_msgs::Path out;
         out.header.frame_id = profile.frames.map;
         out.header.stamp = ros_time_of(in.header.stamp_ns, mono, now);
