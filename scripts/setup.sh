@@ -10,9 +10,9 @@ packages=(
   libeigen3-dev libopencv-dev catch2 libyaml-cpp-dev nlohmann-json3-dev libsystemd-dev
   rt-tests stress-ng systemd
   # ROS 1 for the robot interface (--base ros, ros-sim): roscpp, the message packages, and
-  # ros-core for roscore, rostopic and rosbag.
+  # ros-core for roscore, rostopic and rosbag (with the messages' Python side for rostopic echo).
   ros-core libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
-  libtf2-msgs-dev
+  libtf2-msgs-dev python3-sensor-msgs python3-nav-msgs python3-geometry-msgs python3-tf2-msgs
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -120,7 +120,7 @@ void run_ros_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2
     return;
   }
   s.series.push_back(make_series("ros_reflex",
-                                 "over ROS: /pico/laser published -> ROS base -> SafetyNode -> /pico/cmd_vel received",
+                                 "over ROS: /pico/laser published -> SafetyNode -> /pico/cmd_vel",
                                  std::move(latency)));
   for (const std::string& w : warnings) s.notes.push_back("ros reflex executor: " + w);
   std::filesystem::remove_all(dir);

@@ -61,6 +61,8 @@ struct RosBase::Impl {
   void on_laser(const sensor_msgs::LaserScan::ConstPtr& msg);
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg);
   void refuse(Refusal why, const char* topic);
+  bool admit(Refusal why, StampMapper& stamps, const ros::Time& stamp, rt::Nanos receipt,
+             const std::string& topic, int64_t& stamp_ns);
   void send_loop();
   void master_loop();
   void publish_twist(const geometry_msgs::Twist& t, bool own_zero);
@@ -168,21 +170,31 @@ void RosBase::Impl::refuse(Refusal why, const char* topic) {
   }
 }
 
+// The stamp of a message that passed its content checks (why == none), or the refusal counted.
+bool RosBase::Impl::admit(Refusal why, StampMapper& stamps, const ros::Time& stamp, rt::Nanos receipt,
+                          const std::string& topic, int64_t& stamp_ns) {
+  MappedStamp mapped;
+  if (why == Refusal::none) {
+    mapped = stamps.map(to_nanos(stamp), receipt);
+    why = mapped.refusal;
+  }
+  if (why != Refusal::none) {
+    refuse(why, topic.c_str());
+    return false;
+  }
+  if (mapped.unstamped) counters.unstamped.fetch_add(1);
+  if (mapped.reanchored) {
+    counters.reanchored.fetch_add(1);
+    rt::log_warn("robot link: the clock of %s jumped; its stamps follow it", topic.c_str());
+  }
+  stamp_ns = mapped.stamp_ns;
+  return true;
+}
+
 void RosBase::Impl::on_laser(const sensor_msgs::LaserScan::ConstPtr& msg) {
   const rt::Nanos receipt = rt::monotonic_now();
-  Refusal why = to_bus_scan(*msg, profile, scan_buffer);
-  MappedStamp stamp;
-  if (why == Refusal::none) {
-    stamp = laser_stamps.map(to_nanos(msg->header.stamp), receipt);
-    why = stamp.refusal;
-  }
-  if (why != Refusal::none) return refuse(why, profile.topics.laser.c_str());
-  if (stamp.unstamped) counters.unstamped.fetch_add(1);
-  if (stamp.reanchored) {
-    counters.reanchored.fetch_add(1);
-    rt::log_warn("robot link: the laser's clock jumped; stamps follow it");
-  }
-  scan_buffer.header.stamp_ns = stamp.stamp_ns;
+  const Refusal why = to_bus_scan(*msg, profile, scan_buffer);
+  if (!admit(why, laser_stamps, msg->header.stamp, receipt, profile.topics.laser, scan_buffer.header.stamp_ns)) return;
   scan_pub.publish(scan_buffer);
   counters.scans.fetch_add(1);
   last_scan_receipt.store(receipt);
@@ -191,19 +203,8 @@ void RosBase::Impl::on_laser(const sensor_msgs::LaserScan::ConstPtr& msg) {
 void RosBase::Impl::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
   const rt::Nanos receipt = rt::monotonic_now();
   msgs::Odometry odom{};
-  Refusal why = to_bus_odometry(*msg, odom);
-  MappedStamp stamp;
-  if (why == Refusal::none) {
-    stamp = odom_stamps.map(to_nanos(msg->header.stamp), receipt);
-    why = stamp.refusal;
-  }
-  if (why != Refusal::none) return refuse(why, profile.topics.odom.c_str());
-  if (stamp.unstamped) counters.unstamped.fetch_add(1);
-  if (stamp.reanchored) {
-    counters.reanchored.fetch_add(1);
-    rt::log_warn("robot link: the odometry's clock jumped; stamps follow it");
-  }
-  odom.header.stamp_ns = stamp.stamp_ns;
+  const Refusal why = to_bus_odometry(*msg, odom);
+  if (!admit(why, odom_stamps, msg->header.stamp, receipt, profile.topics.odom, odom.header.stamp_ns)) return;
   odom_pub.publish(odom);
   counters.odometry.fetch_add(1);
   last_odom_receipt.store(receipt);

@@ -11,6 +11,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
 #include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
 
@@ -62,12 +63,14 @@ struct RosWatch::Impl {
         pose_sub(bus, topics::kPose),
         path_sub(bus, topics::kPath),
         odom_sub(bus, topics::kBaseOdom),
+        scan_sub(bus, topics::kBaseScan),
         safety_sub(bus, topics::kSafetyStatus) {
     ros::NodeHandle nh;
     const std::string& prefix = profile.watch_prefix;
     pose_pub = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>(prefix + "/pose", 2);
     path_pub = nh.advertise<nav_msgs::Path>(prefix + "/path", 2);
     safety_pub = nh.advertise<std_msgs::String>(prefix + "/safety", 2);
+    scan_pub = nh.advertise<sensor_msgs::LaserScan>(prefix + "/scan", 2);
     tf_pub = nh.advertise<tf2_msgs::TFMessage>("/tf", 8);
     if (map != nullptr && !map->points.empty()) {
       map_pub = nh.advertise<nav_msgs::OccupancyGrid>(prefix + "/map", 1, true);  // latched
@@ -139,6 +142,13 @@ struct RosWatch::Impl {
         }
         path_pub.publish(out);
       }
+      if (scan_sub.update()) {
+        const msgs::LaserScan& in = *scan_sub.latest();
+        to_ros_scan(in, scan);
+        scan.header.frame_id = tf_name(profile.frames.laser);
+        scan.header.stamp = ros_time_of(in.header.stamp_ns, mono, now);
+        scan_pub.publish(scan);
+      }
       if (safety_sub.update()) {
         const msgs::SafetyStatus& s = *safety_sub.latest();
         char text[160];
@@ -155,8 +165,10 @@ struct RosWatch::Impl {
   rt::Subscriber<msgs::PoseEstimate> pose_sub;
   rt::Subscriber<msgs::Path> path_sub;
   rt::Subscriber<msgs::Odometry> odom_sub;
+  rt::Subscriber<msgs::LaserScan> scan_sub;
   rt::Subscriber<msgs::SafetyStatus> safety_sub;
-  ros::Publisher pose_pub, path_pub, safety_pub, tf_pub, map_pub;
+  ros::Publisher pose_pub, path_pub, safety_pub, tf_pub, map_pub, scan_pub;
+  sensor_msgs::LaserScan scan;  // reused: its ranges keep their capacity
   std::atomic<bool> stop{false};
   std::thread thread;
 };

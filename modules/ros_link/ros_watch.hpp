@@ -2,7 +2,9 @@
 // bus at the profile's watch rate on a thread of its own: the pose estimate
 // (geometry_msgs/PoseWithCovarianceStamped), the global path (nav_msgs/Path), the known map
 // (nav_msgs/OccupancyGrid, latched), the safety monitor's state (std_msgs/String), and tf
-// map -> odom -> base_link. Topic names: the profile's watch prefix + /pose, /path, /map, /safety.
+// map -> odom -> base_link -> laser, and the scans picopilot accepted (sensor_msgs/LaserScan, in
+// the laser frame without a leading '/', which tf2 and so rviz refuse; the course's robot sends
+// /pico/laser). Topic names: the profile's watch prefix + /pose, /path, /map, /safety, /scan.
 #pragma once
 
 #include <memory>

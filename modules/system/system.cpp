@@ -27,11 +27,11 @@
 #include "nodes/sensing_node.hpp"
 #include "nodes/sim_node.hpp"
 #include "referee/report_json.hpp"
-#include "rt/executor.hpp"
-#include "rt/health.hpp"
 #include "ros_link/ros_base.hpp"
 #include "ros_link/ros_session.hpp"
 #include "ros_link/ros_watch.hpp"
+#include "rt/executor.hpp"
+#include "rt/health.hpp"
 #include "rt/service_notify.hpp"
 
 namespace pp::system {
