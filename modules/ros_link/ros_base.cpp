@@ -60,6 +60,8 @@ struct RosBase::Impl {
 
   void on_laser(const sensor_msgs::LaserScan::ConstPtr& msg);
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg);
+  void subscribe();  // the robot's sensors (watcher thread, or before the threads start)
+  void advertise();  // what goes to the robot (sender thread, or before the threads start)
   void refuse(Refusal why, const char* topic);
   bool admit(Refusal why, StampMapper& stamps, const ros::Time& stamp, rt::Nanos receipt,
              const std::string& topic, int64_t& stamp_ns);
@@ -129,12 +131,8 @@ RosBase::Impl::Impl(rt::Bus& bus, const RobotProfile& p, rt::TaskSpec spec)
       odom_stamps(limits_of(p)) {
   nh = std::make_unique<ros::NodeHandle>();
   nh->setCallbackQueue(&queue);
-  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  laser_sub = nh->subscribe(profile.topics.laser, 2, &Impl::on_laser, this, hints);
-  odom_sub = nh->subscribe(profile.topics.odom, 4, &Impl::on_odometry, this, hints);
-  cmd_pub = nh->advertise<geometry_msgs::Twist>(profile.topics.cmd_vel, 4);
-  door_pub = nh->advertise<std_msgs::Empty>(profile.topics.open_door, 4);
-  speak_pub = nh->advertise<std_msgs::String>(profile.topics.speak, 8);
+  subscribe();
+  advertise();
   task = std::make_unique<LinkTask>(std::move(spec), *this);
   spinner = std::make_unique<ros::AsyncSpinner>(1, &queue);
   spinner->start();
@@ -156,6 +154,25 @@ RosBase::Impl::~Impl() {
   cmd_pub.shutdown();
   door_pub.shutdown();
   speak_pub.shutdown();
+}
+
+// roscpp registers a topic with the master only when the process has no endpoint on it yet: the
+// old ones go first, so that a restarted master hears of us again.
+void RosBase::Impl::subscribe() {
+  laser_sub.shutdown();
+  odom_sub.shutdown();
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  laser_sub = nh->subscribe(profile.topics.laser, 2, &Impl::on_laser, this, hints);
+  odom_sub = nh->subscribe(profile.topics.odom, 4, &Impl::on_odometry, this, hints);
+}
+
+void RosBase::Impl::advertise() {
+  cmd_pub.shutdown();
+  door_pub.shutdown();
+  speak_pub.shutdown();
+  cmd_pub = nh->advertise<geometry_msgs::Twist>(profile.topics.cmd_vel, 4);
+  door_pub = nh->advertise<std_msgs::Empty>(profile.topics.open_door, 4);
+  speak_pub = nh->advertise<std_msgs::String>(profile.topics.speak, 8);
 }
 
 void RosBase::Impl::refuse(Refusal why, const char* topic) {
@@ -232,8 +249,13 @@ void RosBase::Impl::send_loop() {
   const rt::Nanos timeout = rt::from_seconds(profile.command_timeout_s);
   rt::Nanos last_command = rt::monotonic_now();
   rt::Nanos last_own_zero = 0;
+  uint64_t epoch = master_epoch();
   while (!stop.load()) {
     ws.timedWait(iox::units::Duration::fromMilliseconds(20));
+    if (master_epoch() != epoch) {  // a restarted master: register the references again
+      epoch = master_epoch();
+      advertise();
+    }
     const rt::Nanos now = rt::monotonic_now();
     const bool linked = master_ok.load();
     if (command_sub.update()) {
@@ -261,8 +283,13 @@ void RosBase::Impl::master_loop() {
   while (!stop.load()) {
     const bool ok = master_reachable();
     if (ok != master_ok.load()) {
+      if (ok) {
+        // It may be a new master that knows nothing of us: register everything again.
+        rt::log_info("robot link: the ROS master at %s is back; registering again", master_uri().c_str());
+        subscribe();
+        note_master_back();
+      }
       master_ok.store(ok);
-      if (ok) rt::log_info("robot link: the ROS master at %s is back", master_uri().c_str());
     }
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     while (!stop.load() && std::chrono::steady_clock::now() < next)

@@ -1,6 +1,7 @@
 // roscpp start-up and shutdown for the whole process.
 #include "ros_link/ros_session.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <mutex>
@@ -13,7 +14,11 @@ namespace pp::ros_link {
 namespace {
 std::mutex g_mutex;
 bool g_started = false;
+std::atomic<uint64_t> g_master_epoch{0};
 }  // namespace
+
+void note_master_back() noexcept { g_master_epoch.fetch_add(1); }
+uint64_t master_epoch() noexcept { return g_master_epoch.load(); }
 
 std::string master_uri() { return ros::master::getURI(); }
 

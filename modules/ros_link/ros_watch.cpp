@@ -17,6 +17,7 @@
 
 #include "msgs/topics.hpp"
 #include "ros_link/ros_convert.hpp"
+#include "ros_link/ros_session.hpp"
 
 namespace pp::ros_link {
 namespace {
@@ -65,6 +66,19 @@ struct RosWatch::Impl {
         odom_sub(bus, topics::kBaseOdom),
         scan_sub(bus, topics::kBaseScan),
         safety_sub(bus, topics::kSafetyStatus) {
+    if (map != nullptr && !map->points.empty()) grid = occupancy_grid(*map, profile.frames.map);
+    advertise();
+    thread = std::thread([this] { loop(); });
+  }
+  ~Impl() {
+    stop.store(true);
+    thread.join();
+  }
+
+  // Before the thread starts, and on its thread when a restarted master needs to hear of us again.
+  void advertise() {
+    // roscpp registers a topic only when the process has no publisher on it yet: old ones first.
+    for (ros::Publisher* p : {&pose_pub, &path_pub, &safety_pub, &scan_pub, &tf_pub, &map_pub}) p->shutdown();
     ros::NodeHandle nh;
     const std::string& prefix = profile.watch_prefix;
     pose_pub = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>(prefix + "/pose", 2);
@@ -72,15 +86,10 @@ struct RosWatch::Impl {
     safety_pub = nh.advertise<std_msgs::String>(prefix + "/safety", 2);
     scan_pub = nh.advertise<sensor_msgs::LaserScan>(prefix + "/scan", 2);
     tf_pub = nh.advertise<tf2_msgs::TFMessage>("/tf", 8);
-    if (map != nullptr && !map->points.empty()) {
+    if (grid) {
       map_pub = nh.advertise<nav_msgs::OccupancyGrid>(prefix + "/map", 1, true);  // latched
-      map_pub.publish(occupancy_grid(*map, profile.frames.map));
+      map_pub.publish(*grid);
     }
-    thread = std::thread([this] { loop(); });
-  }
-  ~Impl() {
-    stop.store(true);
-    thread.join();
   }
 
   // ROS time of a bus stamp: now minus its age.
@@ -92,7 +101,12 @@ struct RosWatch::Impl {
   void loop() {
     const auto period = std::chrono::duration<double>(1.0 / profile.watch_rate_hz);
     auto next = std::chrono::steady_clock::now();
+    uint64_t epoch = master_epoch();
     while (!stop.load()) {
+      if (master_epoch() != epoch) {
+        epoch = master_epoch();
+        advertise();
+      }
       next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
       if (next < std::chrono::steady_clock::now()) next = std::chrono::steady_clock::now();  // skip, no burst
       std::this_thread::sleep_until(next);
@@ -169,6 +183,7 @@ struct RosWatch::Impl {
   rt::Subscriber<msgs::SafetyStatus> safety_sub;
   ros::Publisher pose_pub, path_pub, safety_pub, tf_pub, map_pub, scan_pub;
   sensor_msgs::LaserScan scan;  // reused: its ranges keep their capacity
+  std::optional<nav_msgs::OccupancyGrid> grid;  // the known map, when there is one
   std::atomic<bool> stop{false};
   std::thread thread;
 };

@@ -207,3 +207,49 @@ TEST_CASE("over ROS: the robot goes away mid-run and comes back, and the control
 }
 
 }  // namespace pp
+
+namespace pp {
+
+TEST_CASE("over ROS: the ROS master restarts with the robot, and picopilot registers again") {
+  const std::string dir = test_dir("master_restart");
+  test::RosMaster master(dir);
+  REQUIRE(master.up());
+  auto first = std::make_unique<ChildProcess>(
+      std::vector<std::string>{PICOPILOT_EXE, "ros-sim", std::string(kScenarios) + "drive_open.yaml", "--quiet"},
+      dir + "/first.log");
+  test::FakeSystemd systemd("ros_master");
+  ChildProcess pilot({PICOPILOT_EXE, "drive", std::string(kScenarios) + "drive_open.yaml", "--cmd", "0,0,0.5",
+                      "--duration", "40", "--base", "ros", "--quiet"},
+                     dir + "/picopilot.log", {"NOTIFY_SOCKET=" + systemd.path()});
+  std::vector<std::string> notes;
+  REQUIRE(wait_for_log(*first, "the clock starts", 30));
+  wait_reading(pilot, 2.0, systemd, notes);
+  INFO("picopilot:\n" << pilot.log_tail());
+  const auto seen = [&](const std::string& status) {
+    return std::find(notes.begin(), notes.end(), "STATUS=" + status) != notes.end();
+  };
+  master.stop();
+  wait_reading(pilot, 2.0, systemd, notes);
+  CHECK(seen("robot link: lost: no ROS master"));
+  // The robot's software starts again, with a master of its own on the same port.
+  first.reset();
+  REQUIRE(master.start());
+  notes.clear();
+  ChildProcess second({PICOPILOT_EXE, "ros-sim", std::string(kScenarios) + "drive_open.yaml", "--quiet", "--report",
+                       dir + "/second.json"},
+                      dir + "/second.log");
+  for (int i = 0; i < 150 && !seen("robot link: ok"); ++i) wait_reading(pilot, 0.1, systemd, notes);
+  CHECK(seen("robot link: ok"));
+  wait_reading(pilot, 3.0, systemd, notes);  // the robot turns again
+  second.signal(SIGINT);
+  REQUIRE(second.wait(20).has_value());
+  const nlohmann::json r = read_json(dir + "/second.json");
+  REQUIRE(r.is_object());
+  INFO(r.dump(1));
+  CHECK(r["collisions"].get<int>() == 0);
+  CHECK(r["max_turn_rps"].get<double>() > 0.3);
+  pilot.signal(SIGINT);
+  CHECK(wait_reading(pilot, 20, systemd, notes).has_value());
+}
+
+}  // namespace pp

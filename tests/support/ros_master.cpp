@@ -45,23 +45,34 @@ bool listening(int port) {
 
 }  // namespace
 
-RosMaster::RosMaster(const std::string& dir) : port_(free_loopback_port()) {
+RosMaster::RosMaster(const std::string& dir) : port_(free_loopback_port()), dir_(dir) {
   std::filesystem::create_directories(dir + "/ros_home");
   ::setenv("ROS_MASTER_URI", uri().c_str(), 1);
   ::setenv("ROS_IP", "127.0.0.1", 1);
   ::unsetenv("ROS_HOSTNAME");
   ::setenv("ROS_HOME", (dir + "/ros_home").c_str(), 1);
+  start();
+}
+
+RosMaster::~RosMaster() { stop(); }
+
+bool RosMaster::start() {
   roscore_ = std::make_unique<ChildProcess>(
-      std::vector<std::string>{"/usr/bin/roscore", "-p", std::to_string(port_)}, dir + "/roscore.log");
+      std::vector<std::string>{"/usr/bin/roscore", "-p", std::to_string(port_)}, dir_ + "/roscore.log");
+  up_ = false;
   for (int i = 0; i < 200 && roscore_->started() && !up_; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     up_ = listening(port_);
   }
+  return up_;
 }
 
-RosMaster::~RosMaster() {
+void RosMaster::stop() {
+  if (!roscore_) return;
   roscore_->signal(SIGINT);
   roscore_->wait(10.0);
+  roscore_.reset();
+  up_ = false;
 }
 
 }  // namespace pp::test

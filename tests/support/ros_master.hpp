@@ -17,11 +17,16 @@ class RosMaster {
   ~RosMaster();  // SIGINT (roscore stops its children), then SIGKILL
 
   bool up() const { return up_; }
+  // Stops the master (the ROS graph loses it; connections between nodes stay), and starts a new
+  // one on the same port, which knows nothing of the nodes that were there.
+  void stop();
+  bool start();
   int port() const { return port_; }
   std::string uri() const { return "http://127.0.0.1:" + std::to_string(port_); }
 
  private:
   int port_ = 0;
+  std::string dir_;
   bool up_ = false;
   std::unique_ptr<ChildProcess> roscore_;
 };
