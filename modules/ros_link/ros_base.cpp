@@ -109,7 +109,7 @@ class LinkTask final : public rt::Task {
     impl_.state.store(after);
     if (after == LinkState::ok) rt::log_info("robot link: ok (%s)", impl_.profile.name.c_str());
     else if (after != LinkState::waiting) {
-      impl_.counters.lost.fetch_add(1);
+      if (before == LinkState::ok || before == LinkState::waiting) impl_.counters.lost.fetch_add(1);
       rt::log_error("robot link: %s: stopping the base", to_string(after));
     }
   }
