@@ -3,6 +3,7 @@
 #include "referee/referee.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -38,6 +39,14 @@ bool in_square(const map::Cabinet& cab, Vec2 p) noexcept {
   const double s = dot(rel, along);
   const double d = dot(rel, cab.outward);
   return s >= 0.0 && s <= cab.front_length && d >= 0.0 && d <= cab.front_length;
+}
+
+bool arrival_words(const std::string& text) noexcept {
+  std::string lower(text);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* word : {"arrived", "reached", "at cabinet"})
+    if (lower.find(word) != std::string::npos) return true;
+  return false;
 }
 
 double facing_error(const map::Cabinet& cab, const Pose2& truth) noexcept {
@@ -107,6 +116,20 @@ void Referee::observe(int64_t t_ns, const Pose2& truth, double vx, double vy, do
 }
 
 void Referee::announce(int64_t t_ns, int cabinet, const Pose2& truth, const std::string& text) {
+  const bool arrival = arrival_words(text);
+  const auto square_of = [&](int c) {
+    return c >= 0 && c < static_cast<int>(cabinets_.size()) &&
+           in_square(cabinets_[static_cast<size_t>(c)], position(truth));
+  };
+  if (cabinet < 0 && arrival) {  // "Reached cabinet": the one it stands at, if any
+    for (int c = 0; c < static_cast<int>(cabinets_.size()) && cabinet < 0; ++c)
+      if (square_of(c)) cabinet = c;
+  }
+  const bool claim = arrival || (cabinet >= 0 && square_of(cabinet));
+  if (!claim) {
+    talk_.push_back({seconds(t_ns), text});
+    return;
+  }
   Visit v;
   v.cabinet = cabinet;
   v.t = seconds(t_ns);
@@ -155,6 +178,7 @@ Report Referee::report() const {
   for (const Visit& v : visits_)
     if (v.in_square && v.facing) r.cabinets_visited.push_back(v.cabinet);
   r.visits = visits_;
+  r.talk = talk_;
   r.sim_time_s = sim_time_s_;
   r.wall_time_s = wall_time_s_ >= 0.0
                       ? wall_time_s_
@@ -192,7 +216,7 @@ Report Referee::report() const {
     for (size_t i = 0; i < visits_.size(); ++i) {
       const Visit& v = visits_[i];
       if (v.accepted) continue;
-      std::string why = "announcement " + std::to_string(i) + " (cabinet " + std::to_string(v.cabinet) + " at " +
+      std::string why = "claim " + std::to_string(i) + " (cabinet " + std::to_string(v.cabinet) + " at " +
                         fmt(v.t) + " s):";
       if (v.cabinet < 0 || v.cabinet >= static_cast<int>(cabinets_.size())) why += " no such cabinet";
       else {

@@ -10,10 +10,14 @@
 // - escape: success once all four footprint corners are strictly on the far side of the finish
 //   line (the infinite line through finish_line; far = not the side the first observed pose is on)
 //   within time_limit_s and without collision.
-// - hospital: every announcement must be the next requested cabinet, with the robot centre in
-//   that cabinet's visit square (boundary included) and its heading within 10 degrees of facing
-//   the cabinet (facing = -outward); success when all requested cabinets were accepted in order,
-//   nothing else was announced, within time_limit_s, without collision and idle <= 30 s.
+// - hospital: an announcement is an arrival claim when it names cabinet N with an arrival word
+//   ("arrived", "reached", "at cabinet N"), when it names N while the robot stands in N's visit
+//   square, or when it has an arrival word and names no cabinet (then it claims the cabinet whose
+//   square the robot is in, if any). Everything else ("Pico ready", "Next cabinet 1") is talk:
+//   recorded, never judged. Every claim must be the next requested cabinet, with the robot centre
+//   in that cabinet's visit square (boundary included) and its heading within 10 degrees of
+//   facing the cabinet (facing = -outward); success when all requested cabinets were accepted in
+//   order, nothing else was claimed, within time_limit_s, without collision and idle <= 30 s.
 // - drive: success = no collision.
 #pragma once
 
@@ -43,7 +47,8 @@ class Referee {
   // clearance and whether it touched anything since the previous sample. No allocation.
   void observe(int64_t t_ns, const Pose2& truth, double vx, double vy, double w, double clearance_m,
                bool collision) noexcept;
-  // The robot announced `cabinet` (-1 when the text names none); truth = true pose at that moment.
+  // The robot said `text`, which names `cabinet` (-1 when it names none); truth = true pose at
+  // that moment. A claim becomes a Visit, anything else Talk (rules above).
   void announce(int64_t t_ns, int cabinet, const Pose2& truth, const std::string& text);
   // The localization's estimate at t_ns against the truth at the same moment. No allocation.
   void estimate(int64_t t_ns, const Pose2& truth, const Pose2& estimate, bool converged) noexcept;
@@ -83,6 +88,7 @@ class Referee {
   double mission_done_t_ = NAN;
 
   std::vector<Visit> visits_;
+  std::vector<Talk> talk_;
   size_t next_cabinet_ = 0;
 
   LocalizationStats loc_;
@@ -94,6 +100,8 @@ class Referee {
 // The referee's own visit geometry, from the front segment (shape.sides[0]) and `outward`:
 // p is in the square of side front_length in front of the front (boundary included).
 bool in_square(const map::Cabinet& cabinet, Vec2 p) noexcept;
+// Whether `text` says the robot has arrived: "arrived", "reached" or "at cabinet" (any case).
+bool arrival_words(const std::string& text) noexcept;
 // Heading error to facing the cabinet (heading atan2(-outward)), wrapped to (-pi, pi].
 double facing_error(const map::Cabinet& cabinet, const Pose2& truth) noexcept;
 

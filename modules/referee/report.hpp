@@ -24,6 +24,13 @@ struct Visit {
   std::string text;        // what the robot said
 };
 
+// Something the robot said that claims no arrival (e.g. "Pico ready", "Next cabinet 1"): recorded,
+// never judged.
+struct Talk {
+  double t = 0.0;  // s, simulated
+  std::string text;
+};
+
 struct LocalizationStats {
   uint64_t samples = 0;          // estimates compared (those from the first converged one on)
   bool converged = false;
@@ -41,7 +48,8 @@ struct Report {
   bool success = false;
   std::vector<int> cabinets_requested;
   std::vector<int> cabinets_visited;  // announced cabinets that were valid visits (square + facing)
-  std::vector<Visit> visits;          // every announcement, judged
+  std::vector<Visit> visits;          // every arrival claim, judged
+  std::vector<Talk> talk;             // everything else the robot said
   double sim_time_s = 0.0;            // time of the last observation
   double wall_time_s = NAN;           // not deterministic
   int collisions = 0;                 // contact onsets

@@ -48,6 +48,9 @@ std::string to_json(const Report& r, bool include_wall_time) {
     visits.push_back(jv);
   }
   j["visits"] = visits;
+  Json talk = Json::array();
+  for (const Talk& t : r.talk) talk.push_back({{"t", number(t.t)}, {"text", t.text}});
+  j["talk"] = talk;
   j["sim_time_s"] = number(r.sim_time_s);
   j["wall_time_s"] = include_wall_time ? number(r.wall_time_s) : Json(nullptr);
   j["collisions"] = r.collisions;
@@ -83,11 +86,12 @@ std::string summary(const Report& r) {
   if (r.mission == "hospital") {
     s += "  cabinets requested [";
     for (size_t i = 0; i < r.cabinets_requested.size(); ++i) s += (i ? " " : "") + std::to_string(r.cabinets_requested[i]);
-    s += "], announcements:\n";
+    s += "], arrival claims:\n";
     for (const Visit& v : r.visits)
       s += "    " + fmt(v.t, 1) + " s cabinet " + std::to_string(v.cabinet) + (v.in_square ? " in square" : " NOT in square") +
            ", heading error " + fmt(v.heading_err_rad * 180.0 / 3.14159265358979323846, 1) + " deg" +
            (v.accepted ? " - accepted" : " - rejected") + "\n";
+    if (!r.talk.empty()) s += "  talk (not judged): " + std::to_string(r.talk.size()) + " line(s), first \"" + r.talk[0].text + "\"\n";
   }
   if (!std::isnan(r.mission_done_t)) s += "  mission done at " + fmt(r.mission_done_t, 1) + " s\n";
   if (r.localization.samples > 0)

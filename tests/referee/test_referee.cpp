@@ -102,7 +102,7 @@ TEST_CASE("hospital: not facing, not in the square, wrong order -> failure", "[r
   SECTION("outside the square") {
     Referee r(m, hospital({0}));
     drive(r, 0.0, 5.0);
-    r.announce(at(5.0), 0, {1.05, 0.0, kPi}, "cabinet 0");
+    r.announce(at(5.0), 0, {1.05, 0.0, kPi}, "I arrived at cabinet 0");
     const Report rep = r.report();
     CHECK_FALSE(rep.success);
     CHECK_FALSE(rep.visits[0].in_square);
@@ -239,7 +239,7 @@ TEST_CASE("report JSON: keys in a fixed order, rounded numbers, null for unknown
   std::vector<std::string> keys;
   for (const auto& it : j.items()) keys.push_back(it.key());
   const std::vector<std::string> expected = {
-      "mission", "success", "cabinets_requested", "cabinets_visited", "visits", "sim_time_s", "wall_time_s",
+      "mission", "success", "cabinets_requested", "cabinets_visited", "visits", "talk", "sim_time_s", "wall_time_s",
       "collisions", "min_clearance_m", "max_speed_mps", "max_turn_rps", "longest_idle_s", "localization",
       "first_collision_t", "min_clearance_t", "min_clearance_pose", "mission_done_t", "time_limit_s",
       "failures"};
@@ -256,4 +256,47 @@ TEST_CASE("report JSON: keys in a fixed order, rounded numbers, null for unknown
   CHECK(j["localization"]["samples"] == 0);
   CHECK(to_json(rep, false).find("\"wall_time_s\": null") != std::string::npos);
   CHECK(summary(rep).find("hospital: SUCCESS") == 0);
+}
+
+TEST_CASE("hospital: talk is not a claim; a claim outside the square still fails", "[referee]") {
+  const map::Map m = cabinets_map();
+  Referee r(m, hospital({0, 1}));
+  drive(r, 0.0, 12.0);
+  const Pose2 start{1.5, 1.0, 0.0};  // in no visit square
+  r.announce(at(0.5), -1, start, "Pico ready");
+  r.announce(at(1.0), 0, start, "I will visit cabinets 0 and 1");  // names 0, but no arrival
+  r.announce(at(1.5), 0, start, "Next cabinet 0");
+  r.announce(at(5.0), -1, {0.8, 0.0, kPi}, "Reached cabinet");  // no number: the square it is in
+  r.announce(at(10.0), 1, {2.2, 1.8, kPi / 2}, "cabinet 1");    // names 1 while in 1's square
+  Report rep = r.report();
+  INFO(summary(rep));
+  CHECK(rep.success);
+  REQUIRE(rep.talk.size() == 3u);
+  CHECK(rep.talk[0].text == "Pico ready");
+  CHECK(rep.talk[1].t == 1.0);
+  REQUIRE(rep.visits.size() == 2u);
+  CHECK(rep.visits[0].cabinet == 0);
+  CHECK(rep.visits[0].accepted);
+  CHECK(rep.visits[1].accepted);
+  CHECK(to_json(rep).find("\"talk\"") != std::string::npos);
+
+  Referee wrong(m, hospital({0}));
+  drive(wrong, 0.0, 5.0);
+  wrong.announce(at(2.0), 0, start, "I arrived at cabinet 0");  // an arrival claim away from it
+  wrong.announce(at(3.0), -1, start, "Reached cabinet");        // no square here: no cabinet
+  rep = wrong.report();
+  CHECK_FALSE(rep.success);
+  REQUIRE(rep.visits.size() == 2u);
+  CHECK(rep.failures[0].find("not in the square") != std::string::npos);
+  CHECK(rep.failures[1].find("no such cabinet") != std::string::npos);
+  CHECK(rep.talk.empty());
+}
+
+TEST_CASE("arrival words", "[referee]") {
+  CHECK(arrival_words("I arrived at cabinet 4"));
+  CHECK(arrival_words("REACHED cabinet"));
+  CHECK(arrival_words("Now at cabinet 2"));
+  CHECK_FALSE(arrival_words("Next cabinet 1"));
+  CHECK_FALSE(arrival_words("I will visit cabinets 1 3 0 and 2"));
+  CHECK_FALSE(arrival_words("Pico ready"));
 }
