@@ -3,6 +3,7 @@
 // The world's clock starts at 0 at the first step; bus stamps are on the executor's clock.
 #include "nodes/sim_node.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <mutex>
 
@@ -69,8 +70,7 @@ void SimNode::Impl::step_base(rt::Nanos now) noexcept {
   }
   world.advance_to(t);
   const Pose2 truth = world.pose();
-  const sim::Twist twist = world.twist();
-  referee.observe(t, truth, twist.vx, twist.vy, twist.w, world.clearance(), world.consume_contact());
+  observe_world(world, t, referee, recorder.get());
 
   if (pose_sub.update()) {
     const msgs::PoseEstimate& e = *pose_sub.latest();
@@ -125,6 +125,39 @@ void SimNode::Impl::record_frame(double t) {
   std::optional<Pose2> estimate;
   if (const msgs::PoseEstimate* e = pose_sub.latest(); e && e->converged) estimate = Pose2{e->x, e->y, e->theta};
   recorder->add_frame(world_frame(world, t, estimate, have_scan ? &last_scan : nullptr));
+}
+
+referee::ContactInfo contact_info(const sim::World& world) noexcept {
+  referee::ContactInfo info;
+  const sim::Nearest n = world.nearest();
+  switch (n.kind) {
+    case sim::ObstacleKind::wall: info.object = "wall"; break;
+    case sim::ObstacleKind::door: info.object = "door"; break;
+    case sim::ObstacleKind::box: info.object = "box"; break;
+    case sim::ObstacleKind::actor: info.object = "actor"; break;
+    case sim::ObstacleKind::person: info.object = "person"; break;
+    case sim::ObstacleKind::none: info.object = "unknown"; break;
+  }
+  const Pose2 p = world.pose();
+  const sim::Twist v = world.commanded();
+  info.robot_speed_mps = std::hypot(v.vx, v.vy);
+  const double dt = kContactLookBackS;
+  const Vec2 back = position(p) - dt * rotate(Vec2{v.vx, v.vy}, p.theta);
+  const Pose2 earlier{back.x, back.y, wrap_angle(p.theta - dt * v.w)};
+  info.robot_moving_towards = world.clearance_at(earlier) > world.clearance_at(p) + 1e-4;
+  return info;
+}
+
+void observe_world(sim::World& world, int64_t t, referee::Referee& referee, record::Recorder* recorder) {
+  const sim::Twist v = world.twist();
+  const bool contact = world.consume_contact();
+  const referee::ContactInfo info = contact ? contact_info(world) : referee::ContactInfo{};
+  const uint64_t before = referee.contact_onsets();
+  referee.observe(t, world.pose(), v.vx, v.vy, v.w, world.clearance(), contact, info);
+  if (recorder != nullptr && referee.contact_onsets() != before) {
+    const bool robot = info.robot_moving_towards && info.robot_speed_mps >= referee::kIdleSpeed;
+    recorder->add_contact(record::ContactMark{world.pose(), robot});
+  }
 }
 
 record::Frame world_frame(const sim::World& world, double t, const std::optional<Pose2>& estimate,

@@ -25,6 +25,16 @@ struct SimNodeOptions {
   bool print_speech = true;               // "Pico says: ..." for every announcement
 };
 
+// What the robot touched and whether its own motion closed the gap: the clearance where the robot
+// was kContactLookBackS ago (along the base's command: a contact zeroes the true motion, not the
+// command; the objects where they are now) against the clearance here.
+// For the referee at a contact onset.
+constexpr double kContactLookBackS = 0.05;
+referee::ContactInfo contact_info(const sim::World& world) noexcept;
+// Feeds the referee the truth at world time t; a contact onset is described (contact_info) and,
+// when recording, marked on the picture.
+void observe_world(sim::World& world, int64_t t, referee::Referee& referee, record::Recorder* recorder);
+
 // One picture frame of the world at t (s): the truth, the estimate if any, `scan` drawn from the
 // true pose, and the doors, boxes, actors and people as they are now.
 record::Frame world_frame(const sim::World& world, double t, const std::optional<Pose2>& estimate,

@@ -168,6 +168,15 @@ void draw_visits(cv::Mat& img, const std::vector<Visit>& visits, const View& v) 
   }
 }
 
+void draw_contacts(cv::Mat& img, const std::vector<ContactMark>& contacts, const View& v) {
+  for (const ContactMark& c : contacts) {
+    const cv::Scalar colour = c.robot ? cv::Scalar(0, 0, 220) : cv::Scalar(0, 140, 255);  // BGR
+    const cv::Point2d at = v.px(position(c.pose));
+    cv::circle(img, fixed(at), static_cast<int>(10 * kScale), colour, 3, cv::LINE_AA, kShift);
+    text(img, c.robot ? "contact" : "struck", at + cv::Point2d(12, 12), colour, 0.45);
+  }
+}
+
 void draw_legend(cv::Mat& img, int left) {
   cv::rectangle(img, cv::Rect(left, kTitleHeight, img.cols - left, img.rows - kTitleHeight), cv::Scalar(248, 248, 248),
                 cv::FILLED);

@@ -54,6 +54,9 @@ void draw_objects(cv::Mat& img, const Frame& f, const View& v);
 void draw_scan(cv::Mat& img, const std::vector<Vec2>& points, const View& v);
 void draw_robot(cv::Mat& img, const Pose2& pose, const cv::Scalar& c, bool dashed_outline, const View& v);
 void draw_visits(cv::Mat& img, const std::vector<Visit>& visits, const View& v);
+// A contact: a ring where the robot's centre was, red when the robot moved into it, orange when
+// it was struck.
+void draw_contacts(cv::Mat& img, const std::vector<ContactMark>& contacts, const View& v);
 void draw_legend(cv::Mat& img, int left);
 void draw_title(cv::Mat& img, const std::string& first, const std::string& second, const std::string& right);
 

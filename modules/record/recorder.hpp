@@ -47,6 +47,12 @@ struct Visit {
   bool ok = false;  // right cabinet, inside its square, facing it
 };
 
+// A contact onset: where the robot was, and whether it moved into the object (else: struck).
+struct ContactMark {
+  Pose2 pose;
+  bool robot = true;
+};
+
 struct Options {
   double pixels_per_metre = 60.0;
   double margin_m = 0.4;               // around the map bounds
@@ -77,6 +83,7 @@ class Recorder {
   // frame and refreshes the live window.
   void add_frame(const Frame& frame);
   void add_visit(const Visit& visit);
+  void add_contact(const ContactMark& contact);
 
   // Draws the whole run (map, last frame's doors/objects/scan/robot, both trajectories, visits,
   // legend, title with `result` as its second line) and writes it as PNG. Returns the path.

@@ -62,6 +62,7 @@ Referee::Referee(const map::Map& map, const scenario::Scenario& scenario)
       started_(std::chrono::steady_clock::now()) {
   if (has_finish_) finish_ = *scenario.finish_line;
   visits_.reserve(requested_.size() + 8);
+  contacts_.reserve(kMaxContacts);
 }
 
 bool Referee::escaped(const Pose2& truth) const noexcept {
@@ -75,7 +76,7 @@ bool Referee::escaped(const Pose2& truth) const noexcept {
 }
 
 void Referee::observe(int64_t t_ns, const Pose2& truth, double vx, double vy, double w, double clearance_m,
-                      bool collision) noexcept {
+                      bool collision, const ContactInfo& info) noexcept {
   const double t = seconds(t_ns);
   if (!observed_) {
     observed_ = true;
@@ -87,9 +88,22 @@ void Referee::observe(int64_t t_ns, const Pose2& truth, double vx, double vy, do
   sim_time_s_ = t;
 
   const bool contact = collision || clearance_m <= 0.0;
+  const double speed = std::hypot(vx, vy);
   if (contact && !in_contact_) {
     ++collisions_;
     if (std::isnan(first_collision_t_)) first_collision_t_ = t;
+    const double driving = std::isnan(info.robot_speed_mps) ? speed : info.robot_speed_mps;
+    const bool robot = info.robot_moving_towards && driving >= kIdleSpeed;
+    if (robot) ++collisions_robot_;
+    if (contacts_.size() < kMaxContacts) {  // capacity reserved: no allocation here
+      contacts_.emplace_back();
+      Contact& c = contacts_.back();
+      c.t = t;
+      c.object = info.object;
+      c.robot_speed_mps = driving;
+      c.kind = robot ? "robot" : "struck";
+      c.pose = truth;
+    }
   }
   in_contact_ = contact;
   if (clearance_m < min_clearance_) {
@@ -98,7 +112,6 @@ void Referee::observe(int64_t t_ns, const Pose2& truth, double vx, double vy, do
     min_clearance_pose_ = truth;
   }
 
-  const double speed = std::hypot(vx, vy);
   max_speed_ = std::max(max_speed_, speed);
   max_turn_ = std::max(max_turn_, std::abs(w));
 
@@ -184,6 +197,9 @@ Report Referee::report() const {
                       ? wall_time_s_
                       : std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   r.collisions = collisions_;
+  r.collisions_robot = collisions_robot_;
+  r.collisions_struck = collisions_ - collisions_robot_;
+  r.contacts = contacts_;
   r.min_clearance_m = std::isfinite(min_clearance_) ? min_clearance_ : NAN;
   r.min_clearance_t = std::isfinite(min_clearance_) ? min_clearance_t_ : NAN;
   r.min_clearance_pose = min_clearance_pose_;

@@ -39,14 +39,27 @@ constexpr double kMaxIdleS = 30.0;         // course rule
 constexpr double kLostError = 0.10;        // m: an estimate further off than this is lost
 constexpr double kFacingToleranceRad = 10.0 * kPi / 180.0;
 
+constexpr std::size_t kMaxContacts = 256;  // contacts listed in the report (all are counted)
+
+// What the simulator knows of a contact at its onset: what was touched, and whether the robot's own
+// motion closed the gap. Callers that cannot tell leave the defaults (counted as the robot's).
+struct ContactInfo {
+  const char* object = "unknown";
+  bool robot_moving_towards = true;
+  // How fast the robot was driving into it (the base stops the true motion at contact, so the
+  // sample's own twist may already be zero); NaN: the sample's speed.
+  double robot_speed_mps = NAN;
+};
+
 class Referee {
  public:
   Referee(const map::Map& map, const scenario::Scenario& scenario);
 
   // One sample of the truth: pose (map frame), twist (robot frame), the footprint's minimum
   // clearance and whether it touched anything since the previous sample. No allocation.
+  // `contact` describes a contact onset (collision true after a sample without).
   void observe(int64_t t_ns, const Pose2& truth, double vx, double vy, double w, double clearance_m,
-               bool collision) noexcept;
+               bool collision, const ContactInfo& contact = {}) noexcept;
   // The robot said `text`, which names `cabinet` (-1 when it names none); truth = true pose at
   // that moment. A claim becomes a Visit, anything else Talk (rules above).
   void announce(int64_t t_ns, int cabinet, const Pose2& truth, const std::string& text);
@@ -58,6 +71,8 @@ class Referee {
   void set_wall_time_s(double seconds) noexcept { wall_time_s_ = seconds; }
 
   Report report() const;
+  // Contact onsets so far (cheap; no allocation), so a node can tell that observe() saw a new one.
+  uint64_t contact_onsets() const noexcept { return static_cast<uint64_t>(collisions_); }
 
  private:
   bool mission_done() const noexcept { return mission_done_t_ == mission_done_t_; }  // not NaN
@@ -77,6 +92,8 @@ class Referee {
   double sim_time_s_ = 0.0;
   bool in_contact_ = false;
   int collisions_ = 0;
+  int collisions_robot_ = 0;
+  std::vector<Contact> contacts_;  // reserved kMaxContacts
   double first_collision_t_ = NAN;
   double min_clearance_ = INFINITY;
   double min_clearance_t_ = NAN;

@@ -31,6 +31,16 @@ struct Talk {
   std::string text;
 };
 
+// One contact onset. kind: "robot" when the robot was moving towards what it touched, "struck"
+// when it stood still or was moving away (something ran into it).
+struct Contact {
+  double t = 0.0;               // s, simulated
+  std::string object;           // wall (cabinets included), door, box, actor, person, or unknown
+  double robot_speed_mps = 0.0;  // the robot's true speed then
+  std::string kind;
+  Pose2 pose;                   // the robot's true pose then
+};
+
 struct LocalizationStats {
   uint64_t samples = 0;          // estimates compared (those from the first converged one on)
   bool converged = false;
@@ -53,6 +63,9 @@ struct Report {
   double sim_time_s = 0.0;            // time of the last observation
   double wall_time_s = NAN;           // not deterministic
   int collisions = 0;                 // contact onsets
+  int collisions_robot = 0;           // of those, the robot moving into something
+  int collisions_struck = 0;          // of those, something moving into the robot
+  std::vector<Contact> contacts;      // each onset (the first kMaxContacts)
   double min_clearance_m = NAN;
   double max_speed_mps = 0.0;
   double max_turn_rps = 0.0;

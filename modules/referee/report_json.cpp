@@ -54,6 +54,17 @@ std::string to_json(const Report& r, bool include_wall_time) {
   j["sim_time_s"] = number(r.sim_time_s);
   j["wall_time_s"] = include_wall_time ? number(r.wall_time_s) : Json(nullptr);
   j["collisions"] = r.collisions;
+  j["collisions_robot"] = r.collisions_robot;
+  j["collisions_struck"] = r.collisions_struck;
+  Json contacts = Json::array();
+  for (const Contact& c : r.contacts) {
+    contacts.push_back({{"t", number(c.t)},
+                        {"object", c.object},
+                        {"robot_speed_mps", number(c.robot_speed_mps)},
+                        {"kind", c.kind},
+                        {"pose", {number(c.pose.x), number(c.pose.y), number(c.pose.theta)}}});
+  }
+  j["contacts"] = contacts;
   j["min_clearance_m"] = number(r.min_clearance_m);
   j["max_speed_mps"] = number(r.max_speed_mps);
   j["max_turn_rps"] = number(r.max_turn_rps);
@@ -80,7 +91,10 @@ std::string to_json(const Report& r, bool include_wall_time) {
 std::string summary(const Report& r) {
   std::string s = r.mission + ": " + (r.success ? "SUCCESS" : "FAILURE") + " after " + fmt(r.sim_time_s, 1) +
                   " s simulated (" + fmt(r.wall_time_s, 2) + " s wall)\n";
-  s += "  collisions " + std::to_string(r.collisions) + ", min clearance " + fmt(r.min_clearance_m, 3) +
+  s += "  collisions " + std::to_string(r.collisions);
+  if (r.collisions > 0)
+    s += " (robot " + std::to_string(r.collisions_robot) + ", struck " + std::to_string(r.collisions_struck) + ")";
+  s += ", min clearance " + fmt(r.min_clearance_m, 3) +
        " m, max speed " + fmt(r.max_speed_mps, 3) + " m/s, max turn " + fmt(r.max_turn_rps, 3) +
        " rad/s, longest idle " + fmt(r.longest_idle_s, 1) + " s\n";
   if (r.mission == "hospital") {

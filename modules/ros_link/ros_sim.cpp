@@ -204,9 +204,7 @@ referee::Report RosSim::run(const std::atomic<bool>& stop) {
     const int64_t t = s.world_now();
     s.world.advance_to(t);
     if (s.started) {
-      const sim::Twist twist = s.world.twist();
-      s.referee.observe(t, s.world.pose(), twist.vx, twist.vy, twist.w, s.world.clearance(),
-                        s.world.consume_contact());
+      nodes::observe_world(s.world, t, s.referee, s.recorder.get());
     }
     if (rt::monotonic_now() >= next_sensors) {
       next_sensors += sensor_period;

@@ -110,6 +110,7 @@ class World {
   Pose2 pose() const noexcept { return pose_; }               // map frame
   Twist twist() const noexcept { return true_twist_; }        // true, robot frame
   Twist base_twist() const noexcept { return base_.ideal(); }  // ideal (what odometry integrates)
+  Twist commanded() const noexcept { return base_.last_command(); }  // the base's last command, clipped
   Pose2 start_pose() const noexcept { return start_; }
   const std::array<double, 3>& wheel_factors() const noexcept { return base_.wheel_factors(); }
   const SimParams& params() const noexcept { return params_; }

@@ -3,7 +3,7 @@
 # referee_map_tests check the referee's visit geometry against the map loader's on hospital.json.
 picopilot_add_test(referee_tests
   SOURCES test_referee.cpp test_with_world.cpp
-  LIBS picopilot_referee picopilot_sim nlohmann_json::nlohmann_json)
+  LIBS picopilot_referee picopilot_sim picopilot_nodes nlohmann_json::nlohmann_json)
 if(TARGET picopilot_map)
   picopilot_add_test(referee_map_tests SOURCES test_map_targets.cpp LIBS picopilot_referee picopilot_sim picopilot_map)
 endif()

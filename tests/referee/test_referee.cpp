@@ -240,7 +240,7 @@ TEST_CASE("report JSON: keys in a fixed order, rounded numbers, null for unknown
   for (const auto& it : j.items()) keys.push_back(it.key());
   const std::vector<std::string> expected = {
       "mission", "success", "cabinets_requested", "cabinets_visited", "visits", "talk", "sim_time_s", "wall_time_s",
-      "collisions", "min_clearance_m", "max_speed_mps", "max_turn_rps", "longest_idle_s", "localization",
+      "collisions", "collisions_robot", "collisions_struck", "contacts", "min_clearance_m", "max_speed_mps", "max_turn_rps", "longest_idle_s", "localization",
       "first_collision_t", "min_clearance_t", "min_clearance_pose", "mission_done_t", "time_limit_s",
       "failures"};
   CHECK(keys == expected);

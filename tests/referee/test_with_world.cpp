@@ -2,6 +2,7 @@
 // a drive into open space, and byte-identical reports for the same scenario and seed.
 #include <catch2/catch.hpp>
 
+#include "nodes/sim_node.hpp"
 #include "referee/referee.hpp"
 #include "referee/report_json.hpp"
 #include "sim/synthetic_maps.hpp"
@@ -20,10 +21,7 @@ sim::World world(const map::Map& m, const scenario::Scenario& s, const sim::SimP
   return std::move(w.value());
 }
 
-void observe(referee::Referee& r, sim::World& w) {
-  const sim::Twist v = w.twist();
-  r.observe(w.now(), w.pose(), v.vx, v.vy, v.w, w.clearance(), w.consume_contact());
-}
+void observe(referee::Referee& r, sim::World& w) { nodes::observe_world(w, w.now(), r, nullptr); }
 
 referee::Report drive(const map::Map& m, scenario::Scenario s, double vx, double vy, double w_cmd, double seconds) {
   sim::World w = world(m, s);
@@ -105,4 +103,32 @@ TEST_CASE("same scenario and seed -> byte-identical report (wall time excluded)"
   CHECK(a == b);
   CHECK(a != c);
   CHECK(a.find("\"wall_time_s\": null") != std::string::npos);
+}
+
+TEST_CASE("sim + referee: a contact is the robot's when it drives in, struck when it is walked into", "[referee][sim]") {
+  scenario::Scenario s;
+  s.mission = scenario::Mission::drive;
+  const referee::Report wall = drive(sim::square_room(2.0), s, 0.5, 0.0, 0.0, 6.0);
+  REQUIRE(wall.contacts.size() == 1u);
+  CHECK(wall.contacts[0].object == "wall");
+  CHECK(wall.contacts[0].kind == "robot");
+  CHECK(wall.contacts[0].robot_speed_mps > 0.1);
+  CHECK(wall.collisions_robot == 1);
+  CHECK(wall.collisions_struck == 0);
+
+  // A person walks through the robot standing in the middle of the room.
+  scenario::Person p;
+  p.radius = 0.2;
+  p.velocity = 0.5;
+  p.waypoints = {{1.5, 0.0}, {-1.5, 0.0}};
+  s.people = {p};
+  s.start = {0.0, 0.0, 0.0};
+  const referee::Report struck = drive(sim::square_room(2.0), s, 0.0, 0.0, 0.0, 5.0);
+  INFO(referee::summary(struck));
+  REQUIRE_FALSE(struck.contacts.empty());
+  CHECK(struck.contacts[0].object == "person");
+  CHECK(struck.contacts[0].kind == "struck");
+  CHECK(struck.collisions_robot == 0);
+  CHECK(struck.collisions_struck == struck.collisions);
+  CHECK(referee::to_json(struck).find("\"kind\": \"struck\"") != std::string::npos);
 }
