@@ -1,6 +1,7 @@
 // yaml-cpp behind the validating Node: typed getters with ranges, and the bookkeeping of which keys
 // each section asked for, so a key nobody reads (a typo, a removed parameter) is an error.
 #include "config/config.hpp"
+#include "core/input_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -379,6 +380,7 @@ Result<Document> Document::parse(const std::string& yaml_text, const std::string
 }
 
 Result<Document> Document::load(const std::string& path) {
+  if (auto bad = check_input_file(path, "the YAML file")) return *bad;
   std::ifstream in(path);
   if (!in) return Error{path + ": cannot read the file (" + std::strerror(errno) + ")"};
   std::stringstream text;
