@@ -44,7 +44,14 @@ struct Map {
   Bounds bounds;                   // of every point
 };
 
-// Parses map JSON text; `source` names it in error messages.
+// The map extent: every point within |x|, |y| <= kMaxMapCoordinate (a 200 m square around the
+// origin; the hospital is 7 m across). It bounds every raster built from a map (the likelihood
+// field, the costmap), so a stray point far away is refused by the loader, not met as a raster
+// of petabytes.
+constexpr double kMaxMapCoordinate = 100.0;  // m
+
+// Parses map JSON text; `source` names it in error messages. A key given twice in one object is
+// refused (JSON itself would silently keep the last).
 Result<Map> parse_map(const std::string& json_text, const std::string& source);
 // Reads and parses a file.
 Result<Map> load_map(const std::string& path);

@@ -2,10 +2,13 @@
 // half-valid map: the first problem found is returned as one message naming the key and index.
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "core/input_file.hpp"
 #include "map/map.hpp"
 
 namespace pp::map {
@@ -104,6 +107,10 @@ class Parser {
         if (!c.is_number()) return fail(source_, key + "." + axis, "must be a number, not " + type_name(c));
         const double d = c.get<double>();
         if (!std::isfinite(d)) return fail(source_, key + "." + axis, "must be finite, not " + fmt(d));
+        if (std::abs(d) > kMaxMapCoordinate) {
+          return fail(source_, key + "." + axis, fmt(d) + " is outside the map extent (|" + axis +
+                                                     "| <= " + fmt(kMaxMapCoordinate) + " m)");
+        }
         (axis[0] == 'x' ? v.x : v.y) = d;
       }
       map.points.push_back(v);
@@ -208,19 +215,78 @@ class Parser {
   std::string source_;
 };
 
+// Finds the first key given twice in one object while nlohmann parses (its DOM keeps the last
+// one silently), with the path of the object it is in, e.g. "points[3].x".
+class DuplicateKeys {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        frames_.push_back({event == json::parse_event_t::array_start, 0, {}, {}, child_name()});
+        break;
+      case json::parse_event_t::key:
+        if (!frames_.empty()) {
+          Frame& f = frames_.back();
+          f.key = parsed.get<std::string>();
+          if (!f.keys.insert(f.key).second && !first_) first_ = path(f.key);
+        }
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!frames_.empty()) frames_.pop_back();
+        next_element();
+        break;
+      case json::parse_event_t::value:
+        next_element();
+        break;
+    }
+    return true;
+  }
+  const std::optional<std::string>& first() const { return first_; }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;  // of the element being read, in an array
+    std::string key;        // being read, in an object
+    std::set<std::string> keys;
+    std::string name;       // the path of this object or array
+  };
+  std::string child_name() const {
+    if (frames_.empty()) return "";
+    const Frame& f = frames_.back();
+    return f.array ? f.name + "[" + std::to_string(f.index) + "]" : (f.name.empty() ? f.key : f.name + "." + f.key);
+  }
+  std::string path(const std::string& key) const {
+    const std::string& name = frames_.back().name;
+    return name.empty() ? key : name + "." + key;
+  }
+  void next_element() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  std::vector<Frame> frames_;
+  std::optional<std::string> first_;
+};
+
 }  // namespace
 
 Result<Map> parse_map(const std::string& json_text, const std::string& source) {
   json root;
+  DuplicateKeys duplicates;
   try {
-    root = json::parse(json_text);
+    root = json::parse(json_text, std::ref(duplicates));
   } catch (const json::exception& e) {
     return Error{source + ": not valid JSON: " + e.what()};
+  }
+  if (duplicates.first()) {
+    return fail(source, *duplicates.first(), "given twice (a key may appear once in an object)");
   }
   return Parser(root, source).run();
 }
 
 Result<Map> load_map(const std::string& path) {
+  if (auto bad = check_input_file(path, "the map file")) return *bad;
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open the map file"};
   std::ostringstream text;
