@@ -14,6 +14,17 @@ namespace pp::scenario {
 
 enum class Mission { hospital, escape, drive };
 
+// The physical ranges of a scenario's numbers (README "Scenario format"), checked by the loader:
+// a value beyond them is a typo, and would overflow or mislead the simulator (times become int64
+// nanoseconds, which hold about 9.2e9 s; a box of 1e300 m covers everything).
+constexpr double kMaxTimeS = 1e6;           // s: time_limit_s, start_s, *_from_s, to_s (11.6 days)
+constexpr double kMaxObjectSizeM = 10.0;    // m: length and width of boxes and actors
+constexpr double kMaxPersonRadiusM = 2.0;   // m
+constexpr double kMaxSpeedMps = 5.0;        // m/s: actors and people (10 times the robot's)
+constexpr double kMaxDistanceM = 200.0;     // m: trigger_radius, close_within_m (the map extent)
+constexpr double kMaxAngleRad = 6.283185307179586;  // rad: every theta in [-2 pi, 2 pi]
+constexpr double kMaxMagnitude = 1000.0;    // a fault's magnitude, in [-1000, 1000]
+
 struct Box {        // an unknown static obstacle
   Pose2 pose;       // centre and orientation, map frame
   double length = 0.4;  // along the box's x
@@ -80,6 +91,9 @@ struct Scenario {
 Result<Scenario> parse_scenario(const std::string& yaml_text, const std::string& source,
                                const std::string& scenario_dir, const std::string& maps_dir);
 Result<Scenario> load_scenario(const std::string& path, const std::string& maps_dir);
+
+// A seed as written in a scenario or given with --seed: digits only, 0 to 2^64-1.
+std::optional<uint64_t> parse_seed(const std::string& text);
 
 // "hospital", "escape", "drive": the names used in scenario files and reports.
 std::string mission_name(Mission mission);

@@ -4,10 +4,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/input_file.hpp"
 #include "core/robot.hpp"
 #include "map/map.hpp"
 #include "scenario/scenario.hpp"
@@ -105,16 +107,23 @@ std::string text(const YAML::Node& n, const std::string& key) {
   return n.Scalar();
 }
 
-double positive(const YAML::Node& n, const std::string& key) {
+// A number in its physical range (scenario.hpp, Limits): (0, hi] when above_zero, else [lo, hi].
+double ranged(const YAML::Node& n, const std::string& key, double lo, double hi, const char* unit,
+              bool above_zero = false) {
   const double v = number(n, key);
-  if (v <= 0.0) invalid(key, "must be > 0, not " + fmt(v));
+  if ((above_zero ? v <= 0.0 : v < lo) || v > hi) {
+    invalid(key, "must be in " + std::string(above_zero ? "(0" : "[" + fmt(lo)) + ", " + fmt(hi) + "]" +
+                     (*unit ? std::string(" ") + unit : std::string()) + ", not " + fmt(v));
+  }
   return v;
 }
 
-double non_negative(const YAML::Node& n, const std::string& key) {
-  const double v = number(n, key);
-  if (v < 0.0) invalid(key, "must be >= 0, not " + fmt(v));
-  return v;
+double time_s(const YAML::Node& n, const std::string& key) { return ranged(n, key, 0.0, kMaxTimeS, "s"); }
+double size_m(const YAML::Node& n, const std::string& key) { return ranged(n, key, 0.0, kMaxObjectSizeM, "m", true); }
+double speed(const YAML::Node& n, const std::string& key) { return ranged(n, key, 0.0, kMaxSpeedMps, "m/s", true); }
+double distance_m(const YAML::Node& n, const std::string& key) { return ranged(n, key, 0.0, kMaxDistanceM, "m"); }
+double angle(const YAML::Node& n, const std::string& key) {
+  return ranged(n, key, -kMaxAngleRad, kMaxAngleRad, "rad");
 }
 
 // [x, y] (or [x, y, theta] when with_theta).
@@ -135,13 +144,44 @@ Vec2 point(const YAML::Node& n, const std::string& key) {
 
 Pose2 pose_list(const YAML::Node& n, const std::string& key) {
   const auto v = tuple(n, key, 3, "a pose [x, y, theta]");
+  angle(n[2], item(key, 2));
   return {v[0], v[1], v[2]};
+}
+
+// The first key given twice in a mapping, anywhere below n: yaml-cpp keeps both and n["key"]
+// would silently take the first.
+void refuse_duplicates(const YAML::Node& n, const std::string& key) {
+  if (n.IsMap()) {
+    std::set<std::string> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string k = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+      if (!seen.insert(k).second) {
+        invalid(sub(key, k), "given twice (line " + std::to_string(it->first.Mark().line + 1) +
+                                 "; a key may appear once in a mapping)");
+      }
+      refuse_duplicates(it->second, sub(key, k));
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) refuse_duplicates(n[i], item(key, i));
+  }
 }
 
 bool intersect(const Segment& p, const Segment& q) {
   const double d1 = cross(p.b - p.a, q.a - p.a), d2 = cross(p.b - p.a, q.b - p.a);
   const double d3 = cross(q.b - q.a, p.a - q.a), d4 = cross(q.b - q.a, p.b - q.a);
   return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+// Crossing-number test of a point against a closed polygon.
+bool inside_polygon(const map::Polygon& poly, Vec2 p) {
+  bool in = false;
+  for (const Segment& side : poly.sides) {
+    if ((side.a.y > p.y) != (side.b.y > p.y)) {
+      const double x = side.a.x + (p.y - side.a.y) / (side.b.y - side.a.y) * (side.b.x - side.a.x);
+      if (p.x < x) in = !in;
+    }
+  }
+  return in;
 }
 
 // True when a segment touches the robot's footprint rectangle at pose.
@@ -170,6 +210,7 @@ class Parser {
     Scenario s;
     s.source = source;
     if (!root.IsMap()) invalid("", "a scenario must be a mapping of keys, not " + kind_of(root));
+    refuse_duplicates(root, "");
     require_keys(root, "", {"map", "mission", "cabinets", "start", "finish_line", "time_limit_s", "seed", "boxes",
                             "actors", "people", "doors", "faults"});
     if (!root["map"]) invalid("map", "missing (the map file, e.g. map: hospital.json)");
@@ -188,15 +229,12 @@ class Parser {
     parse_cabinets(root["cabinets"], s);
     parse_start(root["start"], s);
     parse_finish(root["finish_line"], s);
-    if (root["time_limit_s"]) s.time_limit_s = positive(root["time_limit_s"], "time_limit_s");
+    if (root["time_limit_s"]) s.time_limit_s = ranged(root["time_limit_s"], "time_limit_s", 0.0, kMaxTimeS, "s", true);
     if (root["seed"]) {
       const YAML::Node n = root["seed"];
-      const std::string v = plain_scalar(n) ? n.Scalar() : std::string();
-      if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 20 ||
-          (v.size() == 20 && v > "18446744073709551615")) {
-        invalid("seed", "must be an integer from 0 to 2^64-1, not " + kind_of(n));
-      }
-      s.seed = std::stoull(v);
+      const auto seed = plain_scalar(n) ? parse_seed(n.Scalar()) : std::nullopt;
+      if (!seed) invalid("seed", "must be an integer from 0 to 2^64-1, not " + kind_of(n));
+      s.seed = *seed;
     }
     if (root["boxes"]) parse_boxes(root["boxes"], s);
     if (root["actors"]) parse_actors(root["actors"], s);
@@ -280,7 +318,7 @@ class Parser {
     for (const char* k : {"x", "y", "theta"}) {
       if (!n[k]) invalid(sub("start", k), "missing");
     }
-    s.start = {number(n["x"], "start.x"), number(n["y"], "start.y"), number(n["theta"], "start.theta")};
+    s.start = {number(n["x"], "start.x"), number(n["y"], "start.y"), angle(n["theta"], "start.theta")};
     inside_map(position(s.start), "start");
     for (const Segment& w : map::static_segments(map_)) {
       if (footprint_hits(s.start, w)) {
@@ -288,6 +326,35 @@ class Parser {
                              ") overlaps a wall or cabinet (from (" + fmt(w.a.x) + ", " + fmt(w.a.y) + ") to (" +
                              fmt(w.b.x) + ", " + fmt(w.b.y) + "))");
       }
+    }
+    on_floor(s.start);
+  }
+
+  // The start must be on the floor: not inside a cabinet, and inside the walls. "Inside" is told by
+  // rays: from outside a room (even inside its bounding box) a good part of all directions leaves
+  // the map without meeting a wall, from inside only those through an open exit do (the escape
+  // corridor, a few percent seen from the room).
+  void on_floor(const Pose2& start) const {
+    const Vec2 p = position(start);
+    const std::string at = "the robot at (" + fmt(start.x) + ", " + fmt(start.y) + ")";
+    for (const map::Cabinet& c : map_.cabinets) {
+      if (inside_polygon(c.shape, p)) invalid("start", at + " is inside cabinet " + std::to_string(c.index));
+    }
+    const std::vector<Segment> statics = map::static_segments(map_);
+    const map::Bounds& b = map_.bounds;
+    const double reach = 2.0 * (b.max_x - b.min_x + b.max_y - b.min_y) + 1.0;
+    constexpr int kRays = 36;
+    int escaping = 0;
+    for (int k = 0; k < kRays; ++k) {
+      const double a = 2.0 * 3.14159265358979323846 * k / kRays;
+      const Segment ray{p, {p.x + reach * std::cos(a), p.y + reach * std::sin(a)}};
+      bool met = false;
+      for (const Segment& w : statics) met = met || intersect(ray, w);
+      if (!met) ++escaping;
+    }
+    if (3 * escaping > kRays) {
+      invalid("start", at + " is not inside the walls of " + map_.source + " (" + std::to_string(escaping) + " of " +
+                           std::to_string(kRays) + " directions from it meet no wall)");
     }
   }
 
@@ -317,9 +384,9 @@ class Parser {
         if (!n[k]) invalid(sub(key, k), "missing");
       }
       b.pose = {number(n["x"], sub(key, "x")), number(n["y"], sub(key, "y")),
-                n["theta"] ? number(n["theta"], sub(key, "theta")) : 0.0};
-      if (n["length"]) b.length = positive(n["length"], sub(key, "length"));
-      if (n["width"]) b.width = positive(n["width"], sub(key, "width"));
+                n["theta"] ? angle(n["theta"], sub(key, "theta")) : 0.0};
+      if (n["length"]) b.length = size_m(n["length"], sub(key, "length"));
+      if (n["width"]) b.width = size_m(n["width"], sub(key, "width"));
       inside_map(position(b.pose), key);
       s.boxes.push_back(b);
     }
@@ -332,10 +399,10 @@ class Parser {
       const YAML::Node n = mapping(list[i], key);
       require_keys(n, key, {"length", "width", "velocity", "trigger_radius", "repeat", "init_pose", "final_pose"});
       Actor a;
-      if (n["length"]) a.length = positive(n["length"], sub(key, "length"));
-      if (n["width"]) a.width = positive(n["width"], sub(key, "width"));
-      if (n["velocity"]) a.velocity = positive(n["velocity"], sub(key, "velocity"));
-      if (n["trigger_radius"]) a.trigger_radius = non_negative(n["trigger_radius"], sub(key, "trigger_radius"));
+      if (n["length"]) a.length = size_m(n["length"], sub(key, "length"));
+      if (n["width"]) a.width = size_m(n["width"], sub(key, "width"));
+      if (n["velocity"]) a.velocity = speed(n["velocity"], sub(key, "velocity"));
+      if (n["trigger_radius"]) a.trigger_radius = distance_m(n["trigger_radius"], sub(key, "trigger_radius"));
       if (n["repeat"]) a.repeat = boolean(n["repeat"], sub(key, "repeat"));
       for (const char* k : {"init_pose", "final_pose"}) {
         if (!n[k]) invalid(sub(key, k), "missing ([x, y, theta])");
@@ -355,9 +422,9 @@ class Parser {
       const YAML::Node n = mapping(list[i], key);
       require_keys(n, key, {"radius", "velocity", "start_s", "waypoints"});
       Person p;
-      if (n["radius"]) p.radius = positive(n["radius"], sub(key, "radius"));
-      if (n["velocity"]) p.velocity = positive(n["velocity"], sub(key, "velocity"));
-      if (n["start_s"]) p.start_s = non_negative(n["start_s"], sub(key, "start_s"));
+      if (n["radius"]) p.radius = ranged(n["radius"], sub(key, "radius"), 0.0, kMaxPersonRadiusM, "m", true);
+      if (n["velocity"]) p.velocity = speed(n["velocity"], sub(key, "velocity"));
+      if (n["start_s"]) p.start_s = time_s(n["start_s"], sub(key, "start_s"));
       if (!n["waypoints"]) invalid(sub(key, "waypoints"), "missing ([[x, y], ...])");
       const std::string wkey = sub(key, "waypoints");
       sequence(n["waypoints"], wkey);
@@ -390,10 +457,10 @@ class Parser {
           invalid(sub(key, "index"), "door " + std::to_string(index) + " already has an entry (" + item("doors", k) + ")");
         }
       }
-      if (n["closed_from_s"]) d.closed_from_s = non_negative(n["closed_from_s"], sub(key, "closed_from_s"));
-      if (n["open_from_s"]) d.open_from_s = non_negative(n["open_from_s"], sub(key, "open_from_s"));
+      if (n["closed_from_s"]) d.closed_from_s = time_s(n["closed_from_s"], sub(key, "closed_from_s"));
+      if (n["open_from_s"]) d.open_from_s = time_s(n["open_from_s"], sub(key, "open_from_s"));
       if (n["closed_at_start"]) d.closed_at_start = boolean(n["closed_at_start"], sub(key, "closed_at_start"));
-      if (n["close_within_m"]) d.close_within_m = non_negative(n["close_within_m"], sub(key, "close_within_m"));
+      if (n["close_within_m"]) d.close_within_m = distance_m(n["close_within_m"], sub(key, "close_within_m"));
       if (!d.closed_from_s && !d.open_from_s && !d.closed_at_start && !d.close_within_m) {
         invalid(key, "does nothing (give closed_at_start: true, closed_from_s, open_from_s or close_within_m)");
       }
@@ -432,10 +499,10 @@ class Parser {
       }
       if (!known) invalid(sub(key, "kind"), "unknown fault '" + kind + "' (known: " + names + ")");
       if (!n["from_s"]) invalid(sub(key, "from_s"), "missing");
-      f.from_s = non_negative(n["from_s"], sub(key, "from_s"));
-      f.to_s = n["to_s"] ? number(n["to_s"], sub(key, "to_s")) : f.from_s;
+      f.from_s = time_s(n["from_s"], sub(key, "from_s"));
+      f.to_s = n["to_s"] ? time_s(n["to_s"], sub(key, "to_s")) : f.from_s;
       if (f.to_s < f.from_s) invalid(sub(key, "to_s"), "must be >= from_s (" + fmt(f.from_s) + "), not " + fmt(f.to_s));
-      if (n["magnitude"]) f.magnitude = number(n["magnitude"], sub(key, "magnitude"));
+      if (n["magnitude"]) f.magnitude = ranged(n["magnitude"], sub(key, "magnitude"), -kMaxMagnitude, kMaxMagnitude, "");
       s.faults.push_back(f);
     }
   }
@@ -446,6 +513,14 @@ class Parser {
 };
 
 }  // namespace
+
+std::optional<uint64_t> parse_seed(const std::string& v) {
+  if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 20 ||
+      (v.size() == 20 && v > "18446744073709551615")) {
+    return std::nullopt;
+  }
+  return std::stoull(v);
+}
 
 std::string mission_name(Mission m) {
   switch (m) {
@@ -476,6 +551,7 @@ Result<Scenario> parse_scenario(const std::string& yaml_text, const std::string&
 }
 
 Result<Scenario> load_scenario(const std::string& path, const std::string& maps_dir) {
+  if (auto bad = check_input_file(path, "the scenario file")) return *bad;
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open the scenario file"};
   std::ostringstream text;

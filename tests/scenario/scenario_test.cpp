@@ -241,13 +241,13 @@ TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
                            "/bare.json has none); give start: {x: .., y: .., theta: ..}");
   }
   SECTION("time limit must be positive") {
-    CHECK(error_of(with("time_limit_s", "time_limit_s: 0")) == "x.yaml: key 'time_limit_s': must be > 0, not 0");
+    CHECK(error_of(with("time_limit_s", "time_limit_s: 0")) == "x.yaml: key 'time_limit_s': must be in (0, 1e+06] s, not 0");
   }
   SECTION("seed must be a non-negative integer") {
     CHECK(error_of(with("seed", "seed: -3")) == "x.yaml: key 'seed': must be an integer from 0 to 2^64-1, not '-3'");
   }
   SECTION("box with a negative size") {
-    CHECK(error_of(with("boxes", "boxes: [{x: 2.0, y: 1.0, length: -1}]")) == "x.yaml: key 'boxes[0].length': must be > 0, not -1");
+    CHECK(error_of(with("boxes", "boxes: [{x: 2.0, y: 1.0, length: -1}]")) == "x.yaml: key 'boxes[0].length': must be in (0, 10] m, not -1");
   }
   SECTION("box missing y") {
     CHECK(error_of(with("boxes", "boxes: [{x: 2.0}]")) == "x.yaml: key 'boxes[0].y': missing");
@@ -284,7 +284,7 @@ TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
   }
   SECTION("door negative time") {
     CHECK(error_of(with("doors", "doors: [{index: 1, closed_from_s: -1}]")) ==
-          "x.yaml: key 'doors[0].closed_from_s': must be >= 0, not -1");
+          "x.yaml: key 'doors[0].closed_from_s': must be in [0, 1e+06] s, not -1");
   }
   SECTION("unknown fault kind") {
     CHECK(error_of(with("faults", "faults: [{kind: gremlins, from_s: 1}]")) ==
