@@ -3,6 +3,7 @@
 #include "sim/world.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -201,6 +202,15 @@ Result<bool> World::init(const map::Map& map, const scenario::Scenario& scenario
   } else {
     start_ = scenario.start;
     start_.theta = wrap_angle(start_.theta);
+    // A run that starts in contact is judged a collision at 0.000 s (exit 1) although the mistake is
+    // the scenario's: refused here, where boxes, people, actors and doors at t = 0 are known.
+    if (overlaps_anything(start_)) {
+      std::ostringstream at;
+      at << "(" << start_.x << ", " << start_.y << ", " << scenario.start.theta << ")";
+      return Error{where(scenario) + ": key 'start': the robot at " + at.str() +
+                   " overlaps a wall, cabinet, box, actor, person or closed door at t = 0 (the start must be on "
+                   "the free floor)"};
+    }
   }
   pose_ = start_;
   in_contact_ = overlaps_anything(pose_);
