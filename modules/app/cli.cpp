@@ -211,6 +211,11 @@ int run_cli(int argc, char** argv) {
       }
       value = words[++i];
     }
+    // A path option given as "--config=" (or "") would read or write "", whose message names nothing.
+    if (value.empty() && (spec->value == "FILE" || spec->value == "F" || spec->value == "DIR")) {
+      return usage_error(context, "option " + name + " needs a " + (spec->value == "DIR" ? "folder" : "file") +
+                                      " name (" + spec->value + "), got an empty value");
+    }
     if (!spec->choices.empty() &&
         std::find(spec->choices.begin(), spec->choices.end(), value) == spec->choices.end()) {
       std::string allowed;

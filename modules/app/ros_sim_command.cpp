@@ -39,6 +39,10 @@ int run_ros_sim(const Args& args) {
     std::fprintf(stderr, "picopilot ros-sim: %s: %s\n", scenario->source.c_str(), world.error().c_str());
     return kExitUsage;
   }
+  if (auto bad = check_outputs(args, "")) {  // --record is made below
+    std::fprintf(stderr, "picopilot ros-sim: %s\n", bad->c_str());
+    return kExitUsage;
+  }
   ros_link::RosSimOptions options;
   options.quiet = args.flag("--quiet");
   options.latency_path = args.value_or("--latency", "");

@@ -1,7 +1,11 @@
 // The shared body of the simulated-run subcommands.
 #include "app/run_common.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +18,7 @@
 #include "referee/report_json.hpp"
 #include "ros_link/robot_profile.hpp"
 #include "rt/log.hpp"
+#include "sim/world.hpp"
 
 namespace pp::app {
 
@@ -59,10 +64,10 @@ Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string
   auto s = scenario::load_scenario(path, maps_dir());
   if (!s) return s;
   if (auto seed = args.value("--seed")) {
-    char* end = nullptr;
-    const unsigned long long v = std::strtoull(seed->c_str(), &end, 10);
-    if (seed->empty() || *end != '\0') return Error{"--seed: expected a whole number, got '" + *seed + "'"};
-    s->seed = v;
+    // The scenario's own range: strtoull would wrap "-1" and saturate a number past 2^64-1.
+    const auto v = scenario::parse_seed(*seed);
+    if (!v) return Error{"--seed must be an integer from 0 to 2^64-1, got '" + *seed + "'"};
+    s->seed = *v;
   }
   return s;
 }
@@ -80,6 +85,33 @@ std::optional<scenario::Scenario> scenario_positional(const Args& args) {
     return std::nullopt;
   }
   return std::move(*scenario);
+}
+
+std::optional<std::string> check_outputs(const Args& args, const std::string& record_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (auto report = args.value("--report")) {
+    const fs::path path(*report);
+    const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    if (fs::is_directory(path, ec)) return "--report " + *report + ": is a folder; give a file name (e.g. report.json)";
+    if (!fs::is_directory(folder, ec)) {
+      return "--report " + *report + ": the folder " + folder.string() + " does not exist";
+    }
+    if (::access(folder.c_str(), W_OK) != 0) {
+      return "--report " + *report + ": cannot write into " + folder.string() + " (" + std::strerror(errno) + ")";
+    }
+  }
+  if (!record_dir.empty()) {
+    if (fs::exists(record_dir, ec) && !fs::is_directory(record_dir, ec)) {
+      return "--record " + record_dir + ": exists and is not a folder";
+    }
+    fs::create_directories(record_dir, ec);
+    if (ec) return "--record " + record_dir + ": cannot make the folder (" + ec.message() + ")";
+    if (::access(record_dir.c_str(), W_OK) != 0) {
+      return "--record " + record_dir + ": cannot write into it (" + std::strerror(errno) + ")";
+    }
+  }
+  return std::nullopt;
 }
 
 int run_and_judge(const Args& args, const scenario::Scenario& scenario,
@@ -143,6 +175,20 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
     std::fprintf(stderr, "picopilot %s: --video needs --record DIR\n", args.command().c_str());
     return kExitUsage;
   }
+  // Outputs and the world are checked before anything starts: a report path in a missing folder
+  // would otherwise be found after the whole run, a start on a box as a collision at 0.000 s.
+  if (auto bad = check_outputs(args, options.record_dir)) {
+    std::fprintf(stderr, "picopilot %s: %s\n", args.command().c_str(), bad->c_str());
+    return kExitUsage;
+  }
+  system::Parameters parameters = system_parameters(*config);
+  if (options.base == system::BaseKind::sim && options.part != system::Part::controller) {
+    auto world = sim::World::create(*map, scenario, parameters.sim);
+    if (!world) {
+      std::fprintf(stderr, "picopilot %s: %s\n", args.command().c_str(), world.error().c_str());
+      return kExitUsage;
+    }
+  }
   auto mode = rt::parse_bus_mode(args.value_or("--bus", config->bus.mode));
   if (split && *mode == rt::BusMode::embedded) {
     if (args.value("--bus")) {
@@ -178,7 +224,6 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
                 options.clocking == system::Clocking::lockstep ? "simulated (lockstep)" : "real-time");
   }
   std::fflush(stdout);
-  system::Parameters parameters = system_parameters(*config);
   auto report = system::run_scenario(**bus, scenario, *map, parameters, options);
   rt::Logger::global().stop();
   if (!report) {

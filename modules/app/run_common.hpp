@@ -32,6 +32,11 @@ Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string
 // prints "picopilot COMMAND: ..." and gives nothing (the exit status is then kExitUsage).
 std::optional<scenario::Scenario> scenario_positional(const Args& args);
 
+// The outputs, checked before a run starts: --report F must be a file in a folder that exists and
+// can be written, --record DIR (record_dir, may be the subcommand's default) is made now. The
+// message names the option; nothing when all is well.
+std::optional<std::string> check_outputs(const Args& args, const std::string& record_dir);
+
 // Runs the scenario with the options given and prints the referee's summary. The map is the
 // scenario's map file unless `map` is given (a generated room). Returns the exit status:
 // 0 success, 1 the mission failed, 2 bad input. options.part other than all (the two-process
