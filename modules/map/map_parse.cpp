@@ -223,13 +223,13 @@ class DuplicateKeys {
     switch (event) {
       case json::parse_event_t::object_start:
       case json::parse_event_t::array_start:
-        frames_.push_back({event == json::parse_event_t::array_start, 0, {}, {}, child_name()});
+        frames_.push_back({event == json::parse_event_t::array_start, 0, {}, {}});
         break;
       case json::parse_event_t::key:
         if (!frames_.empty()) {
           Frame& f = frames_.back();
           f.key = parsed.get<std::string>();
-          if (!f.keys.insert(f.key).second && !first_) first_ = path(f.key);
+          if (!f.keys.insert(f.key).second && !first_) first_ = path();
         }
         break;
       case json::parse_event_t::object_end:
@@ -251,16 +251,14 @@ class DuplicateKeys {
     std::size_t index = 0;  // of the element being read, in an array
     std::string key;        // being read, in an object
     std::set<std::string> keys;
-    std::string name;       // the path of this object or array
   };
-  std::string child_name() const {
-    if (frames_.empty()) return "";
-    const Frame& f = frames_.back();
-    return f.array ? f.name + "[" + std::to_string(f.index) + "]" : (f.name.empty() ? f.key : f.name + "." + f.key);
-  }
-  std::string path(const std::string& key) const {
-    const std::string& name = frames_.back().name;
-    return name.empty() ? key : name + "." + key;
+  // Built only for the message: a path per frame would grow with the square of the depth.
+  std::string path() const {
+    std::string out;
+    for (const Frame& f : frames_) {
+      out += f.array ? "[" + std::to_string(f.index) + "]" : (out.empty() ? f.key : "." + f.key);
+    }
+    return out;
   }
   void next_element() {
     if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
