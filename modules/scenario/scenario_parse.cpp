@@ -331,9 +331,10 @@ class Parser {
   }
 
   // The start must be on the floor: not inside a cabinet, and inside the walls. "Inside" is told by
-  // rays: from outside a room (even inside its bounding box) a good part of all directions leaves
-  // the map without meeting a wall, from inside only those through an open exit do (the escape
-  // corridor, a few percent seen from the room).
+  // rays: from outside a room (even inside its bounding box) more than a quarter of all directions
+  // leave the map without meeting a wall (half beside a straight wall, 28 % in an outer corner of
+  // the escape rooms), from inside only those through an open exit do (a few percent seen from the
+  // room, up to a quarter at the far end of the escape corridor).
   void on_floor(const Pose2& start) const {
     const Vec2 p = position(start);
     const std::string at = "the robot at (" + fmt(start.x) + ", " + fmt(start.y) + ")";
@@ -352,7 +353,7 @@ class Parser {
       for (const Segment& w : statics) met = met || intersect(ray, w);
       if (!met) ++escaping;
     }
-    if (3 * escaping > kRays) {
+    if (4 * escaping > kRays) {
       invalid("start", at + " is not inside the walls of " + map_.source + " (" + std::to_string(escaping) + " of " +
                            std::to_string(kRays) + " directions from it meet no wall)");
     }
