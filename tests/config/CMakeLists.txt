@@ -52,3 +52,46 @@ picopilot_cli_test(ros_record 2 "--record, --video and --view draw the simulator
 picopilot_cli_test(ros_bad_robot 2 "picopilot escape: nope.yaml: cannot read the file" ARGS escape --base ros --robot nope.yaml)
 picopilot_cli_test(robot_without_ros 2 "--robot needs --base ros" ARGS escape --robot config/robots/pico.yaml)
 picopilot_cli_test(ros_sim_help 0 "Usage: picopilot ros-sim.*/pico/laser.*--report F.*--robot F" ARGS ros-sim --help)
+# Bad input (issue 15): each is refused with exit 2 and names the file, key or option, before any
+# bus starts (the loaders' own sweep is tests/bad_input). The bad files are in tests/bad_input/files.
+set(good_scenario maps/scenarios/drive_open.yaml)
+set(bad_files tests/bad_input/files)
+picopilot_cli_test(bad_scenario_device 2 "picopilot run: /dev/zero: the scenario file is not a regular file" ARGS run /dev/zero)
+picopilot_cli_test(bad_scenario_folder 2 "picopilot run: maps: the scenario file is a directory, not a file" ARGS run maps)
+picopilot_cli_test(bad_scenario_missing 2 "picopilot run: nope.yaml: cannot open the scenario file" ARGS run nope.yaml)
+picopilot_cli_test(bad_config_folder 2 "picopilot: config: the YAML file is a directory, not a file"
+                   ARGS run ${good_scenario} --config config)
+picopilot_cli_test(bad_config_device 2 "picopilot: /dev/zero: the YAML file is not a regular file"
+                   ARGS run ${good_scenario} --config /dev/zero)
+picopilot_cli_test(bad_config_empty 2 "picopilot run: option --config needs a file name \\(FILE\\), got an empty value"
+                   ARGS run ${good_scenario} --config=)
+picopilot_cli_test(bad_config_empty_demo 2 "picopilot demo: option --config needs a file name" ARGS demo --config=)
+picopilot_cli_test(bad_seed_negative 2 "picopilot run: --seed must be an integer from 0 to 2\\^64-1, got '-1'"
+                   ARGS run ${good_scenario} --seed -1)
+picopilot_cli_test(bad_seed_huge 2 "--seed must be an integer from 0 to 2\\^64-1, got '99999999999999999999'"
+                   ARGS run ${good_scenario} --seed 99999999999999999999)
+picopilot_cli_test(bad_seed_fraction 2 "--seed must be an integer from 0 to 2\\^64-1, got '1.5'"
+                   ARGS run ${good_scenario} --seed 1.5)
+picopilot_cli_test(bad_report_folder_missing 2 "picopilot run: --report /nonexistent/r.json: the folder /nonexistent does not exist"
+                   ARGS run ${good_scenario} --report /nonexistent/r.json)
+picopilot_cli_test(bad_report_is_folder 2 "--report maps: is a folder" ARGS run ${good_scenario} --report maps)
+picopilot_cli_test(bad_report_empty 2 "option --report needs a file name \\(F\\), got an empty value"
+                   ARGS run ${good_scenario} --report=)
+picopilot_cli_test(bad_record_unmakeable 2 "picopilot run: --record /proc/picopilot-record: cannot make the folder"
+                   ARGS run ${good_scenario} --record /proc/picopilot-record)
+picopilot_cli_test(bad_record_is_file 2 "--record README.md: exists and is not a folder"
+                   ARGS run ${good_scenario} --record README.md)
+picopilot_cli_test(bad_record_empty 2 "option --record needs a folder name \\(DIR\\), got an empty value"
+                   ARGS run ${good_scenario} --record=)
+picopilot_cli_test(bad_hospital_report 2 "picopilot hospital: --report /nonexistent/h.json: the folder /nonexistent does not exist"
+                   ARGS hospital --report /nonexistent/h.json)
+picopilot_cli_test(bad_ros_sim_report 2 "picopilot ros-sim: --report /nonexistent/r.json: the folder /nonexistent does not exist"
+                   ARGS ros-sim ${good_scenario} --report /nonexistent/r.json)
+picopilot_cli_test(bad_start_on_box 2 "start_on_box.yaml: key 'start': the robot at \\(3.25, -2.5, 1.57\\) overlaps"
+                   ARGS run ${bad_files}/start_on_box.yaml)
+picopilot_cli_test(bad_time_limit 2 "time_limit_huge.yaml: key 'time_limit_s': must be in \\(0, 1e\\+06\\] s, not 1e\\+300"
+                   ARGS run ${bad_files}/time_limit_huge.yaml)
+picopilot_cli_test(bad_far_point 2 "far_point.json: key 'points\\[4\\].x': 1e\\+06 is outside the map extent \\(\\|x\\| <= 100 m\\)"
+                   ARGS run ${bad_files}/far_point.yaml)
+picopilot_cli_test(bad_duplicate_key 2 "duplicate_key.yaml: key 'seed': given twice \\(line 6"
+                   ARGS run ${bad_files}/duplicate_key.yaml)
