@@ -32,7 +32,7 @@ Result<scenario::Scenario> escape_scenario_for(const Args& args, map::Map& map_o
     }
     return s;
   }
-  auto seed = args.number("--seed", 1, 0, 1e15);
+  auto seed = seed_option(args, 1);
   if (!seed) return Error{seed.error()};
   if (auto file = args.value("--map")) {
     auto finish = parse_segment(args.value_or("--finish", ""));

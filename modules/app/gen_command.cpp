@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "app/cli.hpp"
+#include "app/run_common.hpp"
 #include "map/escape_generator.hpp"
 #include "map/map.hpp"
 #include "scenario/scenario.hpp"
@@ -22,7 +23,7 @@ int run_gen(const Args& args) {
     std::fprintf(stderr, "picopilot gen: expected 'escape' (see picopilot gen --help)\n");
     return kExitUsage;
   }
-  auto seed = args.number("--seed", 1, 0, 1e15);
+  auto seed = seed_option(args, 1);
   if (!seed) {
     std::fprintf(stderr, "picopilot gen: %s\n", seed.error().c_str());
     return kExitUsage;

@@ -60,14 +60,22 @@ std::string robot_profile_path(const Args& args, const std::string& config_path,
   return (std::filesystem::path(config_path).parent_path() / p).string();
 }
 
+Result<uint64_t> seed_option(const Args& args, uint64_t fallback) {
+  const auto given = args.value("--seed");
+  if (!given) return fallback;
+  // The scenario's own range: strtoull would wrap "-1" and saturate a number past 2^64-1.
+  const auto v = scenario::parse_seed(*given);
+  if (!v) return Error{"--seed must be an integer from 0 to 2^64-1, got '" + *given + "'"};
+  return *v;
+}
+
 Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string& path) {
   auto s = scenario::load_scenario(path, maps_dir());
   if (!s) return s;
-  if (auto seed = args.value("--seed")) {
-    // The scenario's own range: strtoull would wrap "-1" and saturate a number past 2^64-1.
-    const auto v = scenario::parse_seed(*seed);
-    if (!v) return Error{"--seed must be an integer from 0 to 2^64-1, got '" + *seed + "'"};
-    s->seed = *v;
+  if (args.value("--seed")) {
+    auto seed = seed_option(args, s->seed);
+    if (!seed) return Error{seed.error()};
+    s->seed = *seed;
   }
   return s;
 }
@@ -177,10 +185,6 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
   }
   // Outputs and the world are checked before anything starts: a report path in a missing folder
   // would otherwise be found after the whole run, a start on a box as a collision at 0.000 s.
-  if (auto bad = check_outputs(args, options.record_dir)) {
-    std::fprintf(stderr, "picopilot %s: %s\n", args.command().c_str(), bad->c_str());
-    return kExitUsage;
-  }
   system::Parameters parameters = system_parameters(*config);
   if (options.base == system::BaseKind::sim && options.part != system::Part::controller) {
     auto world = sim::World::create(*map, scenario, parameters.sim);
@@ -188,6 +192,10 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
       std::fprintf(stderr, "picopilot %s: %s\n", args.command().c_str(), world.error().c_str());
       return kExitUsage;
     }
+  }
+  if (auto bad = check_outputs(args, options.record_dir)) {
+    std::fprintf(stderr, "picopilot %s: %s\n", args.command().c_str(), bad->c_str());
+    return kExitUsage;
   }
   auto mode = rt::parse_bus_mode(args.value_or("--bus", config->bus.mode));
   if (split && *mode == rt::BusMode::embedded) {

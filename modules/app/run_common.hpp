@@ -26,6 +26,8 @@ std::string maps_dir();
 std::string robot_profile_path(const Args& args, const std::string& config_path,
                                const std::string& configured);
 
+// --seed as the scenario's seed is written (0 to 2^64-1), fallback when absent.
+Result<uint64_t> seed_option(const Args& args, uint64_t fallback);
 // Loads the scenario file (errors name the file and key); --seed overrides its seed.
 Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string& path);
 // The one SCENARIO.yaml positional of run, sim, safety and controller, loaded; on an error it

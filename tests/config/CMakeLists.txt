@@ -95,3 +95,5 @@ picopilot_cli_test(bad_far_point 2 "far_point.json: key 'points\\[4\\].x': 1e\\+
                    ARGS run ${bad_files}/far_point.yaml)
 picopilot_cli_test(bad_duplicate_key 2 "duplicate_key.yaml: key 'seed': given twice \\(line 6"
                    ARGS run ${bad_files}/duplicate_key.yaml)
+picopilot_cli_test(bad_seed_escape 2 "picopilot escape: --seed must be an integer from 0 to 2\\^64-1, got '-1'" ARGS escape --seed -1)
+picopilot_cli_test(bad_seed_gen 2 "picopilot gen: --seed must be an integer from 0 to 2\\^64-1, got '1e3'" ARGS gen escape --seed 1e3)
