@@ -26,11 +26,18 @@ std::string maps_dir();
 std::string robot_profile_path(const Args& args, const std::string& config_path,
                                const std::string& configured);
 
+// --seed as the scenario's seed is written (0 to 2^64-1), fallback when absent.
+Result<uint64_t> seed_option(const Args& args, uint64_t fallback);
 // Loads the scenario file (errors name the file and key); --seed overrides its seed.
 Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string& path);
 // The one SCENARIO.yaml positional of run, sim, safety and controller, loaded; on an error it
 // prints "picopilot COMMAND: ..." and gives nothing (the exit status is then kExitUsage).
 std::optional<scenario::Scenario> scenario_positional(const Args& args);
+
+// The outputs, checked before a run starts: --report F must be a file in a folder that exists and
+// can be written, --record DIR (record_dir, may be the subcommand's default) is made now. The
+// message names the option; nothing when all is well.
+std::optional<std::string> check_outputs(const Args& args, const std::string& record_dir);
 
 // Runs the scenario with the options given and prints the referee's summary. The map is the
 // scenario's map file unless `map` is given (a generated room). Returns the exit status:
