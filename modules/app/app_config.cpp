@@ -1,6 +1,8 @@
 // The list of sections and tasks picopilot reads, and the conversion to rt::TaskSpec.
 #include "app/app_config.hpp"
 
+#include <cstdio>
+
 #include "app/config_sections.hpp"
 #include "app/data_paths.hpp"
 
@@ -59,6 +61,30 @@ rt::TaskSpec task_spec(const AppConfig& config, const std::string& name) {
   spec.cpu = p->cpu;
   spec.stack_bytes = static_cast<std::size_t>(p->stack_kb) * 1024;
   return spec;
+}
+
+std::optional<Error> check_grids(const map::Map& map, const system::Parameters& p) {
+  if (map.points.empty()) return std::nullopt;
+  const double w = map.bounds.max_x - map.bounds.min_x, h = map.bounds.max_y - map.bounds.min_y;
+  struct Grid {
+    const char* key;
+    double resolution, padding;
+  };
+  const Grid grids[] = {{"localization.field_resolution", p.localization.field_resolution, p.localization.field_padding},
+                        {"obstacles.grid_resolution", p.tracker.grid_resolution, p.tracker.grid_padding},
+                        {"planning.resolution", p.planning.resolution, 0.5}};
+  for (const Grid& g : grids) {
+    const double cells = ((w + 2.0 * g.padding) / g.resolution + 2.0) * ((h + 2.0 * g.padding) / g.resolution + 2.0);
+    if (cells > kMaxGridCells) {
+      char text[320];
+      std::snprintf(text, sizeof text,
+                    "%s %g m on %s (%.0f x %.0f m) makes a grid of %.2g cells, more than %.2g: "
+                    "use a coarser resolution for a map this large",
+                    g.key, g.resolution, map.source.c_str(), w, h, cells, kMaxGridCells);
+      return Error{text};
+    }
+  }
+  return std::nullopt;
 }
 
 system::Parameters system_parameters(const AppConfig& config) {

@@ -3,6 +3,7 @@
 // its read_section(config::Node&, ItsParams&) is in config_sections.cpp.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,5 +51,12 @@ std::string default_config_path();
 rt::TaskSpec task_spec(const AppConfig& config, const std::string& name);
 // Every module's parameters for a run, from the configuration.
 system::Parameters system_parameters(const AppConfig& config);
+
+// The grids a run builds over the map (localization's likelihood field, the obstacle tracker's
+// distance grid, the planner's costmap) stay below kMaxGridCells each: a fine resolution on a large
+// map is refused at start-up, naming the key, its value and the map, instead of a run that asks
+// for gigabytes. Nothing when every grid fits.
+constexpr double kMaxGridCells = 1.5e8;  // the largest map (200 m) at the shipped 2 cm still fits
+std::optional<Error> check_grids(const map::Map& map, const system::Parameters& parameters);
 
 }  // namespace pp::app

@@ -186,6 +186,11 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
   // Outputs and the world are checked before anything starts: a report path in a missing folder
   // would otherwise be found after the whole run, a start on a box as a collision at 0.000 s.
   system::Parameters parameters = system_parameters(*config);
+  if (auto too_big = check_grids(*map, parameters)) {
+    std::fprintf(stderr, "picopilot %s: %s: %s\n", args.command().c_str(), config_path.c_str(),
+                 too_big->message.c_str());
+    return kExitUsage;
+  }
   if (options.base == system::BaseKind::sim && options.part != system::Part::controller) {
     auto world = sim::World::create(*map, scenario, parameters.sim);
     if (!world) {

@@ -41,3 +41,24 @@ TEST_CASE("app config: an error names the file and the key", "[config]") {
   REQUIRE_FALSE(config.ok());
   CHECK(config.error() == path + ":3: key 'robot.max_speed' must be a number in [0, 0.5], got 'fast'");
 }
+
+TEST_CASE("app config: a fine grid on a large map is refused before it is built", "[config]") {
+  auto config = app::load_app_config(std::string(PICOPILOT_SOURCE_DIR) + "/config/picopilot.yaml");
+  REQUIRE(config.ok());
+  system::Parameters p = app::system_parameters(*config);
+  map::Map m;
+  m.source = "big.json";
+  m.points = {{-90.0, -90.0}, {90.0, 90.0}};
+  m.bounds = {-90.0, -90.0, 90.0, 90.0};
+  CHECK_FALSE(app::check_grids(m, p).has_value());  // the shipped resolutions fit 180 m
+  p.localization.field_resolution = 0.005;             // the finest the configuration allows
+  const auto e = app::check_grids(m, p);
+  REQUIRE(e.has_value());
+  CHECK(e->message.find("localization.field_resolution 0.005 m on big.json (180 x 180 m)") != std::string::npos);
+  p.localization.field_resolution = 0.02;
+  p.planning.resolution = 0.01;
+  REQUIRE(app::check_grids(m, p).has_value());
+  CHECK(app::check_grids(m, p)->message.find("planning.resolution") != std::string::npos);
+  m.points.clear();  // no map (an escape run on the robot): nothing to build
+  CHECK_FALSE(app::check_grids(m, p).has_value());
+}
