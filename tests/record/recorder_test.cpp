@@ -183,3 +183,25 @@ TEST_CASE("scan points: beams to map points, no-return readings skipped", "[reco
   CHECK(out[1].x == Approx(-1.0));  // to its left, 2 m
   CHECK(out[1].y == Approx(1.0));
 }
+
+TEST_CASE("a contact is marked where the robot was: red when it drove in, orange when struck", "[record]") {
+  Recorder r(room(), {});
+  pp::record::Frame f;
+  f.truth = {1.0, 1.0, 0.0};
+  r.add_frame(f);
+  r.add_contact({{3.0, 2.0, 0.0}, true});
+  r.add_contact({{1.0, 2.2, 0.0}, false});
+  const std::string path = kOut + "/contact_test.png";
+  REQUIRE(r.write_png(path, "").ok());
+  const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  REQUIRE_FALSE(img.empty());
+  const Vec2 robot = r.to_pixel({3.0, 2.0}) + Vec2{10.0, 0.0};  // on the ring (10 px)
+  const Vec2 struck = r.to_pixel({1.0, 2.2}) + Vec2{10.0, 0.0};
+  CHECK(reddish(at(img, robot)));
+  const cv::Vec3b o = at(img, struck);  // orange: red high, green middling, blue low
+  CHECK(o[2] > 200);
+  CHECK(o[1] > 90);
+  CHECK(o[1] < 190);
+  CHECK(o[0] < 60);
+  CHECK(white(at(img, r.to_pixel({3.0, 2.0}) + Vec2{25.0, -25.0})));
+}
