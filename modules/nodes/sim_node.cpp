@@ -80,12 +80,7 @@ void SimNode::Impl::step_base(rt::Nanos now) noexcept {
   event_sub.drain([&](const msgs::MissionEvent& event) {
     if (event.kind != msgs::MissionEventKind::announcement) return;
     if (options.print_speech) std::printf("Pico says: %s\n", event.text);
-    referee.announce(t, event.cabinet, truth, event.text);
-    if (recorder) {
-      const referee::Report r = referee.report();
-      const bool ok = !r.visits.empty() && r.visits.back().accepted;
-      recorder->add_visit(record::Visit{event.cabinet, t * 1e-9, truth, ok});
-    }
+    announce_world(world, t, event.cabinet, event.text, referee, recorder.get());
   });
 
   door_sub.drain([&](const msgs::OpenDoorRequest&) {
@@ -157,6 +152,16 @@ void observe_world(sim::World& world, int64_t t, referee::Referee& referee, reco
   if (recorder != nullptr && referee.contact_onsets() != before) {
     const bool robot = info.robot_moving_towards && info.robot_speed_mps >= referee::kIdleSpeed;
     recorder->add_contact(record::ContactMark{world.pose(), robot});
+  }
+}
+
+void announce_world(const sim::World& world, int64_t t, int cabinet, const std::string& text,
+                    referee::Referee& referee, record::Recorder* recorder) {
+  const std::size_t before = referee.claims();
+  referee.announce(t, cabinet, world.pose(), text);
+  if (recorder != nullptr && referee.claims() != before) {
+    const referee::Visit& v = *referee.last_claim();
+    recorder->add_visit(record::Visit{v.cabinet, t * 1e-9, world.pose(), v.accepted});
   }
 }
 

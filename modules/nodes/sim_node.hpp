@@ -34,6 +34,10 @@ referee::ContactInfo contact_info(const sim::World& world) noexcept;
 // Feeds the referee the truth at world time t; a contact onset is described (contact_info) and,
 // when recording, marked on the picture.
 void observe_world(sim::World& world, int64_t t, referee::Referee& referee, record::Recorder* recorder);
+// The referee hears `text` (naming `cabinet`, -1 for none) at world time t, with the true pose;
+// an arrival claim (not talk) is marked on the picture when recording.
+void announce_world(const sim::World& world, int64_t t, int cabinet, const std::string& text,
+                    referee::Referee& referee, record::Recorder* recorder);
 
 // One picture frame of the world at t (s): the truth, the estimate if any, `scan` drawn from the
 // true pose, and the doors, boxes, actors and people as they are now.

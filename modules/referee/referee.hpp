@@ -73,6 +73,11 @@ class Referee {
   Report report() const;
   // Contact onsets so far (cheap; no allocation), so a node can tell that observe() saw a new one.
   uint64_t contact_onsets() const noexcept { return static_cast<uint64_t>(collisions_); }
+  // Arrival claims so far and the latest one (nullptr before the first): talk adds none.
+  std::size_t claims() const noexcept { return visits_.size(); }
+  const Visit* last_claim() const noexcept { return visits_.empty() ? nullptr : &visits_.back(); }
+  // When the mission was judged done (s), NaN until then; cheaper than report() in a loop.
+  double mission_done_t() const noexcept { return mission_done_t_; }
 
  private:
   bool mission_done() const noexcept { return mission_done_t_ == mission_done_t_; }  // not NaN

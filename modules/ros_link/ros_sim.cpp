@@ -100,16 +100,9 @@ struct RosSim::Impl {
   void on_speak(const std_msgs::String::ConstPtr& s) {
     const int64_t t = world_now();
     world.advance_to(t);
-    const Pose2 truth = world.pose();
     std::printf("Pico says: %s\n", s->data.c_str());
     std::fflush(stdout);
-    const int cabinet = pp::emc::cabinet_named(s->data);
-    referee.announce(t, cabinet, truth, s->data);
-    if (recorder) {
-      const referee::Report r = referee.report();
-      const bool ok = !r.visits.empty() && r.visits.back().accepted;
-      recorder->add_visit(record::Visit{cabinet, t * 1e-9, truth, ok});
-    }
+    nodes::announce_world(world, t, pp::emc::cabinet_named(s->data), s->data, referee, recorder.get());
   }
 
   void on_door(const std_msgs::Empty::ConstPtr&) {
@@ -222,7 +215,7 @@ referee::Report RosSim::run(const std::atomic<bool>& stop) {
                   s.world.clearance());
       std::fflush(stdout);
     }
-    if (std::isnan(done_at) && std::isfinite(s.referee.report().mission_done_t)) done_at = ts;
+    if (std::isnan(done_at) && std::isfinite(s.referee.mission_done_t())) done_at = ts;
     if (std::isfinite(done_at) && ts >= done_at + s.options.settle_s) break;
     if (ts >= s.time_limit_s) break;
   }

@@ -266,8 +266,13 @@ TEST_CASE("hospital: talk is not a claim; a claim outside the square still fails
   r.announce(at(0.5), -1, start, "Pico ready");
   r.announce(at(1.0), 0, start, "I will visit cabinets 0 and 1");  // names 0, but no arrival
   r.announce(at(1.5), 0, start, "Next cabinet 0");
+  CHECK(r.claims() == 0u);  // talk adds no claim (a picture marks claims only)
+  CHECK(r.last_claim() == nullptr);
   r.announce(at(5.0), -1, {0.8, 0.0, kPi}, "Reached cabinet");  // no number: the square it is in
   r.announce(at(10.0), 1, {2.2, 1.8, kPi / 2}, "cabinet 1");    // names 1 while in 1's square
+  REQUIRE(r.claims() == 2u);
+  CHECK(r.last_claim()->cabinet == 1);
+  CHECK(r.mission_done_t() == 10.0);
   Report rep = r.report();
   INFO(summary(rep));
   CHECK(rep.success);
