@@ -3,7 +3,6 @@
 // command line).
 #include <catch2/catch.hpp>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -65,34 +64,11 @@ TEST_CASE("bad configurations: the shipped one loads, each bad one is refused na
     INFO((c.ok() ? "" : c.error()));
     REQUIRE(c.ok());
   }
-  int n = 0;
-  for (const Case& c : bad_configs(good)) {
-    DYNAMIC_SECTION("config " << ++n << ": " << c.name) {
-      const std::string file = write_file("bad_config_" + std::to_string(n) + ".yaml", c.text);
-      const std::string error = load_error(file);
-      INFO(error);
-      CHECK(error.rfind(file + ":", 0) == 0);
-      for (const std::string& e : c.expect) CHECK(error.find(e) != std::string::npos);
-    }
-  }
+  bad_input::check_cases(bad_configs(good), "bad_config", ".yaml", ":", load_error);
 }
 
 TEST_CASE("bad configurations: only regular files below 16 MiB are read", "[bad_input]") {
-  namespace fs = std::filesystem;
-  SECTION("a directory") {
-    const std::string dir = bad_input::temp_dir() + "/a_config_folder.yaml";
-    fs::create_directories(dir);
-    CHECK(load_error(dir) == dir + ": the YAML file is a directory, not a file");
-  }
-  SECTION("an endless device") {
-    CHECK(load_error("/dev/zero") ==
-          "/dev/zero: the YAML file is not a regular file (a device, FIFO or socket), so it is not read");
-  }
-  SECTION("a file of 17 MiB") {
-    const std::string path = write_file("huge_config.yaml", "");
-    fs::resize_file(path, 17u * 1024u * 1024u);
-    CHECK(load_error(path).find("more than the limit of 16 MiB") != std::string::npos);
-  }
+  bad_input::check_file_kinds("YAML", ".yaml", load_error);
   SECTION("no such file") {
     CHECK(load_error("/nonexistent/c.yaml") == "/nonexistent/c.yaml: cannot read the file (No such file or directory)");
   }

@@ -2,6 +2,7 @@
 // and the check that a loader's Error names what it must.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,17 @@ struct Case {
   std::string text;
   std::vector<std::string> expect;
 };
+
+// A loader given a path, giving its error message (the test fails if the file loads).
+using LoadError = std::function<std::string(const std::string& path)>;
+
+// One section per case: written to temp_dir()/<stem>_<n><ext>, its error must start with the
+// path and `separator` and contain every expected piece.
+void check_cases(const std::vector<Case>& cases, const std::string& stem, const std::string& ext,
+                 const std::string& separator, const LoadError& load_error);
+
+// A folder, /dev/zero and a sparse 17 MiB file given as a `kind` ("map", "scenario", "YAML")
+// are refused, naming the path and why. Each loader's own messages (a missing file) stay in its test.
+void check_file_kinds(const std::string& kind, const std::string& ext, const LoadError& load_error);
 
 }  // namespace bad_input

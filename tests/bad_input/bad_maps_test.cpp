@@ -3,7 +3,6 @@
 // refuse it with the file and the key in the message.
 #include <catch2/catch.hpp>
 
-#include <filesystem>
 
 #include "bad_files.hpp"
 #include "map/map.hpp"
@@ -137,34 +136,10 @@ TEST_CASE("bad maps: the good one loads, each bad one is refused naming the file
     // The extent itself is allowed.
     CHECK(pp::map::load_map(write_file("edge.json", edit(kGood, kPoint4, R"({"x": -100, "y": 100})"))).ok());
   }
-  int n = 0;
-  for (const Case& c : bad_maps()) {
-    DYNAMIC_SECTION("map " << ++n << ": " << c.name) {
-      const std::string path = write_file("bad_map_" + std::to_string(n) + ".json", c.text);
-      const std::string error = load_error(path);
-      INFO(error);
-      CHECK(error.rfind(path + ": ", 0) == 0);
-      for (const std::string& e : c.expect) CHECK(error.find(e) != std::string::npos);
-    }
-  }
+  bad_input::check_cases(bad_maps(), "bad_map", ".json", ": ", load_error);
 }
 
 TEST_CASE("bad maps: only regular files below 16 MiB are read", "[bad_input]") {
-  namespace fs = std::filesystem;
-  SECTION("a directory") {
-    const std::string dir = bad_input::temp_dir() + "/a_map_folder.json";
-    fs::create_directories(dir);
-    CHECK(load_error(dir) == dir + ": the map file is a directory, not a file");
-  }
-  SECTION("an endless device") {
-    CHECK(load_error("/dev/zero") ==
-          "/dev/zero: the map file is not a regular file (a device, FIFO or socket), so it is not read");
-  }
-  SECTION("a file of 17 MiB") {
-    const std::string path = write_file("huge.json", "");
-    fs::resize_file(path, 17u * 1024u * 1024u);  // sparse: no 17 MiB written
-    const std::string error = load_error(path);
-    CHECK(error == path + ": the map file is 17825792 bytes, more than the limit of 16 MiB (16777216 bytes)");
-  }
+  bad_input::check_file_kinds("map", ".json", load_error);
   SECTION("no such file") { CHECK(load_error("/nonexistent/x.json") == "/nonexistent/x.json: cannot open the map file"); }
 }

@@ -4,7 +4,6 @@
 // which must refuse it naming the file and the key.
 #include <catch2/catch.hpp>
 
-#include <filesystem>
 
 #include "bad_files.hpp"
 #include "map/map.hpp"
@@ -200,34 +199,11 @@ TEST_CASE("bad scenarios: the good ones load, each bad one is refused naming the
                                                                   "seed: 1", "seed: 18446744073709551615")),
                                     kMaps)
             .ok());
-  int n = 0;
-  for (const Case& c : bad_scenarios()) {
-    DYNAMIC_SECTION("scenario " << ++n << ": " << c.name) {
-      const std::string path = write_file("bad_scenario_" + std::to_string(n) + ".yaml", c.text);
-      const std::string error = load_error(path);
-      INFO(error);
-      CHECK(error.rfind(path + ": ", 0) == 0);
-      for (const std::string& e : c.expect) CHECK(error.find(e) != std::string::npos);
-    }
-  }
+  bad_input::check_cases(bad_scenarios(), "bad_scenario", ".yaml", ": ", load_error);
 }
 
 TEST_CASE("bad scenarios: only regular files below 16 MiB are read", "[bad_input]") {
-  namespace fs = std::filesystem;
-  SECTION("a directory") {
-    const std::string dir = bad_input::temp_dir() + "/a_scenario_folder.yaml";
-    fs::create_directories(dir);
-    CHECK(load_error(dir) == dir + ": the scenario file is a directory, not a file");
-  }
-  SECTION("an endless device") {
-    CHECK(load_error("/dev/zero") ==
-          "/dev/zero: the scenario file is not a regular file (a device, FIFO or socket), so it is not read");
-  }
-  SECTION("a file of 17 MiB") {
-    const std::string path = write_file("huge.yaml", "");
-    fs::resize_file(path, 17u * 1024u * 1024u);
-    CHECK(load_error(path).find("more than the limit of 16 MiB") != std::string::npos);
-  }
+  bad_input::check_file_kinds("scenario", ".yaml", load_error);
   SECTION("no such file") { CHECK(load_error("/nonexistent/x.yaml") == "/nonexistent/x.yaml: cannot open the scenario file"); }
   SECTION("a start inside a cabinet larger than the robot") {
     const std::string map = write_file("big_cabinet.json", R"({"points": [{"x": 0, "y": 0}, {"x": 6, "y": 0}, {"x": 6, "y": 6},
