@@ -9,7 +9,7 @@
 #include "bench/thread_cpu.hpp"
 #include "control/local_planner.hpp"
 #include "control/recovery_supervisor.hpp"
-#include "control/scan_memory.hpp"
+#include "sensing/scan_memory.hpp"
 #include "kinematic_world.hpp"
 
 namespace pp::bench {
@@ -17,6 +17,8 @@ namespace pp::bench {
 namespace {
 
 using namespace pp::control;
+using pp::sensing::BlindSector;
+using pp::sensing::ScanMemory;
 
 // Polyline path through the given points, 10 cm spacing.
 msgs::Path polyline(const std::vector<Pose2>& corners) {

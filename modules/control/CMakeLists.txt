@@ -1,13 +1,11 @@
 # control: the local planner (sampled holonomic velocities swept with the rectangular footprint, final
 # pose approach), motion limits, and the recovery supervisor. Plain C++, no threads.
 add_library(picopilot_control STATIC
-  blind_points.cpp
   footprint.cpp
   local_planner.cpp
   path_tracker.cpp
   recovery_supervisor.cpp
-  scan_memory.cpp
   scan_points.cpp
   twist.cpp
 )
-target_link_libraries(picopilot_control PUBLIC picopilot_core picopilot_msgs)
+target_link_libraries(picopilot_control PUBLIC picopilot_core picopilot_msgs picopilot_sensing)

@@ -3,7 +3,7 @@
 // keeps the safety monitor's request watchdog satisfied.
 #include "nodes/control_node.hpp"
 
-#include "control/blind_points.hpp"
+#include "sensing/blind_points.hpp"
 #include "control/scan_points.hpp"
 #include "msgs/topics.hpp"
 
@@ -39,7 +39,7 @@ ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
       statics_(map::static_segments(map)),
       local_(std::make_unique<control::LocalPlanner>(config.local)),
       recovery_(std::make_unique<control::RecoverySupervisor>(config.recovery)),
-      memory_(std::make_unique<control::ScanMemory>()),
+      memory_(std::make_unique<sensing::ScanMemory>()),
       points_(control::LocalPlanner::kMaxPoints) {}
 
 void ControlNode::publish(rt::Nanos now, const control::Twist& cmd, msgs::CommandSource source) noexcept {
@@ -118,10 +118,10 @@ void ControlNode::step(rt::Nanos now) noexcept {
   in.goal = Pose2{goal->x, goal->y, goal->theta};
   in.point_count = control::scan_to_points(scan, points_.data(), 1024);
   // Behind the robot the laser is blind: the map's walls and remembered returns stand in.
-  control::append_blind_points(robot, control::BlindSector{}, statics_.data(),
+  sensing::append_blind_points(robot, sensing::BlindSector{}, statics_.data(),
                                static_cast<uint32_t>(statics_.size()), nullptr, 0, points_.data(),
                                &in.point_count, static_cast<uint32_t>(points_.size()));
-  memory_->append_blind(robot, control::BlindSector{}, points_.data(), &in.point_count,
+  memory_->append_blind(robot, sensing::BlindSector{}, points_.data(), &in.point_count,
                         static_cast<uint32_t>(points_.size()));
   in.points = points_.data();
   in.obstacles = obstacles_.latest();

@@ -8,7 +8,7 @@
 
 #include "control/local_planner.hpp"
 #include "control/recovery_supervisor.hpp"
-#include "control/scan_memory.hpp"
+#include "sensing/scan_memory.hpp"
 #include "map/map.hpp"
 #include "rt/bus.hpp"
 #include "rt/task.hpp"
@@ -41,7 +41,7 @@ class ControlNode final : public rt::Task {
   std::vector<Segment> statics_;  // the map's walls stand in for the laser's blind sector
   std::unique_ptr<control::LocalPlanner> local_;
   std::unique_ptr<control::RecoverySupervisor> recovery_;
-  std::unique_ptr<control::ScanMemory> memory_;  // what the laser saw behind the robot
+  std::unique_ptr<sensing::ScanMemory> memory_;  // what the laser saw behind the robot
   uint64_t remembered_seq_ = 0;
   std::vector<Vec2> points_;
   control::Twist velocity_;       // the last request sent

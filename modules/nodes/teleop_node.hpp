@@ -1,7 +1,10 @@
-// Teleoperation: a constant velocity request on the normal command path (control/cmd -> safety ->
-// base) for a given time, then zero. Used by `picopilot drive` and the safety tests.
+// Teleoperation: a velocity request on the normal command path (control/cmd -> safety -> base), held
+// constant for a given time (or a short sequence of such steps), then zero. Used by `picopilot drive`
+// and the safety tests.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "rt/bus.hpp"
@@ -10,11 +13,20 @@
 
 namespace pp::nodes {
 
-struct TeleopCommand {
+// One constant request of a sequence.
+struct TeleopStep {
   double vx = 0.0;
   double vy = 0.0;
   double w = 0.0;
-  double duration_s = 0.0;  // after this, zero is requested
+  double duration_s = 0.0;
+};
+
+struct TeleopCommand {
+  static constexpr std::size_t kMaxNext = 15;
+  double vx = 0.0;
+  double vy = 0.0;
+  double w = 0.0;
+  double duration_s = 0.0;  // after this, the next steps in turn, then zero
   // Injected faults for the fault tests (seconds from the first cycle, windows [from, to)):
   // a stalled controller publishes nothing; an absurd one requests vx = absurd_vx (NaN, 50 m/s).
   double stall_from_s = -1.0;
@@ -22,6 +34,12 @@ struct TeleopCommand {
   double absurd_from_s = -1.0;
   double absurd_to_s = -1.0;
   double absurd_vx = 0.0;
+  std::array<TeleopStep, kMaxNext> next{};
+  uint32_t next_count = 0;
+
+  double total_s() const noexcept;  // duration_s and the next steps' durations
+  // The step requested at `age` seconds from the first cycle; false once the sequence is over.
+  bool step_at(double age_s, TeleopStep& out) const noexcept;
 };
 
 // The command with the scenario's controller faults, which the simulator cannot inject, as its
@@ -34,7 +52,7 @@ class TeleopNode final : public rt::Task {
  public:
   TeleopNode(rt::Bus& bus, rt::TaskSpec spec, TeleopCommand command);
   void step(rt::Nanos now) noexcept override;
-  // True once the duration is over.
+  // True once the sequence is over.
   bool done() const noexcept { return done_; }
 
  private:

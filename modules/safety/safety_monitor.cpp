@@ -1,6 +1,6 @@
 // The monitor's cycle: watchdogs -> target (limits, or zero on a fault) -> acceleration limits relative
 // to the last output -> the footprint sweep, which always has the last word, so neither a ramp nor a
-// fallback can move the robot toward something the laser has seen.
+// fallback can move the robot toward something the laser sees, has seen behind, or has never seen.
 #include "safety/safety_monitor.hpp"
 
 #include <algorithm>
@@ -16,6 +16,18 @@ using msgs::SafetyState;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kZeroCommand = 1e-6;  // below this (m/s or rad/s) an output is exactly zero
+constexpr std::size_t kMaxBlindPoints = 4096;  // remembered returns and unseen cells behind, per step
+
+// The memory of returns: one point per 2 cm, kept while within 2 m (what can come within reach while
+// the laser is turned away), for a minute unless the laser sees past it.
+sensing::ScanMemoryConfig returns_memory_config() noexcept {
+  sensing::ScanMemoryConfig c;
+  c.capacity = 4096;
+  c.cell = 0.02;
+  c.radius = 2.0;
+  c.max_age_s = 60.0;
+  return c;
+}
 
 int64_t to_ns(double seconds) noexcept { return static_cast<int64_t>(std::llround(seconds * 1e9)); }
 double speed_of(const Twist& t) noexcept { return std::hypot(t.vx, t.vy); }
@@ -39,8 +51,11 @@ constexpr uint32_t kFaultMask = fault_mask();
 
 SafetyMonitor::SafetyMonitor(const SafetyParams& params)
     : params_(params),
-      scratch_points_(msgs::LaserScan::kMaxBeams),
-      scratch_thresholds_(msgs::LaserScan::kMaxBeams) {
+      seen_returns_(returns_memory_config()),
+      scan_points_(msgs::LaserScan::kMaxBeams),
+      memory_points_(kMaxBlindPoints),
+      scratch_points_(msgs::LaserScan::kMaxBeams + kMaxBlindPoints),
+      scratch_thresholds_(msgs::LaserScan::kMaxBeams + kMaxBlindPoints) {
   watched_count_ = std::min(params_.watched_threads.size(), kMaxWatched);
   for (std::size_t i = 0; i < watched_count_; ++i) msgs::copy_text(watched_[i].name, params_.watched_threads[i].c_str());
 }
@@ -71,6 +86,10 @@ void SafetyMonitor::on_scan(const msgs::LaserScan& scan) noexcept {
   if (scan_valid_ && repeats == 0) {
     active_points_ = 1 - active_points_;
     have_points_ = true;
+    pending_scan_ = scan;
+    scan_pending_ = true;
+    const double last = scan.angle_min + (summary.beams - 1.0) * scan.angle_increment;
+    blind_bearing_ = std::min(std::fabs(scan.angle_min), std::fabs(last));
   }
 }
 
@@ -88,7 +107,16 @@ void SafetyMonitor::on_odometry(const msgs::Odometry& odometry) noexcept {
     if (is_odometry_jump(odometry_pose_, odometry_stamp_ns_, pose, stamp, limits)) {
       odometry_jump_pending_ = true;
       odometry_.clear();  // poses across the jump cannot be compared
+      // The body did not jump: the memory stays where the world is, so the robot keeps its place in it
+      // (wrong by at most its motion in one odometry period).
+      memory_from_odometry_ = compose(memory_from_odometry_, compose(odometry_pose_, inverse(pose)));
+      scan_pending_ = false;
     }
+  }
+  if (!memory_started_) {
+    memory_started_ = true;
+    const Pose2 at = compose(memory_from_odometry_, pose);
+    seen_space_.mark_disc(position(at), params_.start_free_radius);
   }
   odometry_.push(stamp, pose);
   odometry_pose_ = pose;
@@ -202,10 +230,58 @@ Twist SafetyMonitor::limit_acceleration(const Twist& target, double dt, bool fau
 }
 
 SafeScale SafetyMonitor::sweep(const Twist& command, const Pose2& start, const StopModel& stop) noexcept {
-  const ScanPoints& pts = points_[active_points_];
+  if (blind_overflow_) return {0.0, 0.0};
   const SweepScratch scratch{scratch_points_.data(), scratch_thresholds_.data(), scratch_points_.size()};
-  return largest_safe_scale(params_.footprint, start, command, stop, params_.min_clearance, pts.data(),
-                            pts.size(), params_.sweep_resolution, scratch);
+  SafeScale seen = largest_safe_scale(params_.footprint, start, command, stop, params_.min_clearance,
+                                      scan_points_.data(), scan_count_, params_.sweep_resolution, scratch);
+  if (memory_count_ == 0 || seen.scale <= 0.0) return seen;
+  const SafeScale remembered =
+      largest_safe_scale(params_.footprint, start, command, stop, params_.min_clearance + params_.memory_margin,
+                         memory_points_.data(), memory_count_, params_.sweep_resolution, scratch);
+  seen.scale = std::min(seen.scale, remembered.scale);
+  return seen;
+}
+
+void SafetyMonitor::absorb_pending_scan() noexcept {
+  if (!scan_pending_ || odometry_.empty()) return;
+  Pose2 at_scan;
+  const int64_t stamp = pending_scan_.header.stamp_ns;
+  if (!odometry_.pose_at(stamp, at_scan)) {
+    // Odometry not yet at the scan's time: wait for it; older than the history: too late to place.
+    if (stamp < odometry_.latest_stamp()) scan_pending_ = false;
+    return;
+  }
+  scan_pending_ = false;
+  const Pose2 laser = compose(memory_from_odometry_, at_scan);
+  seen_returns_.update(laser, pending_scan_, stamp * 1e-9);
+  seen_space_.mark_scan(laser, pending_scan_);
+}
+
+void SafetyMonitor::gather_obstacles(const Pose2& start, double reach) noexcept {
+  const ScanPoints& pts = points_[active_points_];
+  scan_count_ = std::min(pts.size(), scan_points_.size());
+  std::copy(pts.data(), pts.data() + scan_count_, scan_points_.begin());
+  memory_count_ = 0;
+  blind_overflow_ = false;
+  if (!have_odometry_ || odometry_.empty()) return;
+  // The robot now, in the memory frame; the memory's points come out in its frame and go to the scan's.
+  const Pose2 robot = compose(memory_from_odometry_, odometry_.latest_pose());
+  seen_space_.mark_footprint(params_.footprint, robot);
+  const sensing::BlindSector sector{reach, blind_bearing_, 0.01};
+  const auto room = static_cast<uint32_t>(memory_points_.size());
+  uint32_t n = 0;
+  seen_returns_.append_blind(robot, sector, memory_points_.data(), &n, room);
+  uint32_t kept = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    // A remembered return inside the body is stale (the robot stands there): it must not trap it.
+    if (signed_distance(params_.footprint, memory_points_[i]) > 0.0) memory_points_[kept++] = memory_points_[i];
+  }
+  n = kept;
+  seen_space_.append_unseen(robot, reach, blind_bearing_, memory_points_.data(), &n, room);
+  // A full buffer may have left something out; better no motion than a guess.
+  blind_overflow_ = n >= room;
+  for (uint32_t i = 0; i < n; ++i) memory_points_[i] = transform(start, memory_points_[i]);
+  memory_count_ = n;
 }
 
 Twist SafetyMonitor::limit_clearance(const Twist& command, int64_t now, uint32_t& limits,
@@ -233,6 +309,11 @@ Twist SafetyMonitor::limit_clearance(const Twist& command, int64_t now, uint32_t
   }
   const StopModel stop{std::max(unseen, 0.0) + params_.cycle_period + params_.actuation_delay, params_.max_brake,
                        params_.max_angular_brake};
+  // Everything the footprint can reach before it stops at full speed, plus the margins.
+  const double v = params_.max_speed;
+  const double reach = circumradius(params_.footprint) + v * stop.reaction_time + v * v / (2.0 * stop.brake_decel) +
+                       params_.min_clearance + params_.memory_margin + params_.sweep_resolution;
+  gather_obstacles(start, reach);
   SafeScale result = sweep(command, start, stop);
   clearance = result.clearance;
   double s = result.scale < params_.min_scale ? 0.0 : result.scale;
@@ -266,6 +347,7 @@ msgs::BaseCommand SafetyMonitor::step(int64_t now, msgs::SafetyStatus& status) n
 
   const uint32_t faults = evaluate_faults(now);
   const bool stop = (faults & kFaultMask) != 0;
+  absorb_pending_scan();
   Twist request{};
   if (have_request_ && request_valid_) request = {request_.vx, request_.vy, request_.w};
 

@@ -1,6 +1,7 @@
 // The safety monitor: the only thing that decides what the base does. It takes the controller's request,
-// clips it to the limits, stops it short of anything the laser sees (the 5 cm stop), and stops the robot
-// when an input goes stale or wrong. Plain C++: a node feeds the inputs as they arrive and calls step()
+// clips it to the limits, stops it short of anything the laser sees or has seen (the 5 cm stop, in every
+// direction: behind the robot, where the laser is blind, it remembers what it saw and moves only into
+// space it has seen), and stops the robot when an input goes stale or wrong. Plain C++: a node feeds the inputs as they arrive and calls step()
 // from the highest-priority thread. Every method is noexcept and allocation-free after construction.
 #pragma once
 
@@ -20,6 +21,8 @@
 #include "safety/odometry_history.hpp"
 #include "safety/safety_params.hpp"
 #include "safety/scan_points.hpp"
+#include "safety/seen_space.hpp"
+#include "sensing/scan_memory.hpp"
 
 namespace pp::safety {
 
@@ -71,6 +74,10 @@ class SafetyMonitor {
   Twist limit_acceleration(const Twist& target, double dt, bool fault, uint32_t& limits) const noexcept;
   Twist limit_clearance(const Twist& command, int64_t now_ns, uint32_t& limits, double& clearance) noexcept;
   SafeScale sweep(const Twist& command, const Pose2& start, const StopModel& stop) noexcept;
+  // The blind side: absorbs the latest good scan into the memory once odometry covers its stamp, and
+  // gathers the remembered returns and the unseen cells behind the robot into the sweep's point sets.
+  void absorb_pending_scan() noexcept;
+  void gather_obstacles(const Pose2& start, double reach) noexcept;
 
   SafetyParams params_;
 
@@ -90,6 +97,17 @@ class SafetyMonitor {
   int64_t odometry_stamp_ns_ = 0;
   Pose2 odometry_pose_;
   bool odometry_jump_pending_ = false;
+
+  // What the laser saw, in the odometry frame corrected across odometry jumps (the memory frame):
+  // remembered returns (exact points) and the cells seen at all. A scan waits in pending_scan_ until
+  // odometry says where it was taken.
+  sensing::ScanMemory seen_returns_;
+  SeenSpace seen_space_;
+  Pose2 memory_from_odometry_;
+  bool memory_started_ = false;
+  msgs::LaserScan pending_scan_;
+  bool scan_pending_ = false;
+  double blind_bearing_ = 2.0;  // rad: |bearing| beyond which the laser does not see
 
   bool have_request_ = false;
   bool request_valid_ = false;
@@ -112,6 +130,14 @@ class SafetyMonitor {
   uint64_t command_seq_ = 0;
   uint64_t status_seq_ = 0;
 
+  // The sweep's point sets in the frame of the scan: what the scan sees (kept min_clearance away), and
+  // behind the robot the remembered returns and the centres of the cells never seen (kept
+  // min_clearance + memory_margin away).
+  std::vector<Vec2> scan_points_;
+  std::size_t scan_count_ = 0;
+  std::vector<Vec2> memory_points_;
+  std::size_t memory_count_ = 0;
+  bool blind_overflow_ = false;  // more behind than the buffers hold: no motion
   std::vector<Vec2> scratch_points_;
   std::vector<double> scratch_thresholds_;
 };

@@ -242,7 +242,7 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   rt::Subscriber<msgs::SafetyStatus> safety_status(bus, topics::kSafetyStatus);
 
   const double limit_s =
-      options.teleop ? std::min(scenario.time_limit_s, options.teleop->duration_s + options.settle_s)
+      options.teleop ? std::min(scenario.time_limit_s, options.teleop->total_s() + options.settle_s)
                      : scenario.time_limit_s;
   bool mission_over = false;
   bool mission_succeeded = false;

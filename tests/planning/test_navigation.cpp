@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "control/blind_points.hpp"
+#include "sensing/blind_points.hpp"
 #include "control/local_planner.hpp"
 #include "control/recovery_supervisor.hpp"
-#include "control/scan_memory.hpp"
+#include "sensing/scan_memory.hpp"
 #include "control/scan_points.hpp"
 #include "kinematic_world.hpp"
 #include "map/map.hpp"
@@ -24,6 +24,7 @@
 using namespace pp;
 using namespace pp::planning;
 using namespace pp::control;
+using namespace pp::sensing;
 
 namespace {
 

@@ -115,6 +115,10 @@ TEST_CASE("at most 0.3 m/s while a dynamic obstacle is within 0.8 m", "[safety][
   World w = open_room();
   w.obstacle_present = true;
   w.obstacle_distance = 0.7;
+  // Turning is not limited by it (only the translation is): a pure turn passes.
+  settle(w, {0.0, 0.0, 1.2});
+  CHECK_THAT(w.velocity.w, WithinAbs(1.2, 1e-12));
+  CHECK(w.status.state == SafetyState::ok);
   settle(w, {0.0, 0.5, 0.0});
   CHECK_THAT(w.speed(), WithinAbs(0.3, 1e-12));
   CHECK_THAT(w.velocity.vy, WithinAbs(0.3, 1e-12));
@@ -122,10 +126,6 @@ TEST_CASE("at most 0.3 m/s while a dynamic obstacle is within 0.8 m", "[safety][
   CHECK_THAT(w.status.scale, WithinAbs(0.6, 1e-12));
   CHECK(has(w.status, SafetyReason::dynamic_near));
   CHECK_FALSE(has(w.status, SafetyReason::speed_limit));
-  // Turning is not limited by it (only the translation is): a pure turn passes.
-  settle(w, {0.0, 0.0, 1.2});
-  CHECK_THAT(w.velocity.w, WithinAbs(1.2, 1e-12));
-  CHECK(w.status.state == SafetyState::ok);
   // Farther than 0.8 m, or a static obstacle: no limit.
   w.obstacle_distance = 0.81;
   settle(w, {0.5, 0.0, 0.0});
@@ -179,6 +179,8 @@ TEST_CASE("several limits: compared as scale factors of the same command, never 
 
 TEST_CASE("backwards into the laser's blind side: at most max_unseen_speed", "[safety][limits]") {
   World w = open_room();
+  settle(w, {0.0, 0.0, 1.2}, 560);  // a full turn and a bit: it has seen all round
+  settle(w, {0.0, 0.0, 0.0}, 50);
   settle(w, {-0.5, 0.1, 0.0});
   CHECK_THAT(w.velocity.vx, WithinAbs(-0.2, 1e-12));
   CHECK_THAT(w.velocity.vy, WithinAbs(0.04, 1e-12));

@@ -88,13 +88,18 @@ TEST_CASE("sideways to the right and backwards are judged the same way", "[safet
   check_stopped_at_wall(w);
 
   // Backwards the laser is blind (it sees +-2 rad): the robot backs up at most max_unseen_speed, and
-  // what the laser saw before cannot protect it. It still stops for walls it can see beside it.
+  // only into space it has seen. Turned round first, it has seen the wall it then backs towards.
   World b;
-  b.walls = room(-1.0, -3.0, 3.0, 3.0);
-  approach(b, {-0.5, 0.0, 0.0}, 1.0);
+  b.walls = room(-3.0, -3.0, 1.0, 3.0);
+  approach(b, {0.0, 0.0, 1.2}, M_PI / 1.2 + 0.1);
+  approach(b, {}, 0.5);
+  REQUIRE(std::fabs(wrap_angle(b.pose.theta - M_PI)) < 0.3);
+  b.max_speed_seen = 0.0;
+  approach(b, {-0.5, 0.0, 0.0}, 8.0);
   CHECK(b.max_speed_seen == Approx(0.2));
+  CHECK(b.min_clearance >= 0.05);
+  CHECK(b.true_clearance() <= 0.15);
   CHECK(b.status.reason == SafetyReason::clearance);
-  CHECK(b.status.state == SafetyState::limiting);
 }
 
 TEST_CASE("diagonally into a wall at 0.5 m/s: stops between 5 and 15 cm", "[safety][stop]") {
@@ -129,13 +134,23 @@ TEST_CASE("rotating at 1.2 rad/s next to a wall: the corners stop 5 cm short", "
   CHECK(w.status.reason == SafetyReason::clearance);
   CHECK(w.max_turn_seen > 0.5);
 
-  // Turning the other way the other front corner swings out; same result, mirrored.
+  // Mirrored (the wall on the right, turning clockwise): the same.
   World m;
-  m.walls = room(-3.0, -3.0, 3.0, 0.27);
+  m.walls = room(-3.0, -0.27, 3.0, 3.0);
   approach(m, {0.0, 0.0, -1.2}, 3.0);
   CHECK(m.min_clearance >= 0.05);
   CHECK(-m.pose.theta > turn_to(0.26));
   CHECK(-m.pose.theta < turn_to(0.27));
+
+  // Turning clockwise with the wall on the left swings the rear-left corner towards it, where the wall
+  // is at the edge of the laser's view and then behind it: the memory's margin (2 cm) makes the stop
+  // earlier, never closer.
+  World r;
+  r.walls = room(-3.0, -3.0, 3.0, 0.27);
+  approach(r, {0.0, 0.0, -1.2}, 3.0);
+  CHECK(r.min_clearance >= 0.05);
+  CHECK(-r.pose.theta > 0.05);
+  CHECK(-r.pose.theta < turn_to(0.27));
 
   // Nearly noiseless, the turn ends at the rectangle's exact limit (to the 0.1 mm noise and the beam spacing).
   World q;
@@ -186,9 +201,9 @@ TEST_CASE("closer than 5 cm: away and along are allowed, toward is stopped", "[s
   }
   {
     World w = make();
-    approach(w, {-0.2, 0.0, 0.0}, 1.0);  // away (backwards, within the blind-side limit)
-    CHECK(w.pose.x < -0.1);
-    CHECK(w.true_clearance() > 0.13);
+    approach(w, {-0.2, 0.0, 0.0}, 1.0);  // away backwards: blind, only as far as the start disc
+    CHECK(w.pose.x < -0.02);
+    CHECK(w.true_clearance() > 0.05);
   }
   // Inside the margin the monitor compares noisy points with the noisy nearest one, so the true clearance
   // may shrink by a few mm of the +-1 cm noise (then it settles; it does not creep on): bound it by the noise.

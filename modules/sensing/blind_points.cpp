@@ -1,10 +1,10 @@
 // Segment sampling clipped to the sector's disc, and the bearing filter.
-#include "control/blind_points.hpp"
+#include "sensing/blind_points.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace pp::control {
+namespace pp::sensing {
 
 uint32_t append_blind_points(const Pose2& pose, const BlindSector& sector, const Segment* segments,
                              uint32_t n_segments, const Vec2* map_points, uint32_t n_points, Vec2* out,
@@ -38,4 +38,4 @@ uint32_t append_blind_points(const Pose2& pose, const BlindSector& sector, const
   return *count - start;
 }
 
-}  // namespace pp::control
+}  // namespace pp::sensing

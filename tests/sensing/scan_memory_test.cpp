@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "control/blind_points.hpp"
-#include "control/scan_memory.hpp"
+#include "sensing/blind_points.hpp"
+#include "sensing/scan_memory.hpp"
 
 using namespace pp;
-using namespace pp::control;
+using namespace pp::sensing;
 
 namespace {
 

@@ -8,7 +8,7 @@
 
 #include "core/geometry.hpp"
 
-namespace pp::control {
+namespace pp::sensing {
 
 struct BlindSector {
   double radius = 0.8;        // m around the robot
@@ -22,4 +22,4 @@ uint32_t append_blind_points(const Pose2& pose, const BlindSector& sector, const
                              uint32_t n_segments, const Vec2* map_points, uint32_t n_points, Vec2* out,
                              uint32_t* count, uint32_t max) noexcept;
 
-}  // namespace pp::control
+}  // namespace pp::sensing

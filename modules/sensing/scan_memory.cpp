@@ -1,10 +1,10 @@
 // Projective free-space check of remembered points against the new scan, then deduplicated insert.
-#include "control/scan_memory.hpp"
+#include "sensing/scan_memory.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace pp::control {
+namespace pp::sensing {
 
 namespace {
 bool valid_range(const msgs::LaserScan& s, float r) {
@@ -103,4 +103,4 @@ uint32_t ScanMemory::append_blind(const Pose2& pose, const BlindSector& sector, 
   return append_blind_points(pose, sector, nullptr, 0, pts_.data(), count_, out, count, max);
 }
 
-}  // namespace pp::control
+}  // namespace pp::sensing

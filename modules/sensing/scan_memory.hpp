@@ -8,11 +8,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "control/blind_points.hpp"
+#include "sensing/blind_points.hpp"
 #include "core/geometry.hpp"
 #include "msgs/laser_scan.hpp"
 
-namespace pp::control {
+namespace pp::sensing {
 
 struct ScanMemoryConfig {
   uint32_t capacity = 4096;   // points
@@ -49,4 +49,4 @@ class ScanMemory {
   uint32_t mask_ = 0;
 };
 
-}  // namespace pp::control
+}  // namespace pp::sensing
