@@ -13,6 +13,19 @@ namespace {
 
 constexpr std::size_t kCloudCapacity = 4096;
 
+// Behind the robot the laser is blind, and the safety monitor lets it back up only into space it has
+// seen (it refuses translation more than 0.1 rad behind sideways): a target farther round than this is
+// turned to first, so the robot looks where it is about to go.
+constexpr double kLookFirstBearing = 1.6;  // rad
+
+// The turn that looks at a target at robot-frame offset e, or nothing when it is in view already.
+bool look_first(Vec2 e, double max_turn, Twist& turn) noexcept {
+  const double bearing = std::atan2(e.y, e.x);
+  if (std::fabs(bearing) <= kLookFirstBearing) return false;
+  turn = {0.0, 0.0, std::clamp(1.5 * bearing, -max_turn, max_turn)};
+  return true;
+}
+
 // The mission takes whatever scan geometry arrives and never flags a still robot's scan as frozen.
 sensing::ScanParams scan_params() noexcept {
   sensing::ScanParams p;
@@ -269,6 +282,8 @@ Twist EscapeMission::step_phase(const sensing::ScanPoints& scan, const Pose2& od
         start_search(odom);
         return {};
       }
+      Twist turn;
+      if (look_first(e, cfg_.max_turn, turn)) return turn;
       const double v = std::min(cfg_.relocate_speed, 1.0 * d);
       return {v * e.x / d, v * e.y / d, 0.0};
     }
@@ -294,9 +309,10 @@ Twist EscapeMission::step_phase(const sensing::ScanPoints& scan, const Pose2& od
         start_search(odom);
         return {};
       }
+      Twist t;
+      if (d > cfg_.approach_tolerance && look_first(e, cfg_.max_turn, t)) return t;
       double v = std::min(cfg_.approach_speed, 1.2 * d);
       if (std::fabs(herr) > 0.6) v *= 0.3;  // turn mostly first when far off the heading
-      Twist t;
       if (d > 1e-6) {
         t.vx = v * e.x / d;
         t.vy = v * e.y / d;

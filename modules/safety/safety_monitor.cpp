@@ -17,13 +17,14 @@ using msgs::SafetyState;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kZeroCommand = 1e-6;  // below this (m/s or rad/s) an output is exactly zero
 constexpr std::size_t kMaxBlindPoints = 4096;  // remembered returns and unseen cells behind, per step
+constexpr double kMemoryCell = 0.02;           // m: the memory's cells (SeenSpaceConfig, ScanMemoryConfig)
 
 // The memory of returns: one point per 2 cm, kept while within 2 m (what can come within reach while
 // the laser is turned away), for a minute unless the laser sees past it.
 sensing::ScanMemoryConfig returns_memory_config() noexcept {
   sensing::ScanMemoryConfig c;
   c.capacity = 4096;
-  c.cell = 0.02;
+  c.cell = kMemoryCell;
   c.radius = 2.0;
   c.max_age_s = 60.0;
   return c;
@@ -33,6 +34,9 @@ int64_t to_ns(double seconds) noexcept { return static_cast<int64_t>(std::llroun
 double speed_of(const Twist& t) noexcept { return std::hypot(t.vx, t.vy); }
 Twist scaled(const Twist& t, double s) noexcept { return {t.vx * s, t.vy * s, t.w * s}; }
 bool is_zero(const Twist& t) noexcept { return t.vx == 0.0 && t.vy == 0.0 && t.w == 0.0; }
+// Translating more than kBackingAngle behind sideways: the rear edge moves into the blind side.
+constexpr double kBackingAngle = 0.1;  // rad
+bool backs_up(const Twist& t) noexcept { return t.vx < -std::sin(kBackingAngle) * speed_of(t); }
 
 // Faults stop the robot; listed most important first (a blind robot matters more than a silent one).
 constexpr SafetyReason kFaultPriority[] = {
@@ -49,9 +53,14 @@ constexpr uint32_t kFaultMask = fault_mask();
 
 }  // namespace
 
+double start_turning_radius(const SafetyParams& p) noexcept {
+  return circumradius(p.footprint) + p.min_clearance + p.memory_margin;
+}
+
 SafetyMonitor::SafetyMonitor(const SafetyParams& params)
     : params_(params),
       seen_returns_(returns_memory_config()),
+      seen_space_(SeenSpaceConfig{kMemoryCell}),
       scan_points_(msgs::LaserScan::kMaxBeams),
       memory_points_(kMaxBlindPoints),
       scratch_points_(msgs::LaserScan::kMaxBeams + kMaxBlindPoints),
@@ -112,11 +121,6 @@ void SafetyMonitor::on_odometry(const msgs::Odometry& odometry) noexcept {
       memory_from_odometry_ = compose(memory_from_odometry_, compose(odometry_pose_, inverse(pose)));
       scan_pending_ = false;
     }
-  }
-  if (!memory_started_) {
-    memory_started_ = true;
-    const Pose2 at = compose(memory_from_odometry_, pose);
-    seen_space_.mark_disc(position(at), params_.start_free_radius);
   }
   odometry_.push(stamp, pose);
   odometry_pose_ = pose;
@@ -234,10 +238,13 @@ SafeScale SafetyMonitor::sweep(const Twist& command, const Pose2& start, const S
   const SweepScratch scratch{scratch_points_.data(), scratch_thresholds_.data(), scratch_points_.size()};
   SafeScale seen = largest_safe_scale(params_.footprint, start, command, stop, params_.min_clearance,
                                       scan_points_.data(), scan_count_, params_.sweep_resolution, scratch);
-  if (memory_count_ == 0 || seen.scale <= 0.0) return seen;
+  // Never-seen space counts only for backing up: turning and sliding sideways sweep the blind strip
+  // behind the rear edge only within the margins (see backs_up).
+  const std::size_t n = backs_up(command) ? memory_count_ : returns_count_;
+  if (n == 0 || seen.scale <= 0.0) return seen;
   const SafeScale remembered =
       largest_safe_scale(params_.footprint, start, command, stop, params_.min_clearance + params_.memory_margin,
-                         memory_points_.data(), memory_count_, params_.sweep_resolution, scratch);
+                         memory_points_.data(), n, params_.sweep_resolution, scratch);
   seen.scale = std::min(seen.scale, remembered.scale);
   return seen;
 }
@@ -262,6 +269,7 @@ void SafetyMonitor::gather_obstacles(const Pose2& start, double reach) noexcept 
   scan_count_ = std::min(pts.size(), scan_points_.size());
   std::copy(pts.data(), pts.data() + scan_count_, scan_points_.begin());
   memory_count_ = 0;
+  returns_count_ = 0;
   blind_overflow_ = false;
   if (!have_odometry_ || odometry_.empty()) return;
   // The robot now, in the memory frame; the memory's points come out in its frame and go to the scan's.
@@ -277,6 +285,7 @@ void SafetyMonitor::gather_obstacles(const Pose2& start, double reach) noexcept 
     if (signed_distance(params_.footprint, memory_points_[i]) > 0.0) memory_points_[kept++] = memory_points_[i];
   }
   n = kept;
+  returns_count_ = n;
   seen_space_.append_unseen(robot, reach, blind_bearing_, memory_points_.data(), &n, room);
   // A full buffer may have left something out; better no motion than a guess.
   blind_overflow_ = n >= room;

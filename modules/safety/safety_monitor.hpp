@@ -26,6 +26,13 @@
 
 namespace pp::safety {
 
+// Behind the robot the monitor goes by memory; what it has never seen there only stops backing up.
+// Turning sweeps the rear corners over the turning circle, into space the laser may never have seen
+// when the robot was just switched on: the robot must be placed with this disc clear (turning circle,
+// min_clearance and memory_margin: 0.36 m with the shipped 0.06 m). Later that space has been seen on
+// the way (or the body was there), and what was seen in it is remembered.
+double start_turning_radius(const SafetyParams& params) noexcept;
+
 class SafetyMonitor {
  public:
   // Allocates every buffer. Expects params that passed validate_safety_params.
@@ -104,7 +111,6 @@ class SafetyMonitor {
   sensing::ScanMemory seen_returns_;
   SeenSpace seen_space_;
   Pose2 memory_from_odometry_;
-  bool memory_started_ = false;
   msgs::LaserScan pending_scan_;
   bool scan_pending_ = false;
   double blind_bearing_ = 2.0;  // rad: |bearing| beyond which the laser does not see
@@ -131,11 +137,12 @@ class SafetyMonitor {
   uint64_t status_seq_ = 0;
 
   // The sweep's point sets in the frame of the scan: what the scan sees (kept min_clearance away), and
-  // behind the robot the remembered returns and the centres of the cells never seen (kept
-  // min_clearance + memory_margin away).
+  // behind the robot the remembered returns, then the centres of the cells never seen (kept
+  // min_clearance + memory_margin away; the unseen ones only when backing up).
   std::vector<Vec2> scan_points_;
   std::size_t scan_count_ = 0;
   std::vector<Vec2> memory_points_;
+  std::size_t returns_count_ = 0;
   std::size_t memory_count_ = 0;
   bool blind_overflow_ = false;  // more behind than the buffers hold: no motion
   std::vector<Vec2> scratch_points_;

@@ -42,16 +42,12 @@ struct SafetyParams {
   bool rotate_when_blocked = true;   // blocked twist: try its rotation alone, then its translation alone
   double max_sight_age = 0.5;        // s: points older than this allow no motion at all (a fault's stop
                                      // ramp, after the scan went bad, must be over by then)
-  // Behind the robot (|bearing| beyond the laser's field of view) the footprint may only move into space
-  // seen before, by the laser or by the body itself, and keeps min_clearance + memory_margin from what
-  // it remembers there and from the cells it has never seen: the memory holds one return per 2 cm cell
-  // (half its diagonal: 1.4 cm) with the laser's noise (+-1 cm) in it, where a live scan has dense beams.
+  // Behind the robot (|bearing| beyond the laser's field of view) the footprint keeps min_clearance +
+  // memory_margin from the returns it remembers there, and backs up only into space seen before (by the
+  // laser or by the body itself), as far from the cells it has never seen: the memory holds one return
+  // per 2 cm cell (half its diagonal: 1.4 cm) with the laser's noise (+-1 cm) in it, where a live scan
+  // has dense beams. See start_turning_radius() for the one thing assumed at start-up.
   double memory_margin = 0.02;       // m
-  // Nothing is seen behind when the robot is switched on, so the disc of this radius around the first
-  // odometry pose is assumed free: the robot must be placed with nothing that close. 0.42 m covers the
-  // turning circle (0.224 m) and the blind strip behind the rear edge that sliding sideways needs (to
-  // |y| 0.37 m), each with min_clearance + memory_margin; beyond it the laser's outermost beams saw it.
-  double start_free_radius = 0.42;   // m
 
   // Watchdogs (ages are against the message header stamps).
   double cycle_period = 0.01;        // s, the monitor's timer period

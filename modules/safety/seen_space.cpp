@@ -1,5 +1,5 @@
 // Cells are marked by an exact grid traversal of each beam (every cell the beam crosses, none skipped at
-// corners), and by the footprint's and a disc's covered centres.
+// corners), and by the centres the footprint covers.
 #include "safety/seen_space.hpp"
 
 #include <algorithm>
@@ -95,15 +95,6 @@ void SeenSpace::mark_footprint(const Footprint& fp, const Pose2& pose) noexcept 
     for (int32_t ix = index_of(pose.x - reach), x_end = index_of(pose.x + reach); ix <= x_end; ++ix) {
       const Vec2 q = transform(inv, {(ix + 0.5) * c, (iy + 0.5) * c});
       if (q.x >= fp.x_min && q.x <= fp.x_max && q.y >= fp.y_min && q.y <= fp.y_max) mark(ix, iy);
-    }
-  }
-}
-
-void SeenSpace::mark_disc(Vec2 centre, double radius) noexcept {
-  const double c = config_.cell;
-  for (int32_t iy = index_of(centre.y - radius), y_end = index_of(centre.y + radius); iy <= y_end; ++iy) {
-    for (int32_t ix = index_of(centre.x - radius), x_end = index_of(centre.x + radius); ix <= x_end; ++ix) {
-      if (norm(Vec2{(ix + 0.5) * c, (iy + 0.5) * c} - centre) <= radius) mark(ix, iy);
     }
   }
 }

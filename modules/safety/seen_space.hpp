@@ -34,8 +34,6 @@ class SeenSpace {
   void mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan) noexcept;
   // Marks the cells whose centres lie inside the footprint at pose (where the robot's body is).
   void mark_footprint(const Footprint& footprint, const Pose2& pose) noexcept;
-  // Marks the cells whose centres lie within radius of c (an assumption, e.g. at start-up).
-  void mark_disc(Vec2 c, double radius) noexcept;
 
   bool seen(Vec2 p) const noexcept;
 

@@ -1,6 +1,6 @@
-// The blind side: the laser sees +-2 rad, so behind the robot the monitor goes by memory. It must back
-// into a wall it never saw without touching it (it refuses space it has not seen), keep clear of a box it
-// saw before it turned away, and still back up freely where it has looked. Also the seen-space grid alone.
+// The blind side: the laser sees +-2 rad, so behind the robot the monitor goes by memory. It must not
+// back into a wall it never saw (it refuses space it has not seen), keep clear of a box it saw before it
+// turned away, and still back up freely where it has looked. Also the seen-space grid alone.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -61,15 +61,13 @@ TEST_CASE("seen space: beams mark up to their return, nothing behind the robot o
   CHECK_FALSE(blank.seen({0.5, 0.0}));
 }
 
-TEST_CASE("seen space: the body, a disc, unseen cells behind, and forgetting far cells", "[safety][blind]") {
+TEST_CASE("seen space: the body, unseen cells behind, and forgetting far cells", "[safety][blind]") {
   SeenSpace space;
   const Footprint fp;
   space.mark_footprint(fp, {1.0, 1.0, 0.0});
   CHECK(space.seen({1.05, 1.15}));
   CHECK_FALSE(space.seen({1.2, 1.0}));
-  space.mark_disc({0.0, 0.0}, 0.3);
-  CHECK(space.seen({-0.25, 0.1}));
-  CHECK_FALSE(space.seen({-0.35, 0.0}));
+  space.mark_scan({0.0, 0.0, 0.0}, full_scan(1.0f));
 
   // Unseen cells: only beyond the bearing, within the radius, in the robot's frame.
   Vec2 out[4096];
@@ -78,35 +76,37 @@ TEST_CASE("seen space: the body, a disc, unseen cells behind, and forgetting far
   REQUIRE(n > 0);
   for (uint32_t i = 0; i < n; ++i) {
     CHECK(norm(out[i]) <= 0.5);
-    CHECK(norm(out[i]) > 0.28);  // the disc is seen
     CHECK(std::fabs(std::atan2(out[i].y, out[i].x)) > 2.0);
   }
-  // A robot turned round sees the same cells in its own frame, mirrored.
+  // Once the body has been behind, that part is seen.
+  space.mark_footprint(fp, {-0.3, 0.0, 0.0});
   uint32_t m = 0;
-  space.append_unseen({0.0, 0.0, M_PI}, 0.5, 2.0, out, &m, 4096);
-  CHECK(m == n);
+  space.append_unseen({0.0, 0.0, 0.0}, 0.5, 2.0, out, &m, 4096);
+  CHECK(m < n);
+  CHECK(m > 0);
 
   // The window is toroidal: a cell 3.84 m away takes the slot, the near one is forgotten.
-  space.mark_disc({0.0 + 3.84, 0.0}, 0.05);
-  CHECK_FALSE(space.seen({0.0, 0.0}));
-  CHECK(space.seen({3.84, 0.0}));
+  REQUIRE(space.seen({0.5, 0.0}));
+  space.mark_footprint(fp, {0.5 + 3.84, 0.0, 0.0});
+  CHECK_FALSE(space.seen({0.5, 0.0}));
+  CHECK(space.seen({0.5 + 3.84, 0.0}));
 }
 
-TEST_CASE("backing into a wall it never saw, at any requested speed: stops 5 cm short", "[safety][blind]") {
-  // The wall behind is 0.33 to 1.5 m from the rear edge; the robot starts facing away from it and has
-  // never looked back. Only the start disc (0.42 m around the centre, assumed clear) counts as seen.
-  for (double gap : {0.33, 0.4, 0.6, 1.5}) {
+TEST_CASE("backing into a wall it never saw, at any requested speed: refused, clear of it", "[safety][blind]") {
+  // The wall behind is 6 cm to 1.5 m from the rear edge; the robot starts facing away from it and has
+  // never looked back: it does not back up at all.
+  for (double gap : {0.06, 0.2, 0.6, 1.5}) {
     for (double speed : {0.05, 0.2, 0.5}) {
       World w;
       w.walls = room(-0.1 - gap, -3.0, 3.0, 3.0);
       w.run(0.3);
       w.request = {-speed, 0.0, 0.0};
-      w.run(7.0);
+      w.run(3.0);
       INFO("gap " << gap << " m, speed " << speed << " m/s");
       CHECK(w.min_clearance >= 0.05);
-      CHECK(w.pose.x > -0.22);  // it moved only within the start disc
-      CHECK(w.pose.x < -0.05);  // ... but it did move there
+      CHECK(w.pose.x > -0.005);
       CHECK(w.speed() == 0.0);
+      CHECK(w.status.reason == msgs::SafetyReason::clearance);
     }
   }
 }
@@ -115,7 +115,7 @@ TEST_CASE("backing and turning blind: the unseen side is refused for every motio
   // Backing while turning, and sliding diagonally backwards, into a corner behind the robot.
   for (const Twist& request : {Twist{-0.3, 0.0, 0.8}, Twist{-0.3, 0.3, 0.0}, Twist{-0.3, -0.3, -1.2}}) {
     World w;
-    w.walls = room(-0.45, -0.35, 3.0, 0.35);
+    w.walls = room(-0.5, -0.5, 3.0, 0.5);
     w.run(0.3);
     w.request = request;
     w.run(5.0);

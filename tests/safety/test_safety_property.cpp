@@ -1,7 +1,7 @@
 // The 5 cm stop as a property: random teleop in random rooms with boxes. Each run draws a room (3-6 m a
-// side, turned anywhere), up to four boxes, a start whose turning circle is clear (the one thing the
-// monitor assumes when switched on), and a sequence of requests in any direction (backward included) at
-// any speed up to the limits, each held 0.2-3 s. The robot obeys the monitor's command; the true
+// side, turned anywhere), up to four boxes, a start with its turning circle clear (the one thing the
+// monitor assumes when switched on, start_turning_radius), and a sequence of requests in any direction
+// (backward included) at any speed up to the limits, each held 0.2-3 s. The robot obeys the monitor's command; the true
 // clearance of the footprint to every wall and box must stay >= 5 cm in every run. The seeds of the
 // runs that fail are printed, so one can be replayed alone (PICOPILOT_PROPERTY_SEED=N).
 #include <catch2/catch.hpp>
@@ -43,10 +43,18 @@ double distance_to_walls(Vec2 p, const std::vector<Segment>& walls) {
   return best;
 }
 
+// The monitor as it runs: min_clearance as config/picopilot.yaml ships it (5 cm + 1 cm of laser noise).
+SafetyParams shipped_params() {
+  SafetyParams p;
+  p.min_clearance = 0.06;
+  return p;
+}
+
 PropertyRun run_once(uint64_t seed) {
   std::mt19937_64 rng(seed);
   auto uniform = [&rng](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
-  World w;
+  World w(shipped_params());
+  const double start_clear = start_turning_radius(w.params);
   const double room_x = uniform(3.0, 6.0), room_y = uniform(3.0, 6.0), room_theta = uniform(-M_PI, M_PI);
   w.walls = rectangle({0.0, 0.0}, room_x, room_y, room_theta);
   const Pose2 room_pose{0.0, 0.0, room_theta};
@@ -60,7 +68,7 @@ PropertyRun run_once(uint64_t seed) {
   // A start inside the room (not inside a box) with its start disc clear.
   for (int attempt = 0; attempt < 1000; ++attempt) {
     const Vec2 p = transform(room_pose, {uniform(-room_x / 2, room_x / 2), uniform(-room_y / 2, room_y / 2)});
-    if (distance_to_walls(p, w.walls) <= w.params.start_free_radius) continue;
+    if (distance_to_walls(p, w.walls) <= start_clear) continue;
     bool inside_box = false;
     for (std::size_t s = 4; s + 3 < w.walls.size(); s += 4) {
       // Inside a convex box: on the same side of all four sides.

@@ -201,9 +201,9 @@ TEST_CASE("closer than 5 cm: away and along are allowed, toward is stopped", "[s
   }
   {
     World w = make();
-    approach(w, {-0.2, 0.0, 0.0}, 1.0);  // away backwards: blind, only as far as the start disc
-    CHECK(w.pose.x < -0.02);
-    CHECK(w.true_clearance() > 0.05);
+    approach(w, {-0.2, 0.0, 0.0}, 1.0);  // away backwards: blind and never seen there, so refused
+    CHECK(w.pose.x > -0.005);
+    CHECK(w.max_speed_seen < 0.01);
   }
   // Inside the margin the monitor compares noisy points with the noisy nearest one, so the true clearance
   // may shrink by a few mm of the +-1 cm noise (then it settles; it does not creep on): bound it by the noise.
