@@ -19,14 +19,24 @@ constexpr double kZeroCommand = 1e-6;  // below this (m/s or rad/s) an output is
 constexpr std::size_t kMaxBlindPoints = 4096;  // remembered returns and unseen cells behind, per step
 constexpr double kMemoryCell = 0.02;           // m: the memory's cells (SeenSpaceConfig, ScanMemoryConfig)
 
-// The memory of returns: one point per 2 cm, kept while within 2 m (what can come within reach while
-// the laser is turned away), for a minute unless the laser sees past it.
+// The memory of returns: one point per 2 cm, kept while within 1.5 m (what can come within reach while
+// the laser is turned away), for a minute unless the laser sees past it. 2048 points are 41 m of wall.
 sensing::ScanMemoryConfig returns_memory_config() noexcept {
   sensing::ScanMemoryConfig c;
-  c.capacity = 4096;
+  c.capacity = 2048;
   c.cell = kMemoryCell;
-  c.radius = 2.0;
+  c.radius = 1.5;
   c.max_age_s = 60.0;
+  return c;
+}
+
+// The seen cells: beams mark up to 1 m (backing up goes at most 0.2 m/s; farther space is seen again
+// on the way, or the body has been there).
+SeenSpaceConfig seen_space_config() noexcept {
+  SeenSpaceConfig c;
+  c.cell = kMemoryCell;
+  c.side = 128;  // 2.56 m: twice the ray radius and more
+  c.ray_radius = 1.0;
   return c;
 }
 
@@ -60,7 +70,7 @@ double start_turning_radius(const SafetyParams& p) noexcept {
 SafetyMonitor::SafetyMonitor(const SafetyParams& params)
     : params_(params),
       seen_returns_(returns_memory_config()),
-      seen_space_(SeenSpaceConfig{kMemoryCell}),
+      seen_space_(seen_space_config()),
       scan_points_(msgs::LaserScan::kMaxBeams),
       memory_points_(kMaxBlindPoints),
       scratch_points_(msgs::LaserScan::kMaxBeams + kMaxBlindPoints),
@@ -249,7 +259,7 @@ SafeScale SafetyMonitor::sweep(const Twist& command, const Pose2& start, const S
   return seen;
 }
 
-void SafetyMonitor::absorb_pending_scan() noexcept {
+void SafetyMonitor::remember() noexcept {
   if (!scan_pending_ || odometry_.empty()) return;
   Pose2 at_scan;
   const int64_t stamp = pending_scan_.header.stamp_ns;
@@ -356,7 +366,6 @@ msgs::BaseCommand SafetyMonitor::step(int64_t now, msgs::SafetyStatus& status) n
 
   const uint32_t faults = evaluate_faults(now);
   const bool stop = (faults & kFaultMask) != 0;
-  absorb_pending_scan();
   Twist request{};
   if (have_request_ && request_valid_) request = {request_.vx, request_.vy, request_.w};
 

@@ -49,6 +49,13 @@ class SafetyMonitor {
   // why, in status. Call it every cycle and after each new scan or request.
   msgs::BaseCommand step(int64_t now_ns, msgs::SafetyStatus& status) noexcept;
 
+  // Takes what the latest good scan showed into the memory of the blind side, once odometry says where
+  // it was taken. Call it after the command of step() is on its way: it costs more than the decision
+  // (a grid traversal of the beams, the memory's contradiction test), and the decision does not need
+  // it at once (the scan's own points are in the sweep). Without it the memory stays empty: then the
+  // robot backs up only where its own body has been.
+  void remember() noexcept;
+
   // Forgets latched faults (an operator's reset); they come back at once if their cause persists.
   void clear_latched() noexcept { latched_ = 0; }
 
@@ -81,9 +88,8 @@ class SafetyMonitor {
   Twist limit_acceleration(const Twist& target, double dt, bool fault, uint32_t& limits) const noexcept;
   Twist limit_clearance(const Twist& command, int64_t now_ns, uint32_t& limits, double& clearance) noexcept;
   SafeScale sweep(const Twist& command, const Pose2& start, const StopModel& stop) noexcept;
-  // The blind side: absorbs the latest good scan into the memory once odometry covers its stamp, and
-  // gathers the remembered returns and the unseen cells behind the robot into the sweep's point sets.
-  void absorb_pending_scan() noexcept;
+  // The blind side: gathers the remembered returns and the unseen cells behind the robot into the
+  // sweep's point sets.
   void gather_obstacles(const Pose2& start, double reach) noexcept;
 
   SafetyParams params_;

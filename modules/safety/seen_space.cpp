@@ -89,11 +89,11 @@ void SeenSpace::mark_scan(const Pose2& pose, const msgs::LaserScan& scan) noexce
 
 void SeenSpace::mark_footprint(const Footprint& fp, const Pose2& pose) noexcept {
   const double reach = circumradius(fp);
-  const Pose2 inv = inverse(pose);
-  const double c = config_.cell;
+  const double c = config_.cell, cs = std::cos(pose.theta), sn = std::sin(pose.theta);
   for (int32_t iy = index_of(pose.y - reach), y_end = index_of(pose.y + reach); iy <= y_end; ++iy) {
     for (int32_t ix = index_of(pose.x - reach), x_end = index_of(pose.x + reach); ix <= x_end; ++ix) {
-      const Vec2 q = transform(inv, {(ix + 0.5) * c, (iy + 0.5) * c});
+      const double dx = (ix + 0.5) * c - pose.x, dy = (iy + 0.5) * c - pose.y;
+      const Vec2 q{cs * dx + sn * dy, -sn * dx + cs * dy};
       if (q.x >= fp.x_min && q.x <= fp.x_max && q.y >= fp.y_min && q.y <= fp.y_max) mark(ix, iy);
     }
   }
@@ -102,14 +102,16 @@ void SeenSpace::mark_footprint(const Footprint& fp, const Pose2& pose) noexcept 
 uint32_t SeenSpace::append_unseen(const Pose2& pose, double radius, double min_bearing, Vec2* out,
                                   uint32_t* count, uint32_t max) const noexcept {
   const uint32_t start = *count;
-  const Pose2 inv = inverse(pose);
-  const double c = config_.cell;
+  const double c = config_.cell, cs = std::cos(pose.theta), sn = std::sin(pose.theta);
+  // Beyond min_bearing means q.x < 0 and |q.y| < -q.x tan(pi - min_bearing): no atan2 per cell.
+  const double slope = std::tan(M_PI - std::clamp(min_bearing, M_PI / 2 + 1e-6, M_PI));
   for (int32_t iy = index_of(pose.y - radius), y_end = index_of(pose.y + radius); iy <= y_end; ++iy) {
     for (int32_t ix = index_of(pose.x - radius), x_end = index_of(pose.x + radius); ix <= x_end; ++ix) {
       if (*count >= max) return *count - start;
       if (seen_index(ix, iy)) continue;
-      const Vec2 q = transform(inv, {(ix + 0.5) * c, (iy + 0.5) * c});
-      if (norm(q) > radius || std::fabs(std::atan2(q.y, q.x)) <= min_bearing) continue;
+      const double dx = (ix + 0.5) * c - pose.x, dy = (iy + 0.5) * c - pose.y;
+      const Vec2 q{cs * dx + sn * dy, -sn * dx + cs * dy};
+      if (q.x >= 0.0 || std::fabs(q.y) >= -q.x * slope || q.x * q.x + q.y * q.y > radius * radius) continue;
       out[(*count)++] = q;
     }
   }

@@ -38,7 +38,7 @@ class SeenSpace {
   bool seen(Vec2 p) const noexcept;
 
   // Appends to out[*count..max) the centres (robot frame of `pose`) of the unseen cells whose centres
-  // lie within radius of the robot and at |bearing| > min_bearing. Returns how many were added.
+  // lie within radius of the robot and at |bearing| > min_bearing (> pi/2). Returns how many were added.
   uint32_t append_unseen(const Pose2& pose, double radius, double min_bearing, Vec2* out, uint32_t* count,
                          uint32_t max) const noexcept;
 

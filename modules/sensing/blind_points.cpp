@@ -10,12 +10,15 @@ uint32_t append_blind_points(const Pose2& pose, const BlindSector& sector, const
                              uint32_t n_segments, const Vec2* map_points, uint32_t n_points, Vec2* out,
                              uint32_t* count, uint32_t max) noexcept {
   const uint32_t start = *count;
-  const Pose2 inv = inverse(pose);
   const Vec2 c = position(pose);
+  const double cs = std::cos(pose.theta), sn = std::sin(pose.theta);
+  const double r2 = sector.radius * sector.radius;
   auto add = [&](Vec2 map_point) {
     if (*count >= max) return;
-    const Vec2 q = transform(inv, map_point);
-    if (norm(q) > sector.radius || std::fabs(std::atan2(q.y, q.x)) <= sector.min_bearing) return;
+    const double dx = map_point.x - c.x, dy = map_point.y - c.y;
+    if (dx * dx + dy * dy > r2) return;  // the cheap test first: most points are far
+    const Vec2 q{cs * dx + sn * dy, -sn * dx + cs * dy};
+    if (std::fabs(std::atan2(q.y, q.x)) <= sector.min_bearing) return;
     out[(*count)++] = q;
   };
   for (uint32_t i = 0; i < n_segments && *count < max; ++i) {

@@ -31,15 +31,17 @@ uint32_t ScanMemory::slot_of(Vec2 p) const noexcept {
 void ScanMemory::update(const Pose2& pose, const msgs::LaserScan& scan, double now_s) noexcept {
   const uint32_t n = std::min<uint32_t>(scan.count, msgs::LaserScan::kMaxBeams);
   if (n == 0 || !(scan.angle_increment > 0.0)) return;
-  const Pose2 inv = inverse(pose);
   const double a_min = scan.angle_min, a_max = scan.angle_min + (n - 1) * scan.angle_increment;
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double r2_max = config_.radius * config_.radius;
   // 1. Keep what the scan does not contradict (and is recent and near).
   uint32_t kept = 0;
   for (uint32_t i = 0; i < count_; ++i) {
     const Vec2 p = pts_[i];
-    const Vec2 q = transform(inv, p);
+    const double dx = p.x - pose.x, dy = p.y - pose.y;
+    if (dx * dx + dy * dy > r2_max || now_s - stamps_[i] > config_.max_age_s) continue;
+    const Vec2 q{c * dx + s * dy, -s * dx + c * dy};  // in the laser's frame
     const double r = norm(q);
-    if (r > config_.radius || now_s - stamps_[i] > config_.max_age_s) continue;
     const double bearing = std::atan2(q.y, q.x);
     if (bearing >= a_min && bearing <= a_max) {
       const int b = static_cast<int>(std::lround((bearing - a_min) / scan.angle_increment));
