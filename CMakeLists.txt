@@ -2,6 +2,7 @@
 # Layout: rt/ is the runtime, modules/<name>/ one library per module, tests/ and perf/ beside them.
 cmake_minimum_required(VERSION 3.16)
 project(picopilot VERSION 0.1.0 LANGUAGES CXX)
+include(cmake/version.cmake)  # PICOPILOT_VERSION (with the suffix) and PICOPILOT_GIT_COMMIT
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

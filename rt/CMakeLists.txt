@@ -1,6 +1,9 @@
 # rt: the runtime (clocks, tasks, executors, histograms, logging, health) and the iceoryx bus.
 # The only place with threads, iceoryx and systemd; modules stay plain C++.
+# version.cpp is written at configure time (cmake/version.cmake); only it changes with the version.
+configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(picopilot_rt
+  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
   bus.cpp
   clock.cpp
   health.cpp

@@ -3,6 +3,8 @@
 
 #include <cstdio>
 
+#include "rt/version.hpp"
+
 namespace pp::rt {
 
 namespace {
@@ -42,7 +44,7 @@ void HealthPublisher::step(Nanos now) noexcept {
 
 void print_health_table(std::ostream& out, const std::vector<const Task*>& tasks, bool degraded) {
   char line[256];
-  out << "health (" << (degraded ? "DEGRADED: no real-time scheduling" : "scheduling as requested")
+  out << "health (" << version_line() << "; " << (degraded ? "DEGRADED: no real-time scheduling" : "scheduling as requested")
       << "; times in microseconds)\n";
   std::snprintf(line, sizeof line, "%-16s %4s %-8s %9s %6s %7s %8s %8s %8s %8s %8s %8s\n", "task",
                 "prio", "sched", "cycles", "misses", "skipped", "wake50", "wake99", "wakemax",

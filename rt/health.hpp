@@ -28,7 +28,7 @@ class HealthPublisher final : public Task {
 };
 
 // name, prio, sched, cycles, misses, skipped, wake p50/p99/max, exec p50/p99/max (microseconds).
-// `degraded`: the executor's state, shown in the header line.
+// The header line names the version (version_line()) and `degraded`, the executor's state.
 void print_health_table(std::ostream& out, const std::vector<const Task*>& tasks, bool degraded);
 // One line: time, and per task cycles/misses/skips and exec p99, for a periodic status print.
 std::string health_line(const std::vector<const Task*>& tasks, Nanos now, bool degraded);

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <map>
 
+#include "rt/version.hpp"
+
 namespace pp::app {
 
 namespace {
@@ -59,7 +61,7 @@ void print_general_help() {
   std::printf("  %-12s %s\n", "help", "this help, or help on one subcommand");
   std::printf("\nOptions of every subcommand:\n");
   print_options(common_options());
-  std::printf("  %-22s %s\n", "--version", "print the version and exit");
+  std::printf("  %-22s %s\n", "--version", "print the version and the git commit built from, and exit");
   std::printf(
       "\nExit status: 0 success, 1 failure while running (for example the bus could not start),\n"
       "2 bad command line or configuration.\n");
@@ -147,7 +149,7 @@ const std::vector<OptionSpec>& common_options() {
 int run_cli(int argc, char** argv) {
   std::vector<std::string> words(argv + 1, argv + argc);
   if (!words.empty() && (words[0] == "--version")) {
-    std::printf("picopilot 0.1.0\n");
+    std::printf("%s\n", rt::version_line().c_str());
     return kExitOk;
   }
   if (!words.empty() && words[0] == "help") {

@@ -33,6 +33,7 @@
 #include "rt/executor.hpp"
 #include "rt/health.hpp"
 #include "rt/service_notify.hpp"
+#include "rt/version.hpp"
 
 namespace pp::system {
 namespace {
@@ -318,7 +319,8 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
       if (!ready && liveness.all_started()) {
         ready = true;
         rt::notify_ready();
-        rt::notify_status("running " + title_of(scenario));
+        // systemctl status names the build that runs (the later lines are the mission's decisions).
+        rt::notify_status(rt::version_line() + ": running " + title_of(scenario));
       }
       if (ready) rt::notify_watchdog_if_alive(liveness, rt::monotonic_now());
       if (watch(t)) break;

@@ -30,7 +30,8 @@ picopilot_cli_test(stray_argument 2 "unexpected argument 'now'" ARGS demo now)
 picopilot_cli_test(bad_config 2 "bad_speed.yaml:3: key 'robot.max_speed' must be a number in \\[0, 0.5\\], got 'fast'"
                    ARGS --config tests/config/bad_speed.yaml)
 picopilot_cli_test(missing_config 2 "nope.yaml: cannot read the file" ARGS --config nope.yaml)
-picopilot_cli_test(version 0 "picopilot 0.1.0" ARGS --version)
+string(REPLACE "+" "\\+" version_regex "${PICOPILOT_VERSION}")
+picopilot_cli_test(version 0 "picopilot ${version_regex} \\(git [0-9a-z.+-]+\\)" ARGS --version)
 picopilot_cli_test(demo_lockstep 0 "t=1.0s.*t=2.0s.*demo_scan +80 lockstep +61 +0 +0.*scans 61 published, 61 received, 0 missed"
                    ARGS demo --lockstep --duration 2 ROUDI)
 picopilot_cli_test(demo_realtime 0 "health \\(.*demo_scan.*demo_fast.*demo_consume.*health.*0 missed"
