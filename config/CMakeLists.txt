@@ -1,13 +1,20 @@
 # config: what `cmake --install` puts on the robot computer besides the executable: the
-# configuration (<etc>/picopilot), the maps and scenarios (<prefix>/share/picopilot) and the systemd
-# units (<prefix>/lib/systemd/system, on systemd's search path for /usr and /usr/local). <etc> is
-# /etc for the prefix /usr, <prefix>/etc otherwise (GNUInstallDirs' rule). The units are written at
-# install time, so they name the prefix actually installed to (also with --prefix).
+# configuration (<etc>/picopilot), the maps and scenarios (<prefix>/share/picopilot), the systemd
+# units. <etc> is /etc for the prefix /usr, <prefix>/etc
+# otherwise, and the units go to /lib/systemd/system for /usr, <prefix>/lib/systemd/system
+# otherwise (install_layout.cmake). Both are decided at install time, so they follow --prefix.
 include(GNUInstallDirs)
 find_program(IOX_ROUDI iox-roudi PATHS /usr/bin REQUIRED)
 
-install(FILES picopilot.yaml roudi.toml ros.env picopilot.rviz DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/picopilot)
-install(DIRECTORY robots DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/picopilot)
+# The configuration files, relative to this folder; robots/ is installed whole. The package marks
+# every one as a conffile (PICOPILOT_CONFFILES, relative to <etc>/picopilot).
+set(config_files picopilot.yaml roudi.toml ros.env picopilot.rviz)
+file(GLOB robot_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS robots/*)
+set(PICOPILOT_CONFFILES ${config_files} ${robot_files} PARENT_SCOPE)
+
+install(CODE "set(PICOPILOT_CONFIG_SOURCES \"${CMAKE_CURRENT_SOURCE_DIR}\")
+              set(PICOPILOT_CONFIG_FILES \"${config_files}\")")
+install(SCRIPT install_config.cmake)
 install(DIRECTORY ${PICOPILOT_SOURCE_DIR}/maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/picopilot/maps
         PATTERN tools EXCLUDE)
 install(FILES ${PICOPILOT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

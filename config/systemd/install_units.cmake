@@ -1,15 +1,10 @@
 # Runs at install time (install(SCRIPT) in config/CMakeLists.txt): writes the systemd units for the
-# prefix being installed to, honouring DESTDIR.
-set(prefix "${CMAKE_INSTALL_PREFIX}")
+# prefix being installed to (../install_layout.cmake), honouring DESTDIR.
+include("${PICOPILOT_UNIT_SOURCES}/../install_layout.cmake")
 set(CMAKE_INSTALL_FULL_BINDIR "${prefix}/bin")
-if(prefix STREQUAL "/usr")
-  set(PICOPILOT_CONFIG_DIR "/etc/picopilot")
-else()
-  set(PICOPILOT_CONFIG_DIR "${prefix}/etc/picopilot")
-endif()
 set(PICOPILOT_DOC_DIR "${prefix}/share/doc/picopilot")
 set(PICOPILOT_SCENARIO "${prefix}/share/picopilot/maps/scenarios/hospital_demo.yaml")
-set(unit_dir "$ENV{DESTDIR}${prefix}/lib/systemd/system")
+set(unit_dir "$ENV{DESTDIR}${PICOPILOT_UNIT_DIR}")
 
 file(GLOB units "${PICOPILOT_UNIT_SOURCES}/*.service.in")
 foreach(unit_in ${units})
