@@ -1,6 +1,6 @@
 # config: what `cmake --install` puts on the robot computer besides the executable: the
 # configuration (<etc>/picopilot), the maps and scenarios (<prefix>/share/picopilot), the systemd
-# units. <etc> is /etc for the prefix /usr, <prefix>/etc
+# units and the service user (sysusers.d). <etc> is /etc for the prefix /usr, <prefix>/etc
 # otherwise, and the units go to /lib/systemd/system for /usr, <prefix>/lib/systemd/system
 # otherwise (install_layout.cmake). Both are decided at install time, so they follow --prefix.
 include(GNUInstallDirs)
@@ -18,6 +18,7 @@ install(SCRIPT install_config.cmake)
 install(DIRECTORY ${PICOPILOT_SOURCE_DIR}/maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/picopilot/maps
         PATTERN tools EXCLUDE)
 install(FILES ${PICOPILOT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES picopilot.sysusers DESTINATION lib/sysusers.d RENAME picopilot.conf)
 install(CODE "set(PICOPILOT_UNIT_SOURCES \"${CMAKE_CURRENT_SOURCE_DIR}/systemd\")
               set(IOX_ROUDI \"${IOX_ROUDI}\")")
 install(SCRIPT systemd/install_units.cmake)
