@@ -43,3 +43,4 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 add_subdirectory(perf)
+include(cmake/packaging.cmake)  # cpack -G DEB: picopilot_VERSION_ARCH.deb
