@@ -96,7 +96,7 @@ for d in iceoryx libyaml-cpp libopencv libroscpp; do
 done
 
 step "lintian"
-lintian --fail-on error --info "$deb1" > "$work/lintian.txt" 2>&1
+lintian --fail-on error --display-info "$deb1" > "$work/lintian.txt" 2>&1
 lintian_rc=$?
 cat "$work/lintian.txt"
 echo "lintian: $(grep -c '^E:' "$work/lintian.txt") errors, $(grep -c '^W:' "$work/lintian.txt") warnings, $(grep -c '^I:' "$work/lintian.txt") info"
@@ -164,7 +164,7 @@ lock=${PICOPILOT_ROUDI_LOCK:-}
 run_rc=$?
 tail -25 "$work/run.log"
 [ $run_rc -eq 0 ] || fail "$exec_start --lockstep: exit $run_rc"
-grep -q "mission succeeded" "$work/run.log" || fail "the hospital demo did not succeed"
+grep -q "^hospital: SUCCESS" "$work/run.log" || fail "the hospital demo did not succeed (no 'hospital: SUCCESS')"
 grep -q "^health (picopilot $version (git " "$work/run.log" || fail "the health table does not name the version"
 
 step "rebuild as $version$suffix (incremental) and upgrade over the edited configuration"
@@ -197,6 +197,6 @@ for f in $(dpkg-deb -c "$deb2" | awk '{print $6}' | sed 's|^\.||'); do
 done
 for f in /etc/picopilot /var/lib/picopilot /var/lib/picopilot-ros; do [ -e "$f" ] && left="$left $f"; done
 [ -z "$left" ] || fail "left after the purge:$left"
-getent passwd picopilot > /dev/null && echo "after the purge: the system user and group picopilot stay (Debian policy 9.2); this test removes them"
+getent passwd picopilot > /dev/null && echo "after the purge: the system user and group picopilot stay (Debian leaves system users); this test removes them"
 echo "PASS: built, lintian clean of errors, installed, ran, upgraded keeping the edit, removed, purged"
 exit 0
