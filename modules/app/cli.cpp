@@ -52,7 +52,8 @@ void print_general_help() {
       "picopilot: real-time multithreaded controller for the PICO robot (TU/e Mobile Robot "
       "Control)\n\n"
       "Usage: picopilot [SUBCOMMAND] [OPTIONS]\n"
-      "       picopilot SUBCOMMAND --help    (or: picopilot help SUBCOMMAND)\n\n"
+      "       picopilot SUBCOMMAND --help    (or: picopilot help SUBCOMMAND)\n"
+      "       picopilot --version            the version and the git commit it was built from\n\n"
       "Subcommands:\n");
   const Command* def = default_command();
   for (const Command* c : sorted_commands()) {
@@ -61,7 +62,6 @@ void print_general_help() {
   std::printf("  %-12s %s\n", "help", "this help, or help on one subcommand");
   std::printf("\nOptions of every subcommand:\n");
   print_options(common_options());
-  std::printf("  %-22s %s\n", "--version", "print the version and the git commit built from, and exit");
   std::printf(
       "\nExit status: 0 success, 1 failure while running (for example the bus could not start),\n"
       "2 bad command line or configuration.\n");
