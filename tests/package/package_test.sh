@@ -160,7 +160,8 @@ case "$exec_start" in "/usr/bin/picopilot hospital "*) ;; *) fail "picopilot.ser
 mkdir -p "$work/run"
 lock=${PICOPILOT_ROUDI_LOCK:-}
 # shellcheck disable=SC2086  # ExecStart is words
-(cd "$work/run" && timeout 900 ${lock:+flock "$lock"} $exec_start --lockstep) > "$work/run.log" 2>&1
+# The lock (when given) is waited for up to 30 minutes; the run itself is bounded to 15.
+(cd "$work/run" && ${lock:+flock -w 1800 "$lock"} timeout 900 $exec_start --lockstep) > "$work/run.log" 2>&1
 run_rc=$?
 tail -25 "$work/run.log"
 [ $run_rc -eq 0 ] || fail "$exec_start --lockstep: exit $run_rc"
