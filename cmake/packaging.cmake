@@ -1,9 +1,10 @@
 # packaging: `cpack -G DEB` in the build folder makes picopilot_<version>_<arch>.deb: what
 # `cmake --install` installs with the prefix /usr (so /etc/picopilot and /lib/systemd/system,
-# config/install_layout.cmake), the maintainer scripts and copyright of packaging/debian/, and the
-# conffiles list and changelog written here. The version is PICOPILOT_VERSION (cmake/version.cmake).
-# Dependencies: the runtime libraries dpkg-shlibdeps finds in the executable and the library, and
-# the programs the units run. README "Deployment" tells how to install it.
+# config/install_layout.cmake), the maintainer scripts, triggers and copyright of packaging/debian/,
+# and the conffiles list, changelog and gzipped manual page (packaging/picopilot.1) made here.
+# The version is PICOPILOT_VERSION (cmake/version.cmake). Dependencies: the runtime libraries
+# dpkg-shlibdeps finds in the executable and the library, and the programs the units run.
+# README "Deployment" tells how to install it.
 include(GNUInstallDirs)
 set(PICOPILOT_MAINTAINER "picopilot maintainers <maintainers@users.noreply.picopilot.example>"
     CACHE STRING "the package's Maintainer field and changelog signature (Name <address>)")
