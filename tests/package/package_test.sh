@@ -129,7 +129,11 @@ cat > "$fake/deb-systemd-invoke" << 'FAKE'
 echo "invoke $*" >> "$(dirname "$0")/calls"
 FAKE
 chmod +x "$fake/systemctl" "$fake/deb-systemd-invoke"
-order() { grep '^invoke' "$fake/calls" | sed 's/^invoke //; s/picopilot-//; s/\.service//' | tr '\n' ',' ; }
+# The stops and starts, through either stand-in, in order: "stop controller,stop safety,...".
+order() {
+  grep -E '^(invoke|systemctl) (start|stop) ' "$fake/calls" |
+    sed 's/^[a-z]* //; s/picopilot-//; s/\.service//' | tr '\n' ','
+}
 : > "$fake/calls"
 FAKE_ACTIVE="picopilot-roudi.service picopilot-safety.service picopilot-controller.service" \
   PICOPILOT_PACKAGE_TEST_BIN=$fake sh "$work/control1/postinst" configure 0.0.1 > /dev/null ||
@@ -143,7 +147,7 @@ FAKE_ACTIVE="" PICOPILOT_PACKAGE_TEST_BIN=$fake sh "$work/control1/postinst" con
 [ -z "$(order)" ] || fail "postinst started units that were not running: $(order)"
 : > "$fake/calls"
 FAKE_ACTIVE="" PICOPILOT_PACKAGE_TEST_BIN=$fake sh "$work/control1/postinst" configure "" > /dev/null
-grep -q "is-active\|^invoke" "$fake/calls" && fail "a first install looked at or started units: $(cat "$fake/calls")"
+grep -q "is-active\|^invoke\|start" "$fake/calls" && fail "a first install looked at or started units: $(cat "$fake/calls")"
 : > "$fake/calls"
 PICOPILOT_PACKAGE_TEST_BIN=$fake sh "$work/control1/prerm" remove || fail "prerm remove with stand-ins"
 got=$(order)
