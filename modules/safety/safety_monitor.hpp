@@ -29,7 +29,7 @@ namespace pp::safety {
 // Behind the robot the monitor goes by memory; what it has never seen there only stops backing up.
 // Turning sweeps the rear corners over the turning circle, into space the laser may never have seen
 // when the robot was just switched on: the robot must be placed with this disc clear (turning circle,
-// min_clearance and memory_margin: 0.36 m with the shipped 0.06 m). Later that space has been seen on
+// min_clearance and memory_margin: 0.30 m with the shipped 0.06 m). Later that space has been seen on
 // the way (or the body was there), and what was seen in it is remembered.
 double start_turning_radius(const SafetyParams& params) noexcept;
 
