@@ -60,14 +60,16 @@ TEST_CASE("a missing cyclictest leaves our thread's figures and a note naming th
         s.notes.end());
 }
 
-TEST_CASE("the safety cycle measures step and reaction for each of its four scenes") {
+TEST_CASE("the safety cycle measures step and reaction and remember() in each of its four scenes") {
   ModuleOptions o;
   o.samples = 10;  // 100 cycles per scene
   const Section s = run_safety_cycle(o);
-  REQUIRE(s.series.size() == 8);
-  const char* keys[] = {"open_room_step",  "open_room_reaction",  "corridor_step",      "corridor_reaction",
-                        "wall_ahead_step", "wall_ahead_reaction", "blocked_curve_step", "blocked_curve_reaction"};
-  for (std::size_t i = 0; i < 8; ++i) {
+  REQUIRE(s.series.size() == 12);
+  const char* keys[] = {"open_room_step",     "open_room_reaction",     "open_room_remember",
+                        "corridor_step",      "corridor_reaction",      "corridor_remember",
+                        "wall_ahead_step",    "wall_ahead_reaction",    "wall_ahead_remember",
+                        "blocked_curve_step", "blocked_curve_reaction", "blocked_curve_remember"};
+  for (std::size_t i = 0; i < 12; ++i) {
     CHECK(s.series[i].key == keys[i]);
     CHECK(s.series[i].summary.n == 100);
   }
