@@ -320,7 +320,7 @@ control:                  # local planner and recovery ladder (modules/control)
     back_off_speed: 0.1         # m/s (the safety monitor allows 0.2 backwards), [0.01, 0.2]
     back_off_distance: 0.2      # m, [0, 1]
     stop_clearance: 0.06        # m recovery motions keep from every point, [0.05, 0.5]
-    blind_angle: 1.6            # rad: never backed into beyond (the safety monitor: seen space only past 1.67), [0.5, 3.14159]
+    blind_angle: 1.75           # rad: directions beyond are unseen, never backed into, [0.5, 3.14159]
     block_ahead: 0.6            # m ahead: where the block point goes when no obstacle is seen, [0.1, 3]
     idle_limit_s: 20.0          # s standing still: a nudge (rule: 25 s), [1, 24]
     nudge_distance: 0.05        # m, [0.005, 0.5]

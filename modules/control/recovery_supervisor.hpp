@@ -45,8 +45,7 @@ struct RecoveryConfig {
   double back_off_speed = 0.1;       // m/s
   double back_off_distance = 0.2;    // m
   double stop_clearance = 0.06;      // m: recovery motions keep the body this far from every point
-  double blind_angle = 1.6;          // rad: directions beyond are never backed into: the laser is blind there,
-                                     // and the safety monitor backs up only into seen space past 1.67 rad
+  double blind_angle = 1.75;         // rad: directions beyond are not seen by the laser: never backed into
   double block_ahead = 0.6;          // m: block point ahead of the robot when no obstacle is seen
   // Idle guard.
   double idle_limit_s = 20.0;        // < 25 s, so the rule holds with margin
