@@ -1,6 +1,6 @@
 // The safety monitor's cycle with full 1000-beam scans: step() alone, and on_scan() + step(), the
-// reaction from a scan's arrival to the gated command, then remember() (the blind side's memory, after
-// the command). A new scan every cycle (the worst case).
+// reaction from a scan's arrival to the gated command (which includes remember(), the blind side's
+// memory taking the scan, also timed alone). A new scan every cycle (the worst case).
 // The robot stays at the origin (the scans do not follow its output): each step sees the same scene.
 #include <algorithm>
 #include <chrono>
@@ -65,21 +65,21 @@ void run_scene(const Scene& sc, std::size_t iterations, Section& out) {
     const auto t0 = Clock::now();
     monitor.on_scan(scan);
     const auto t1 = Clock::now();
-    const msgs::BaseCommand cmd = monitor.step(now, status);
+    monitor.remember();  // what step() does first, timed alone
     const auto t2 = Clock::now();
-    monitor.remember();
+    const msgs::BaseCommand cmd = monitor.step(now, status);
     const auto t3 = Clock::now();
     checksum += cmd.vx + cmd.w;
     if (i < warmup) continue;
-    step_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
-    reaction_us.push_back(std::chrono::duration<double, std::micro>(t2 - t0).count());
-    remember_us.push_back(std::chrono::duration<double, std::micro>(t3 - t2).count());
+    step_us.push_back(std::chrono::duration<double, std::micro>(t3 - t2).count());
+    reaction_us.push_back(std::chrono::duration<double, std::micro>(t3 - t0).count());
+    remember_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
   }
   const std::string key = sc.key;
   out.series.push_back(make_series(key + "_step", std::string("safety step(), ") + sc.name, std::move(step_us)));
   out.series.push_back(
       make_series(key + "_reaction", std::string("safety scan -> command, ") + sc.name, std::move(reaction_us)));
-  out.series.push_back(make_series(key + "_remember", std::string("safety remember() (after the command), ") + sc.name,
+  out.series.push_back(make_series(key + "_remember", std::string("safety remember() (part of the reaction), ") + sc.name,
                                    std::move(remember_us)));
   out.info[key] = {{"state", static_cast<int>(status.state)},
                    {"reason", static_cast<int>(status.reason)},

@@ -32,7 +32,6 @@ void SafetyNode::step(rt::Nanos now) noexcept {
   command_pub_.publish(command);
   status_.header.stamp_ns = now;
   status_pub_.publish(status_);
-  monitor_.remember();  // after the command is out: the memory is not on the reflex path
 }
 
 }  // namespace pp::nodes

@@ -19,24 +19,24 @@ constexpr double kZeroCommand = 1e-6;  // below this (m/s or rad/s) an output is
 constexpr std::size_t kMaxBlindPoints = 4096;  // remembered returns and unseen cells behind, per step
 constexpr double kMemoryCell = 0.02;           // m: the memory's cells (SeenSpaceConfig, ScanMemoryConfig)
 
-// The memory of returns: one point per 2 cm, kept while within 1.5 m (what can come within reach while
-// the laser is turned away), for a minute unless the laser sees past it. 2048 points are 41 m of wall.
+// The memory of returns: one point per 2 cm, kept while within 2 m (what can come within reach while
+// the laser is turned away), for a minute unless the laser sees past it. 4096 points are 82 m of wall.
 sensing::ScanMemoryConfig returns_memory_config() noexcept {
   sensing::ScanMemoryConfig c;
-  c.capacity = 2048;
+  c.capacity = 4096;
   c.cell = kMemoryCell;
-  c.radius = 1.5;
+  c.radius = 2.0;
   c.max_age_s = 60.0;
   return c;
 }
 
-// The seen cells: beams mark up to 1 m (backing up goes at most 0.2 m/s; farther space is seen again
-// on the way, or the body has been there).
+// The seen cells: beams mark up to 1.5 m (farther space is seen again on the way, or the body has
+// been there).
 SeenSpaceConfig seen_space_config() noexcept {
   SeenSpaceConfig c;
   c.cell = kMemoryCell;
-  c.side = 128;  // 2.56 m: twice the ray radius and more
-  c.ray_radius = 1.0;
+  c.side = 192;  // 3.84 m: twice the ray radius and more
+  c.ray_radius = 1.5;
   return c;
 }
 
@@ -366,6 +366,7 @@ msgs::BaseCommand SafetyMonitor::step(int64_t now, msgs::SafetyStatus& status) n
 
   const uint32_t faults = evaluate_faults(now);
   const bool stop = (faults & kFaultMask) != 0;
+  remember();  // the memory takes the newest scan before the decision
   Twist request{};
   if (have_request_ && request_valid_) request = {request_.vx, request_.vy, request_.w};
 

@@ -50,10 +50,8 @@ class SafetyMonitor {
   msgs::BaseCommand step(int64_t now_ns, msgs::SafetyStatus& status) noexcept;
 
   // Takes what the latest good scan showed into the memory of the blind side, once odometry says where
-  // it was taken. Call it after the command of step() is on its way: it costs more than the decision
-  // (a grid traversal of the beams, the memory's contradiction test), and the decision does not need
-  // it at once (the scan's own points are in the sweep). Without it the memory stays empty: then the
-  // robot backs up only where its own body has been.
+  // it was taken (a grid traversal of the beams, the memory's contradiction test). step() calls it
+  // first; it is public so that the benchmark can time it alone.
   void remember() noexcept;
 
   // Forgets latched faults (an operator's reset); they come back at once if their cause persists.

@@ -189,7 +189,6 @@ struct World {
   void step_monitor() {
     const double before = speed();
     command = monitor.step(now, status);
-    monitor.remember();
     velocity = {command.vx, command.vy, command.w};
     if (last_step_ns >= 0 && now > last_step_ns) {
       max_decel = std::max(max_decel, (before - speed()) / ((now - last_step_ns) * 1e-9));
