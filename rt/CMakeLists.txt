@@ -10,6 +10,7 @@ add_library(picopilot_rt
   histogram.cpp
   lockstep_executor.cpp
   log.cpp
+  owner_gate.cpp
   realtime_executor.cpp
   service_notify.cpp
   task.cpp

@@ -3,6 +3,8 @@
 // or external (connects to an iox-roudi started with config/roudi.toml). Latest-value topics keep
 // the newest sample (publisher history 1); queued topics deliver every sample in order.
 // Real-time paths: publish, publish_in_place, update, drain, latest, age never allocate or block.
+// Every sample names its publisher (Origin): a subscriber can take samples from one publisher only
+// and refuse the rest, so a stray program on the bus cannot feed the safety monitor or the base.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "core/result.hpp"
+#include "iceoryx_posh/mepoo/chunk_header.hpp"
 #include "iceoryx_posh/popo/publisher.hpp"
 #include "iceoryx_posh/popo/untyped_subscriber.hpp"
 #include "iceoryx_posh/popo/wait_set.hpp"
@@ -76,6 +79,11 @@ class Bus {
 
 using WaitSet = iox::popo::WaitSet<>;
 
+// Who published a sample: the publishing port's id, unique on the bus (iceoryx's UniquePortId,
+// which RouDi hands out and writes into every chunk header).
+using Origin = uint64_t;
+constexpr Origin kAnyOrigin = 0;  // iceoryx's invalid port id: no publisher has it
+
 // iceoryx names a topic by three strings; ours are ("picopilot", topic name, "v1").
 iox::capro::ServiceDescription service_for(const char* topic_name);
 
@@ -126,6 +134,8 @@ class Publisher {
     return true;
   }
 
+  // What subscribers see as this publisher's Origin.
+  Origin origin() const noexcept { return static_cast<Origin>(pub_->getUid()); }
   uint64_t sequence() const noexcept { return seq_; }  // last sequence number handed out
   uint64_t failures() const noexcept { return failures_; }
   bool has_subscribers() noexcept { return pub_->hasSubscribers(); }
@@ -168,8 +178,18 @@ class SubscriberBase {
   const char* topic() const noexcept { return topic_; }
   uint64_t received() const noexcept { return received_; }  // samples taken
   uint64_t missed() const noexcept { return missed_; }      // sequence gaps: samples never seen
+  uint64_t refused() const noexcept { return refused_; }    // from a publisher not accepted
+
+  // Takes only samples published by `origin` (kAnyOrigin, the default: every sample). Any other
+  // is released unread, counted in refused() and never becomes latest().
+  void accept_only(Origin origin) noexcept { accepted_ = origin; }
 
  protected:
+  bool accepts(Origin from) noexcept {
+    if (accepted_ == kAnyOrigin || from == accepted_) return true;
+    ++refused_;
+    return false;
+  }
   void note_sequence(uint64_t seq) noexcept {
     // A sequence at or below the last one means the publisher restarted: a new stream, no gap.
     if (last_seq_ != 0 && seq > last_seq_ + 1) missed_ += seq - last_seq_ - 1;
@@ -182,6 +202,8 @@ class SubscriberBase {
   uint64_t last_seq_ = 0;
   uint64_t received_ = 0;
   uint64_t missed_ = 0;
+  uint64_t refused_ = 0;
+  Origin accepted_ = kAnyOrigin;
 };
 
 template <typename T>
@@ -224,6 +246,18 @@ class Subscriber final : public SubscriberBase {
     return n;
   }
 
+  // drain(), and on_sample(const T&, Origin) also learns who published each sample.
+  template <typename F>
+  std::size_t drain_from(F&& on_sample) noexcept {
+    std::size_t n = 0;
+    while (const T* m = take()) {
+      on_sample(*m, origin_of(m));
+      keep(m);
+      ++n;
+    }
+    return n;
+  }
+
   // The newest sample taken so far; valid until the next update()/drain(). nullptr if none.
   const T* latest() const noexcept { return latest_; }
   // now - latest()->header.stamp_ns, or kNever if no sample was taken yet.
@@ -248,12 +282,22 @@ class Subscriber final : public SubscriberBase {
     return o;
   }
 
+  static Origin origin_of(const void* payload) noexcept {
+    return static_cast<Origin>(iox::mepoo::ChunkHeader::fromUserPayload(payload)->originId());
+  }
+  // The next accepted sample (refused ones are released on the way), or nullptr.
   const T* take() noexcept {
-    auto taken = sub_->take();
-    if (taken.has_error()) return nullptr;
-    const T* m = static_cast<const T*>(taken.value());
-    note_sequence(m->header.seq);
-    return m;
+    while (true) {
+      auto taken = sub_->take();
+      if (taken.has_error()) return nullptr;
+      if (!accepts(origin_of(taken.value()))) {
+        sub_->release(taken.value());
+        continue;
+      }
+      const T* m = static_cast<const T*>(taken.value());
+      note_sequence(m->header.seq);
+      return m;
+    }
   }
   void keep(const T* m) noexcept {
     if (latest_ != nullptr) sub_->release(latest_);

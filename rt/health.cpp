@@ -46,18 +46,20 @@ void print_health_table(std::ostream& out, const std::vector<const Task*>& tasks
   char line[256];
   out << "health (" << version_line() << "; " << (degraded ? "DEGRADED: no real-time scheduling" : "scheduling as requested")
       << "; times in microseconds)\n";
-  std::snprintf(line, sizeof line, "%-16s %4s %-8s %9s %6s %7s %8s %8s %8s %8s %8s %8s\n", "task",
-                "prio", "sched", "cycles", "misses", "skipped", "wake50", "wake99", "wakemax",
-                "exec50", "exec99", "execmax");
+  std::snprintf(line, sizeof line, "%-16s %4s %-8s %9s %6s %7s %7s %8s %8s %8s %8s %8s %8s\n",
+                "task", "prio", "sched", "cycles", "misses", "skipped", "refused", "wake50", "wake99",
+                "wakemax", "exec50", "exec99", "execmax");
   out << line;
   for (const Task* t : tasks) {
     const msgs::ThreadHealth h = snapshot(*t, 0);
     std::snprintf(line, sizeof line,
-                  "%-16.16s %4d %-8s %9llu %6llu %7llu %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f\n",
+                  "%-16.16s %4d %-8s %9llu %6llu %7llu %7llu %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f\n",
                   h.name, t->spec().priority, to_string(t->stats().sched.load(kRelaxed)),
                   static_cast<unsigned long long>(h.cycles),
                   static_cast<unsigned long long>(h.deadline_misses),
-                  static_cast<unsigned long long>(h.skipped_cycles), to_micros(h.wakeup_p50_ns),
+                  static_cast<unsigned long long>(h.skipped_cycles),
+                  static_cast<unsigned long long>(t->stats().refused.load(kRelaxed)),
+                  to_micros(h.wakeup_p50_ns),
                   to_micros(h.wakeup_p99_ns), to_micros(h.wakeup_max_ns), to_micros(h.exec_p50_ns),
                   to_micros(h.exec_p99_ns), to_micros(h.exec_max_ns));
     out << line;

@@ -44,6 +44,7 @@ struct TaskStats {
   std::atomic<uint64_t> event_cycles{0};
   std::atomic<uint64_t> deadline_misses{0};
   std::atomic<uint64_t> skipped_cycles{0};
+  std::atomic<uint64_t> refused{0};  // samples refused: from a publisher this task does not obey
   std::atomic<Nanos> last_start{0};  // executor clock; the heartbeat
   std::atomic<SchedMode> sched{SchedMode::not_started};
 

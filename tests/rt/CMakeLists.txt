@@ -2,6 +2,7 @@
 picopilot_add_test(rt_core_test
   SOURCES histogram_test.cpp cycle_timer_test.cpp sim_clock_test.cpp lockstep_test.cpp
           realtime_executor_test.cpp log_test.cpp mempool_test.cpp service_notify_test.cpp
+          owner_gate_test.cpp latest_value_test.cpp
           ${PICOPILOT_SOURCE_DIR}/tests/support/fake_systemd.cpp
   LIBS picopilot_rt)
 picopilot_add_test(rt_bus_test

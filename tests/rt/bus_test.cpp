@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "bus_fixture.hpp"
 #include "msgs/all.hpp"
@@ -319,6 +321,38 @@ TEST_CASE("bus: a latest-value subscriber keeps the newest and counts the sample
   REQUIRE(late.update());
   CHECK(late.latest()->x == 5.0);
   CHECK(late.missed() == 0);
+}
+
+TEST_CASE("bus: every sample names its publisher; accept_only refuses the others unread", "[bus]") {
+  rt::Publisher<msgs::Odometry> trusted(test_bus(), kTestState);
+  rt::Publisher<msgs::Odometry> stranger(test_bus(), kTestState);
+  CHECK(trusted.origin() != rt::kAnyOrigin);
+  CHECK(trusted.origin() != stranger.origin());
+  rt::Subscriber<msgs::Odometry> all(test_bus(), kTestState, rt::QueueKind::queued, 16);
+  rt::Subscriber<msgs::Odometry> only(test_bus(), kTestState, rt::QueueKind::queued, 16);
+  only.accept_only(trusted.origin());
+  REQUIRE(rt::wait_subscribed({&all, &only}, 5000));
+
+  publish_odom(trusted, 1.0, 100);
+  publish_odom(stranger, 66.0, 200);
+  publish_odom(trusted, 2.0, 300);
+  publish_odom(stranger, 77.0, 400);
+  std::vector<std::pair<double, rt::Origin>> heard;
+  CHECK(all.drain_from([&](const msgs::Odometry& m, rt::Origin from) { heard.emplace_back(m.x, from); }) == 4);
+  REQUIRE(heard.size() == 4);
+  CHECK(heard[0] == std::make_pair(1.0, trusted.origin()));
+  CHECK(heard[1] == std::make_pair(66.0, stranger.origin()));
+  CHECK(all.refused() == 0);
+
+  std::vector<double> taken;
+  CHECK(only.drain([&](const msgs::Odometry& m) { taken.push_back(m.x); }) == 2);
+  CHECK(taken == std::vector<double>{1.0, 2.0});
+  CHECK(only.refused() == 2);
+  CHECK(only.latest()->x == 2.0);  // a refused sample never becomes the latest
+  publish_odom(stranger, 88.0, 500);
+  CHECK_FALSE(only.update());
+  CHECK(only.latest()->x == 2.0);
+  CHECK(only.refused() == 3);
 }
 
 TEST_CASE("bus: a queued subscriber delivers every sample in order, gaps counted on overflow",
