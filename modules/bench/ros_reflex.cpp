@@ -81,6 +81,7 @@ void run_ros_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2
   {
     ros_link::RosBase base(bus, *o.ros, parameters.tasks.ros_link);
     nodes::SafetyNode node(bus, spec, params);
+    nodes::bind_base(base, node);
     rt::RealtimeExecutor executor(policy);
     executor.add(node);
     executor.add(base.link_task());

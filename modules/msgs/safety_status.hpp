@@ -21,6 +21,8 @@ enum class SafetyReason : uint8_t {
   command_invalid,    // NaN/inf or absurd request
   heartbeat_missed,
   deadline_misses,
+  foreign_publisher,  // samples on base/cmd, base/scan or base/odom from a stranger, or a second
+                      // request publisher: refused (never obeyed), reported for a second
 };
 
 struct SafetyStatus {
@@ -33,6 +35,12 @@ struct SafetyStatus {
   double vy = 0.0;
   double w = 0.0;
   uint32_t active_faults = 0;   // bit i set: SafetyReason i is active
+  // Samples refused since start, by topic: base/cmd not from this monitor (the base obeys only its
+  // monitor), base/scan and base/odom not from the base, requests not from the request's owner.
+  uint32_t refused_commands = 0;
+  uint32_t refused_scans = 0;
+  uint32_t refused_odometry = 0;
+  uint32_t refused_requests = 0;
 };
 
 inline const char* to_string(SafetyState s) noexcept {
@@ -60,6 +68,7 @@ inline const char* to_string(SafetyReason r) noexcept {
     case SafetyReason::command_invalid: return "command_invalid";
     case SafetyReason::heartbeat_missed: return "heartbeat_missed";
     case SafetyReason::deadline_misses: return "deadline_misses";
+    case SafetyReason::foreign_publisher: return "foreign_publisher";
   }
   return "?";
 }

@@ -1,4 +1,4 @@
-// SimNode: two tasks around one sim::World. The base task (100 Hz) applies the latest base command,
+// SimNode: two tasks around one sim::World. The base task (100 Hz) applies the safety monitor's latest command,
 // advances the world and feeds the referee; the sensor task (30 Hz) publishes scans and odometry.
 // The world's clock starts at 0 at the first step; bus stamps are on the executor's clock.
 #include "nodes/sim_node.hpp"
@@ -20,7 +20,6 @@ struct SimNode::Impl {
         scan_pub(bus, topics::kBaseScan),
         odom_pub(bus, topics::kBaseOdom),
         truth_pub(bus, topics::kGroundTruth),
-        command_sub(bus, topics::kBaseCommand),
         pose_sub(bus, topics::kPose),
         event_sub(bus, topics::kMissionEvent, rt::QueueKind::queued, 64),
         door_sub(bus, topics::kOpenDoorRequest, rt::QueueKind::queued, 8) {
@@ -47,7 +46,7 @@ struct SimNode::Impl {
   rt::Publisher<msgs::LaserScan> scan_pub;
   rt::Publisher<msgs::Odometry> odom_pub;
   rt::Publisher<msgs::GroundTruth> truth_pub;
-  rt::Subscriber<msgs::BaseCommand> command_sub;
+  rt::LatestValue<msgs::BaseCommand> command;  // the safety monitor's
   rt::Subscriber<msgs::PoseEstimate> pose_sub;
   rt::Subscriber<msgs::MissionEvent> event_sub;
   rt::Subscriber<msgs::OpenDoorRequest> door_sub;  // an emc program's door bell
@@ -64,10 +63,7 @@ struct SimNode::Impl {
 void SimNode::Impl::step_base(rt::Nanos now) noexcept {
   std::lock_guard<std::mutex> lock(mutex);
   const int64_t t = world_time(now);
-  if (command_sub.update()) {
-    const msgs::BaseCommand& c = *command_sub.latest();
-    world.command(c.vx, c.vy, c.w, t);
-  }
+  if (msgs::BaseCommand c; command.read(c)) world.command(c.vx, c.vy, c.w, t);
   world.advance_to(t);
   const Pose2 truth = world.pose();
   observe_world(world, t, referee, recorder.get());
@@ -218,6 +214,9 @@ SimNode::~SimNode() {
 
 rt::Task& SimNode::base_task() { return *base_; }
 rt::Task& SimNode::sensor_task() { return *sensors_; }
+rt::Origin SimNode::scan_origin() const noexcept { return impl_->scan_pub.origin(); }
+rt::Origin SimNode::odometry_origin() const noexcept { return impl_->odom_pub.origin(); }
+rt::LatestValue<msgs::BaseCommand>& SimNode::command_input() noexcept { return impl_->command; }
 
 double SimNode::sim_time_s() const noexcept {
   std::lock_guard<std::mutex> lock(impl_->mutex);

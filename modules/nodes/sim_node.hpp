@@ -1,5 +1,5 @@
 // The simulator as the robot's base on the bus: publishes base/scan, base/odom and sim/truth, obeys
-// base/cmd (the safety monitor's output), and lets the referee judge the run from ground truth
+// the safety monitor alone (its command handed over in-process, never read from the bus), and lets the referee judge the run from ground truth
 // (announcements from mission/event, the belief from localization/pose, for statistics only).
 #pragma once
 
@@ -11,6 +11,7 @@
 #include "record/recorder.hpp"
 #include "referee/referee.hpp"
 #include "rt/bus.hpp"
+#include "rt/latest_value.hpp"
 #include "rt/task.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/world.hpp"
@@ -52,6 +53,13 @@ class SimNode {
 
   rt::Task& base_task();
   rt::Task& sensor_task();
+
+  // Its publishers of base/scan and base/odom, for the safety monitor to trust these alone.
+  rt::Origin scan_origin() const noexcept;
+  rt::Origin odometry_origin() const noexcept;
+  // The only command the base obeys: the safety monitor writes it here (SafetyNode::command_to);
+  // until it does, the robot stands.
+  rt::LatestValue<msgs::BaseCommand>& command_input() noexcept;
 
   // World time (s) since the node's first step.
   double sim_time_s() const noexcept;

@@ -1,5 +1,5 @@
 // RosBase: roscpp callbacks on one spinner thread feed the bus; a sender thread wakes on every
-// base/cmd of the safety monitor and publishes it as a Twist; a watcher thread asks the master
+// base/cmd and sends the safety monitor's command (handed over in-process) as a Twist; a watcher thread asks the master
 // whether it is still there; the link task (real time) only reads atomics.
 #include "ros_link/ros_base.hpp"
 
@@ -74,7 +74,7 @@ struct RosBase::Impl {
   // Bus side. scan_pub/odom_pub are used by the spinner thread only; the rest by the sender.
   rt::Publisher<msgs::LaserScan> scan_pub;
   rt::Publisher<msgs::Odometry> odom_pub;
-  rt::Subscriber<msgs::BaseCommand> command_sub;
+  rt::Subscriber<msgs::BaseCommand> command_wake;  // base/cmd, only to wake the sender
   rt::Subscriber<msgs::MissionEvent> event_sub;
   rt::Subscriber<msgs::OpenDoorRequest> door_sub;
   msgs::LaserScan scan_buffer{};  // spinner thread: converted here, then copied into a chunk
@@ -92,6 +92,7 @@ struct RosBase::Impl {
   std::atomic<bool> master_ok{true};
   std::atomic<LinkState> state{LinkState::waiting};
   std::atomic<bool> stop{false};
+  rt::LatestValue<msgs::BaseCommand> command;  // the safety monitor's, written in-process
   std::array<rt::Nanos, kRefusalKinds> last_refusal_log{};  // spinner thread only
   std::unique_ptr<rt::Task> task;
   std::thread sender, watcher;
@@ -124,7 +125,7 @@ RosBase::Impl::Impl(rt::Bus& bus, const RobotProfile& p, rt::TaskSpec spec)
     : profile(p),
       scan_pub(bus, topics::kBaseScan),
       odom_pub(bus, topics::kBaseOdom),
-      command_sub(bus, topics::kBaseCommand),
+      command_wake(bus, topics::kBaseCommand),
       event_sub(bus, topics::kMissionEvent, rt::QueueKind::queued, 64),
       door_sub(bus, topics::kOpenDoorRequest, rt::QueueKind::queued, 8),
       laser_stamps(limits_of(p)),
@@ -245,7 +246,7 @@ LinkState RosBase::Impl::judge(rt::Nanos now) noexcept {
 
 void RosBase::Impl::send_loop() {
   rt::WaitSet ws;
-  command_sub.attach(ws);
+  command_wake.attach(ws);
   const rt::Nanos timeout = rt::from_seconds(profile.command_timeout_s);
   rt::Nanos last_command = rt::monotonic_now();
   rt::Nanos last_own_zero = 0;
@@ -258,10 +259,11 @@ void RosBase::Impl::send_loop() {
     }
     const rt::Nanos now = rt::monotonic_now();
     const bool linked = master_ok.load();
-    if (command_sub.update()) {
+    command_wake.update();  // the command itself comes in-process
+    if (msgs::BaseCommand c; command.read(c)) {
       last_command = now;
       // Without the master the robot may still hear us: it gets zeros, whatever was asked.
-      publish_twist(linked ? to_twist(*command_sub.latest()) : geometry_msgs::Twist{}, !linked);
+      publish_twist(linked ? to_twist(c) : geometry_msgs::Twist{}, !linked);
     } else if (now - last_command > timeout && now - last_own_zero > timeout) {
       // The safety monitor is silent (stalled or gone): the robot holds its last reference.
       publish_twist(geometry_msgs::Twist{}, true);
@@ -302,6 +304,9 @@ RosBase::RosBase(rt::Bus& bus, const RobotProfile& profile, rt::TaskSpec link_sp
 RosBase::~RosBase() = default;
 
 rt::Task& RosBase::link_task() { return *impl_->task; }
+rt::Origin RosBase::scan_origin() const noexcept { return impl_->scan_pub.origin(); }
+rt::Origin RosBase::odometry_origin() const noexcept { return impl_->odom_pub.origin(); }
+rt::LatestValue<msgs::BaseCommand>& RosBase::command_input() noexcept { return impl_->command; }
 LinkState RosBase::state() const noexcept { return impl_->state.load(); }
 
 LinkCounters RosBase::counters() const noexcept {

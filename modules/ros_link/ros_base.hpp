@@ -17,6 +17,7 @@
 #include <string>
 
 #include "rt/bus.hpp"
+#include "rt/latest_value.hpp"
 #include "rt/task.hpp"
 #include "ros_link/robot_profile.hpp"
 #include "ros_link/ros_convert.hpp"
@@ -46,6 +47,12 @@ class RosBase {
   RosBase& operator=(const RosBase&) = delete;
 
   rt::Task& link_task();
+  // As nodes::SimNode: the base's own publishers, and the only command it obeys, which the
+  // safety monitor writes in-process (SafetyNode::command_to): nothing else is ever sent to the
+  // robot as a reference. Until then the robot gets zero references.
+  rt::Origin scan_origin() const noexcept;
+  rt::Origin odometry_origin() const noexcept;
+  rt::LatestValue<msgs::BaseCommand>& command_input() noexcept;
   LinkState state() const noexcept;
   // What went on: "laser 3012, odometry 3012, refused 2 (NaN ranges 1, stamp in the past 1) ...".
   LinkCounters counters() const noexcept;

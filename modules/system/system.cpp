@@ -66,6 +66,20 @@ struct Graph {
   std::vector<rt::Task*> tasks;
 };
 
+uint64_t refusals(const msgs::SafetyStatus& s) noexcept {
+  return uint64_t{s.refused_commands} + s.refused_scans + s.refused_odometry + s.refused_requests;
+}
+
+// What the base and the safety monitor refused from a publisher they do not obey.
+std::string refusal_line(const msgs::SafetyStatus& s) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "SAFETY FAULT foreign_publisher: refused base/cmd %u, base/scan %u, base/odom %u, "
+                "request %u (from publishers the base and the safety monitor do not obey)",
+                s.refused_commands, s.refused_scans, s.refused_odometry, s.refused_requests);
+  return line;
+}
+
 std::string title_of(const scenario::Scenario& s) {
   std::string t = scenario::mission_name(s.mission);
   if (!s.cabinets.empty()) {
@@ -226,6 +240,8 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   if (options.external_controller)
     safety_params.command_max_age = std::max(safety_params.command_max_age, kExternalCommandMaxAge);
   if (base) g.safety = std::make_unique<nodes::SafetyNode>(bus, specs.safety, safety_params);
+  if (g.sim) nodes::bind_base(*g.sim, *g.safety);
+  if (g.ros) nodes::bind_base(*g.ros, *g.safety);
 
   if (g.sim) g.tasks = {&g.sim->base_task(), &g.sim->sensor_task(), g.safety.get()};
   if (g.ros) g.tasks = {&g.ros->link_task(), g.safety.get()};
@@ -249,6 +265,8 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   bool mission_succeeded = false;
   ros_link::LinkState link = ros_link::LinkState::waiting;
   double next_progress = options.progress_period_s;
+  uint64_t refusals_told = 0;
+  double refusals_told_t = -1e9;
   // One look at the run from the main thread: events, progress, stop conditions.
   auto watch = [&](double t) {
     if (options.on_watch) options.on_watch(t);
@@ -267,6 +285,15 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
       }
     });
     safety_status.update();
+    // A stray publisher is told at once, then at most once a second while it keeps at it.
+    if (const msgs::SafetyStatus* s = safety_status.latest();
+        s != nullptr && refusals(*s) != refusals_told && t - refusals_told_t >= 1.0) {
+      refusals_told = refusals(*s);
+      refusals_told_t = t;
+      const std::string line = refusal_line(*s);
+      std::printf("[%7.2f s] %s\n", t, line.c_str());
+      rt::notify_status(line);
+    }
     if (g.ros && g.ros->state() != link) {
       link = g.ros->state();
       const std::string line = std::string("robot link: ") + ros_link::to_string(link);

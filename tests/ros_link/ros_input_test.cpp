@@ -77,6 +77,7 @@ TEST_CASE("bad ROS input is refused and counted, and the base stops where it mus
     safety::SafetyParams params;
     params.watched_threads.clear();
     nodes::SafetyNode safety(**bus, rt::TaskSpec{"safety", rt::from_millis(10), rt::from_millis(5), 1}, params);
+    nodes::bind_base(base, safety);
     rt::Subscriber<msgs::LaserScan> bus_scans(**bus, topics::kBaseScan, rt::QueueKind::queued, 64);
     rt::Subscriber<msgs::Odometry> bus_odoms(**bus, topics::kBaseOdom, rt::QueueKind::queued, 64);
     rt::Publisher<msgs::BaseCommand> request(**bus, topics::kCommandRequest);
