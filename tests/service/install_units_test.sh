@@ -1,7 +1,8 @@
 #!/bin/sh
 # Installs picopilot into a fresh prefix and checks what `cmake --install` delivers: every systemd
-# unit passes `systemd-analyze verify` with no complaint at all, the units name the installed paths,
-# and the installed executable finds its installed configuration, maps and scenarios.
+# unit passes `systemd-analyze verify` with no complaint at all and `systemd-analyze security` rates
+# its overall exposure 3.0 or lower, the units name the installed paths, and the installed
+# executable finds its installed configuration, maps and scenarios.
 # Usage: install_units_test.sh BUILD_DIR PREFIX   (exit 77: systemd-analyze missing, skipped)
 set -u
 build=$1
@@ -29,6 +30,14 @@ if command -v systemd-analyze > /dev/null; then
   rc=$?
   [ $rc -eq 0 ] && [ -z "$out" ] || { echo "$out"; fail "systemd-analyze verify (rc $rc)"; }
   echo "systemd-analyze verify: all units clean"
+  for u in "$units"/*.service; do
+    line=$(cd "$units" && systemd-analyze security --offline=yes "./$(basename "$u")" 2>&1 | tail -n 1)
+    exposure=$(echo "$line" | sed -n 's/.*: \([0-9][0-9]*\.[0-9]\).*/\1/p')
+    [ -n "$exposure" ] || { echo "$line"; fail "no exposure for $(basename "$u")"; }
+    echo "$(basename "$u"): exposure $exposure"
+    awk -v e="$exposure" 'BEGIN { exit !(e <= 3.0) }' || fail "$(basename "$u") exposure $exposure > 3.0"
+  done
+  grep -q "^CapabilityBoundingSet=$" "$units/picopilot-safety.service" || fail "the sandbox is not in the units"
 else
   echo "systemd-analyze not found: unit verification skipped"
   skipped=1
