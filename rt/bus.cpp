@@ -4,6 +4,8 @@
 #include "rt/bus.hpp"
 
 #include <fcntl.h>
+#include <grp.h>
+#include <pwd.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -82,6 +84,60 @@ long flock_owner(ino_t inode) {
   return 0;
 }
 
+std::string user_name(uid_t uid) {
+  const passwd* p = ::getpwuid(uid);
+  return p != nullptr ? std::string(p->pw_name) : "uid " + std::to_string(uid);
+}
+
+std::string group_name(gid_t gid) {
+  const group* g = ::getgrgid(gid);
+  return g != nullptr ? std::string(g->gr_name) : "gid " + std::to_string(gid);
+}
+
+std::string socket_path(const std::string& name) {
+  return std::string(iox::platform::IOX_UDS_SOCKET_PATH_PREFIX) + name;
+}
+
+// Why this user cannot start or join the bus although no RouDi holds it, in words: a file iceoryx
+// must create belongs to another user (left by a run as that user, or put there to block the bus;
+// in /tmp and /dev/shm only its owner may replace it), or the running RouDi's socket does not let
+// this user in. Nothing when all is well. Start-up only.
+std::optional<std::string> access_problem(BusMode mode, const std::string& app_name) {
+  std::vector<std::string> ours = {lock_path_for(app_name), socket_path(app_name)};
+  if (mode == BusMode::embedded) {
+    const std::string group = iox::posix::PosixGroup::getGroupOfCurrentProcess().getName().c_str();
+    ours.insert(ours.end(), {roudi_lock_path(), socket_path(iox::roudi::IPC_CHANNEL_ROUDI_NAME),
+                             std::string("/dev/shm/") + iox::roudi::SHM_NAME, "/dev/shm/" + group});
+  }
+  for (const std::string& path : ours) {
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0 || st.st_uid == ::geteuid()) continue;
+    return "bus: " + path + " belongs to " + user_name(st.st_uid) + ", not to " +
+           user_name(::geteuid()) + ", so iceoryx cannot create it: it is left from a run as " +
+           user_name(st.st_uid) + " or put there to block the bus; remove it (as root) or run as " +
+           user_name(st.st_uid);
+  }
+  if (mode == BusMode::external) {
+    const std::string roudi = socket_path(iox::roudi::IPC_CHANNEL_ROUDI_NAME);
+    struct stat st {};
+    if (::stat(roudi.c_str(), &st) == 0 && ::access(roudi.c_str(), W_OK) != 0) {
+      return "bus: the RouDi running here (user " + user_name(st.st_uid) + ") does not let " +
+             user_name(::geteuid()) + " in: its socket " + roudi + " is for user " +
+             user_name(st.st_uid) + " and group " + group_name(st.st_gid) +
+             " only; add this user to group " + group_name(st.st_gid) +
+             " and run with it as the primary group (sg " + group_name(st.st_gid) + " -c '...')";
+    }
+    // RouDi answers through a socket this process makes (mode 660, its primary group): a RouDi
+    // of another user can write to it only through that group (iceoryx would wait 60 s, then abort).
+    if (st.st_uid != 0 && st.st_uid != ::geteuid() && st.st_gid != ::getegid()) {
+      return "bus: the RouDi running here (user " + user_name(st.st_uid) + ") could not answer " +
+             user_name(::geteuid()) + ": run with " + group_name(st.st_gid) +
+             " as the primary group (sg " + group_name(st.st_gid) + " -c '...')";
+    }
+  }
+  return std::nullopt;
+}
+
 std::string process_name(long pid) {
   std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
   std::string name;
@@ -126,6 +182,12 @@ std::string roudi_lock_path() {
 
 std::optional<std::string> lock_holder(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 && errno == EACCES) {
+    // Another user's lock (RouDi keeps it for its own user): it may hold it; iceoryx will tell.
+    struct stat st {};
+    const std::string owner = ::stat(path.c_str(), &st) == 0 ? user_name(st.st_uid) : "another user";
+    return "held or left by " + owner + " (this user may not read it)";
+  }
   if (fd < 0) return std::nullopt;  // no lock file: no one has ever held it or it was removed
   std::optional<std::string> holder;
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
@@ -199,6 +261,7 @@ pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app
     return pp::Error{"bus: another process is already connected to iceoryx as '" + app_name + "' (" +
                      lock_path_for(app_name) + " " + *holder + ")"};
   }
+  if (const auto problem = access_problem(mode, app_name)) return pp::Error{*problem};
   if (g_bus_exists.exchange(true)) {
     return pp::Error{"bus: a Bus already exists in this process (one per process)"};
   }
