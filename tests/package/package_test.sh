@@ -111,6 +111,13 @@ ls /etc/systemd/system/*.wants/picopilot* 2> /dev/null && fail "the install enab
 out=$(/usr/bin/picopilot --version) || fail "picopilot --version"
 echo "$out"
 echo "$out" | grep -q "^picopilot $version (git [0-9a-f]" || fail "--version: '$out', expected $version and a commit"
+# The services read their configuration but may not change it; RouDi gives its memory to the group.
+for f in $(find /etc/picopilot -type f); do
+  [ "$(stat -c %U "$f")" = root ] || fail "$f does not belong to root"
+  runuser -u picopilot -- test -w "$f" && fail "the service user may write $f"
+done
+grep -q '^writer = "picopilot"' /etc/picopilot/roudi.toml || fail "the installed roudi.toml does not name the group"
+echo "/etc/picopilot: root's, read-only to picopilot; roudi.toml names the group picopilot"
 
 step "maintainer scripts: the unit order (stand-in systemctl)"
 fake=$work/fakebin

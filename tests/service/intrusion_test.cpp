@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "../support/child_process.hpp"
@@ -143,7 +144,15 @@ TEST_CASE("a stranger on the bus: its commands, scans and requests never reach t
   std::ifstream log(drive.log_path());
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   CHECK(text.find("SAFETY FAULT foreign_publisher") != std::string::npos);
-  CHECK(text.find("refused") != std::string::npos);
+  // The health table's refused column, on the safety monitor's row.
+  const auto row = text.find("\nsafety ");
+  REQUIRE(row != std::string::npos);
+  std::istringstream fields(text.substr(row + 1, text.find('\n', row + 1) - row - 1));
+  std::string name, sched;
+  int priority = 0;
+  unsigned long long cycles = 0, misses = 0, skipped = 0, refused = 0;
+  fields >> name >> priority >> sched >> cycles >> misses >> skipped >> refused;
+  CHECK(refused >= last.refused_commands);
 }
 
 }  // namespace pp
