@@ -120,7 +120,8 @@ std::optional<std::string> access_problem(BusMode mode, const std::string& app_n
   if (mode == BusMode::external) {
     const std::string roudi = socket_path(iox::roudi::IPC_CHANNEL_ROUDI_NAME);
     struct stat st {};
-    if (::stat(roudi.c_str(), &st) == 0 && ::access(roudi.c_str(), W_OK) != 0) {
+    if (::stat(roudi.c_str(), &st) != 0) return std::nullopt;  // no RouDi: Bus::start says so
+    if (::access(roudi.c_str(), W_OK) != 0) {
       return "bus: the RouDi running here (user " + user_name(st.st_uid) + ") does not let " +
              user_name(::geteuid()) + " in: its socket " + roudi + " is for user " +
              user_name(st.st_uid) + " and group " + group_name(st.st_gid) +
