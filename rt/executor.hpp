@@ -36,8 +36,10 @@ class Executor {
 struct RtPolicy {
   bool realtime = true;     // SCHED_FIFO at each task's priority; false: SCHED_OTHER, no warning
   bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE) once per process (with realtime)
-  // Test hook: act as if sched_setscheduler/pthread_create(SCHED_FIFO) and mlockall said EPERM.
+  // Test hooks: act as if sched_setscheduler/pthread_create(SCHED_FIFO) and mlockall said EPERM;
+  // act as if creating a SCHED_FIFO thread failed with this errno (0: no) for one task.
   bool simulate_no_permission = false;
+  int simulate_fifo_error = 0;
   // Receives the (single) degradation warning and other start-up warnings; default: stderr.
   std::function<void(const std::string&)> warn;
 };

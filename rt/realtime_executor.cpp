@@ -1,6 +1,11 @@
 // One POSIX thread per task. Periodic tasks sleep to absolute release times; triggered tasks wait
 // on an iceoryx WaitSet with the time to their next release as timeout. Real-time scheduling is
-// requested and, where refused, replaced by SCHED_OTHER with a single warning (degraded mode).
+// requested and, where refused or failing, replaced by SCHED_OTHER with a single warning that
+// names every cause (degraded mode). Memory is prepared as a real-time process does at start-up
+// (as cactus-rt does): locked (mlockall), never given back to the system by malloc (no trimming,
+// no mmap'd chunks, so a free and a later malloc in a loop never page-fault), with a heap reserve
+// faulted in once.
+#include <malloc.h>
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
@@ -10,6 +15,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "rt/bus.hpp"
@@ -24,6 +30,22 @@ constexpr Nanos kSimPoll = 1 * kNanosPerMilli;      // WaitSet poll (real time) 
 constexpr Nanos kStartDelay = 10 * kNanosPerMilli;  // first release after run(), real clock
 
 std::atomic<bool> g_memory_locked{false};
+// Faulted in once after mlockall and kept by malloc (no trimming): later allocations below it
+// take no page fault. Start-up code allocates far more; the loops allocate nothing.
+constexpr std::size_t kHeapReserveBytes = 8u << 20;
+
+// After mlockall: malloc keeps what it has and never maps chunks of its own; the reserve is
+// touched once. The cause, if malloc refused a setting.
+std::string prepare_heap() {
+  std::string refused;
+  if (mallopt(M_TRIM_THRESHOLD, -1) != 1) refused = "mallopt(M_TRIM_THRESHOLD)";
+  if (mallopt(M_MMAP_MAX, 0) != 1) refused += std::string(refused.empty() ? "" : ", ") + "mallopt(M_MMAP_MAX)";
+  if (char* reserve = static_cast<char*>(std::malloc(kHeapReserveBytes))) {
+    for (std::size_t i = 0; i < kHeapReserveBytes; i += 4096) reinterpret_cast<volatile char*>(reserve)[i] = 0;
+    std::free(reserve);
+  }
+  return refused;
+}
 
 bool cpu_available(int cpu) {
   if (cpu < 0 || cpu >= CPU_SETSIZE) return false;
@@ -74,29 +96,30 @@ void RealtimeExecutor::warn(const std::string& text) {
 int RealtimeExecutor::create_thread(Worker& w, bool fifo) {
   const TaskSpec& spec = w.task->spec();
   if (fifo && policy_.simulate_no_permission) return EPERM;
+  if (fifo && policy_.simulate_fifo_error != 0 && &w == workers_.front().get()) return policy_.simulate_fifo_error;
   pthread_attr_t attr;
-  pthread_attr_init(&attr);
-  pthread_attr_setstacksize(&attr, std::max<std::size_t>(spec.stack_bytes, PTHREAD_STACK_MIN));
-  if (w.use_cpu) {
+  if (const int rc = pthread_attr_init(&attr); rc != 0) return rc;
+  // The first failing attribute call decides; the thread is then not created with wrong settings.
+  int rc = pthread_attr_setstacksize(&attr, std::max<std::size_t>(spec.stack_bytes, PTHREAD_STACK_MIN));
+  if (rc == 0 && w.use_cpu) {
     cpu_set_t set;
     CPU_ZERO(&set);
     CPU_SET(spec.cpu, &set);
-    pthread_attr_setaffinity_np(&attr, sizeof set, &set);
+    rc = pthread_attr_setaffinity_np(&attr, sizeof set, &set);
   }
+  sched_param param{};
   if (fifo) {
-    sched_param param{};
     param.sched_priority = std::clamp(spec.priority, sched_get_priority_min(SCHED_FIFO),
                                       sched_get_priority_max(SCHED_FIFO));
-    pthread_attr_setinheritsched(&attr, PTHREAD_EXPLICIT_SCHED);
-    pthread_attr_setschedpolicy(&attr, SCHED_FIFO);
-    pthread_attr_setschedparam(&attr, &param);
-  } else {
-    pthread_attr_setinheritsched(&attr, PTHREAD_EXPLICIT_SCHED);
-    pthread_attr_setschedpolicy(&attr, SCHED_OTHER);
-    sched_param param{};
-    pthread_attr_setschedparam(&attr, &param);
   }
-  const int rc = pthread_create(
+  if (rc == 0) rc = pthread_attr_setinheritsched(&attr, PTHREAD_EXPLICIT_SCHED);
+  if (rc == 0) rc = pthread_attr_setschedpolicy(&attr, fifo ? SCHED_FIFO : SCHED_OTHER);
+  if (rc == 0) rc = pthread_attr_setschedparam(&attr, &param);
+  if (rc != 0) {
+    pthread_attr_destroy(&attr);
+    return rc;
+  }
+  rc = pthread_create(
       &w.thread, &attr,
       [](void* arg) -> void* {
         auto* worker = static_cast<Worker*>(arg);
@@ -117,6 +140,7 @@ void RealtimeExecutor::run() {
                        : (mlockall(MCL_CURRENT | MCL_FUTURE) == 0 ? 0 : errno);
     if (rc == 0) {
       g_memory_locked.store(true);
+      refused = prepare_heap();
     } else {
       refused = std::string("mlockall: ") + std::strerror(rc);
     }
@@ -143,6 +167,11 @@ void RealtimeExecutor::run() {
         other->task->stats().sched.store(SchedMode::degraded);
       }
     }
+    if (fifo && rc != 0) {
+      // Any other failure: this thread runs SCHED_OTHER, and the warning says why.
+      refused += std::string(refused.empty() ? "" : "; ") + "task '" + spec.name +
+                 "': SCHED_FIFO thread: " + std::strerror(rc);
+    }
     SchedMode mode = SchedMode::fifo;
     if (rc != 0) {
       rc = create_thread(*w, false);
@@ -157,7 +186,7 @@ void RealtimeExecutor::run() {
   }
   if (!refused.empty()) {
     degraded_.store(true);
-    warn("real-time scheduling not permitted (" + refused +
+    warn("real-time scheduling not (fully) available (" + refused +
          "); running with SCHED_OTHER, reported as degraded. Run as root or grant CAP_SYS_NICE "
          "and CAP_IPC_LOCK (or raise the rtprio and memlock limits) for real-time threads.");
   }

@@ -2,6 +2,9 @@
 // miss and skip counting), and the SCHED_FIFO / mlockall fallback path.
 #include <catch2/catch.hpp>
 
+#include <cerrno>
+#include <cstring>
+
 #include <pthread.h>
 #include <sched.h>
 
@@ -76,6 +79,27 @@ TEST_CASE("realtime executor: periodic thread on a simulated clock counts misses
   CHECK(s.sched.load() == SchedMode::other);
   CHECK_FALSE(ex.degraded());
   CHECK(warnings.empty());
+}
+
+TEST_CASE("realtime executor: a SCHED_FIFO thread failing for another reason is degraded and said",
+          "[realtime_executor]") {
+  RtPolicy policy;
+  policy.lock_memory = false;
+  policy.simulate_fifo_error = EAGAIN;  // the first task's thread, as if out of threads
+  std::vector<std::string> warnings;
+  policy.warn = [&](const std::string& w) { warnings.push_back(w); };
+  RealtimeExecutor ex(policy);
+  FunctionTask a({"first", ms(1), ms(1), 80}, [](Nanos) {});
+  ex.add(a);
+  std::thread runner([&] { ex.run(); });
+  REQUIRE(wait_for([&] { return a.stats().cycles >= 3; }));
+  ex.request_stop();
+  runner.join();
+  CHECK(ex.degraded());
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0], Catch::Contains("task 'first'") && Catch::Contains(std::strerror(EAGAIN)) &&
+                              Catch::Contains("degraded"));
+  CHECK(a.stats().sched.load() == SchedMode::degraded);
 }
 
 TEST_CASE("realtime executor: without permission it warns once, runs SCHED_OTHER, is degraded",
