@@ -107,6 +107,7 @@ std::optional<std::string> access_problem(BusMode mode, const std::string& app_n
   if (mode == BusMode::embedded) {
     const std::string group = iox::posix::PosixGroup::getGroupOfCurrentProcess().getName().c_str();
     ours.insert(ours.end(), {roudi_lock_path(), socket_path(iox::roudi::IPC_CHANNEL_ROUDI_NAME),
+                             lock_path_for(iox::roudi::IPC_CHANNEL_ROUDI_NAME),
                              std::string("/dev/shm/") + iox::roudi::SHM_NAME, "/dev/shm/" + group});
   }
   for (const std::string& path : ours) {

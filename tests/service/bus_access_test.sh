@@ -19,7 +19,7 @@ command -v flock > /dev/null || { echo "flock missing: skipped"; exit 77; }
 if [ -e /tmp/iox-unique-roudi.lock ]; then
   flock -n /tmp/iox-unique-roudi.lock true || { echo "a RouDi runs here: skipped"; exit 77; }
   # Left by an earlier RouDi (as root): the next one would purge it too; the service user cannot.
-  rm -f /tmp/iox-unique-roudi.lock /tmp/roudi /dev/shm/iceoryx_mgmt
+  rm -f /tmp/iox-unique-roudi.lock /tmp/roudi /tmp/roudi.lock /dev/shm/iceoryx_mgmt
 fi
 
 tag=$$
@@ -29,7 +29,7 @@ cleanup() {
   [ -n "$roudi_pid" ] && kill "$roudi_pid" 2> /dev/null && wait "$roudi_pid" 2> /dev/null
   for u in "$member" "$outsider" "$svc"; do userdel "$u" 2> /dev/null; done
   groupdel "$svc" 2> /dev/null
-  rm -f /tmp/iox-unique-roudi.lock /tmp/roudi /dev/shm/iceoryx_mgmt "/dev/shm/$svc" /tmp/picopilot \
+  rm -f /tmp/iox-unique-roudi.lock /tmp/roudi /tmp/roudi.lock /dev/shm/iceoryx_mgmt "/dev/shm/$svc" /tmp/picopilot \
     /tmp/picopilot.lock "/tmp/ppbus$tag.log" 2> /dev/null
 }
 trap cleanup EXIT INT TERM
@@ -61,7 +61,7 @@ echo "$out" | grep -q "add this user to group $svc" || fail "the outsider's refu
 
 # The outsider squats the lock file of the next RouDi; the service user is told who owns it.
 kill "$roudi_pid"; wait "$roudi_pid" 2> /dev/null; roudi_pid=
-rm -f /tmp/iox-unique-roudi.lock /tmp/roudi /tmp/picopilot /tmp/picopilot.lock
+rm -f /tmp/iox-unique-roudi.lock /tmp/roudi /tmp/roudi.lock /tmp/picopilot /tmp/picopilot.lock
 as "$outsider" touch /tmp/iox-unique-roudi.lock
 out=$(demo "$svc" 2>&1); rc=$?
 echo "squatted: rc $rc: $out" | head -3
