@@ -156,7 +156,8 @@ escape:                   # escape room (modules/mission)
   approach_tolerance: 0.08          # m, [0.005, 0.5]
   approach_heading_tolerance: 0.08  # rad, [0.005, 0.5]
   approach_timeout_s: 40.0  # s, [1, 600]
-  confirm_detections: 2   # consistent sightings before the gap is believed, [1, 100]
+  confirm_detections: 2   # consistent sightings before an opening is a candidate, [1, 100]
+  exit_depth: 1.0         # m seen behind an opening's entrance line: no alcove but the exit, [0.3, 5]
   idle_limit_s: 20.0      # s standing still: a small safe move (rule: 25 s), [1, 24]
   gap:                    # the exit as a gap in the wall
     min_width: 0.40               # m (rules: 0.5-1.5 m, with margin), [0.1, 3]
@@ -168,6 +169,7 @@ escape:                   # escape room (modules/mission)
     min_free_fraction: 0.2        # of the opening's beams, [0, 1]
     occlusion_tolerance: 0.08     # m: a point this far in front of the line blocks the gap, [0, 1]
     min_piece_length: 0.25        # m: each side of the gap must be a real piece of wall, [0, 3]
+    corner_piece_length: 0.60     # m: in the corner case the room wall's piece, longer than a box's face, [0, 5]
     perpendicular_tolerance: 0.15 # rad: the corner case's side wall is this square, [0, 1]
     on_line_tolerance: 0.05       # m: a point this close to the line inside the opening ..., [0, 0.5]
     edge_margin: 0.10             # m: ... and this far from both edges is wall, not opening, [0, 1]
@@ -178,10 +180,13 @@ escape:                   # escape room (modules/mission)
     max_lateral: 0.20             # m/s, [0, 0.5]
     heading_gain: 1.5             # 1/s, [0, 10]
     max_turn: 1.0                 # rad/s, [0.05, 1.2]
-    sideways_below_width: 0.80    # m: narrower corridors are passed sideways, [0, 3]
+    sideways_below_width: 0.60    # m: narrower corridors are passed sideways, [0, 3]
     min_travel: 3.3               # m: something ahead this far in ends the drive early; not above stop_travel, [3, 10]
     correction_gain: 0.3          # share of each scan's wall evidence applied to the centre line, [0, 1]
     front_stop: 0.30              # m: something this close ahead stops forward motion, [0.05, 2]
+  free_direction:         # round boxes in the room: the direction nearest the target that is clear
+    radius: 0.30                  # m: the disc round the footprint that must stay clear, [0.224, 1]
+    lookahead: 0.8                # m checked ahead at most, [0.1, 5]
   clearance:              # the escape's own guard, inside the safety monitor's
     slow_distance: 0.15           # m from the footprint: slow down; not below stop_distance, [0, 1]
     stop_distance: 0.07           # m, [0.05, 0.5]

@@ -169,10 +169,12 @@ void read_section(config::Node& n, EscapeConfig& p) {
   p.approach_tolerance = n.number("approach_tolerance", 0.005, 0.5);
   p.approach_heading_tolerance = n.number("approach_heading_tolerance", 0.005, 0.5);
   p.approach_timeout_s = n.number("approach_timeout_s", 1.0, 600.0);
-  p.confirm_detections = app::small_int(n, "confirm_detections", 1, 100);
+  p.openings.confirm_detections = app::small_int(n, "confirm_detections", 1, 100);
+  p.openings.exit_depth = n.number("exit_depth", 0.3, 5.0);
   p.idle_limit_s = n.number("idle_limit_s", 1.0, 24.0);  // the rule: never 25 s without moving
   n.section("gap", p.gap);
   n.section("corridor", p.corridor);
+  n.section("free_direction", p.free_direction);
   n.section("clearance", p.clearance);
   n.section("wall_follow", p.wall_follow);
 }
@@ -189,6 +191,7 @@ void read_section(config::Node& n, GapParams& p) {
   p.min_free_fraction = n.number("min_free_fraction", 0.0, 1.0);
   p.occlusion_tolerance = n.number("occlusion_tolerance", 0.0, 1.0);
   p.min_piece_length = n.number("min_piece_length", 0.0, 3.0);
+  p.corner_piece_length = n.number("corner_piece_length", 0.0, 5.0);
   p.perpendicular_tolerance = n.number("perpendicular_tolerance", 0.0, 1.0);
   p.on_line_tolerance = n.number("on_line_tolerance", 0.0, 0.5);
   p.edge_margin = n.number("edge_margin", 0.0, 1.0);
@@ -211,6 +214,11 @@ void read_section(config::Node& n, CorridorParams& p) {
   }
   p.correction_gain = n.number("correction_gain", 0.0, 1.0);
   p.front_stop = n.number("front_stop", 0.05, 2.0);
+}
+
+void read_section(config::Node& n, FreeDirectionParams& p) {
+  p.radius = n.number("radius", robot::kHalfDiagonal, 1.0);
+  p.lookahead = n.number("lookahead", 0.1, 5.0);
 }
 
 void read_section(config::Node& n, ClearanceParams& p) {

@@ -34,6 +34,7 @@ namespace pp::mission {
 void read_section(config::Node& n, EscapeConfig& p);
 void read_section(config::Node& n, GapParams& p);
 void read_section(config::Node& n, CorridorParams& p);
+void read_section(config::Node& n, FreeDirectionParams& p);
 void read_section(config::Node& n, ClearanceParams& p);
 void read_section(config::Node& n, WallFollowParams& p);
 void read_section(config::Node& n, HospitalConfig& p);

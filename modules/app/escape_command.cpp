@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/run_common.hpp"
+#include "map/cluttered_room.hpp"
 #include "map/escape_generator.hpp"
 #include "map/map.hpp"
 #include "mission/escape_mission.hpp"
@@ -45,7 +46,16 @@ Result<scenario::Scenario> escape_scenario_for(const Args& args, map::Map& map_o
     map_out = *m;
     return s;
   }
-  const map::GeneratedRoom room = map::generate_escape_room(static_cast<uint64_t>(*seed));
+  const auto n = static_cast<uint64_t>(*seed);
+  if (args.flag("--cluttered")) {
+    const map::ClutteredRoom room = map::generate_cluttered_room(n);
+    map_out = room.map;
+    const std::string name = "generated cluttered escape room (seed " + std::to_string(n) + ")";
+    scenario::Scenario s = scenario::escape_scenario(name, name, room.finish_line, room.start, n);
+    for (const Pose2& b : room.boxes) s.boxes.push_back({b, map::kBoxSide, map::kBoxSide});
+    return s;
+  }
+  const map::GeneratedRoom room = map::generate_escape_room(n);
   map_out = room.map;
   const std::string name = "generated escape room (seed " + std::to_string(static_cast<uint64_t>(*seed)) + ")";
   return scenario::escape_scenario(name, name, room.finish_line, room.start,
@@ -76,6 +86,7 @@ std::vector<OptionSpec> escape_options() {
       {"--scenario", "F", "an escape scenario file (map, start, finish line)", {}},
       {"--map", "F", "an escape room map; the start is random in its start_area (needs --finish)", {}},
       {"--finish", "X1,Y1,X2,Y2", "with --map: the finish line the referee judges against", {}},
+      {"--cluttered", "", "without a file: a generated room with an alcove, two boxes and a bending corridor (gen escape --help)", {}},
       {"--strategy", "S", "gap (default: find the exit as a gap in the wall) or wall-follow", {"gap", "wall-follow"}},
   };
   for (const OptionSpec& r : run_options()) o.push_back(r);
@@ -86,7 +97,8 @@ const bool registered = register_command({
     "escape",
     "escape a room of unknown size from the laser alone (the escape room challenge)",
     "Without --scenario or --map, runs a room generated from --seed (default 1) within the\n"
-    "challenge's rules: 3-6 m a side, one corridor 0.5-1.5 m wide, finish line 3 m in.\n"
+    "challenge's rules: 3-6 m a side, one corridor 0.5-1.5 m wide, finish line 3 m in; with\n"
+    "--cluttered, one with an alcove, two boxes and a corridor with a 90-degree bend.\n"
     "The controller uses no map: the map is only the simulator's world. It finds the exit,\n"
     "drives along the corridor's centre line and stops once the whole robot is past 3 m.\n"
     "Exit status: 0 escaped, 1 failed (the reason is printed), 2 bad input.",

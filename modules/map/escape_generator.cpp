@@ -4,56 +4,20 @@
 #include "map/escape_generator.hpp"
 
 #include <cmath>
-#include <random>
 #include <string>
+
+#include "map/seeded_draw.hpp"
+#include "map/wall_loop.hpp"
 
 namespace pp::map {
 namespace {
 
-class Draw {
- public:
-  explicit Draw(uint64_t seed) : rng_(seed) {}
-  // Uniform in [0, 1) from the top 53 bits: the same on every standard library.
-  double unit() { return static_cast<double>(rng_() >> 11) * (1.0 / 9007199254740992.0); }
-  double uniform(double lo, double hi) { return lo + unit() * (hi - lo); }
-  int index(int n) { return std::min(n - 1, static_cast<int>(unit() * n)); }
-
- private:
-  std::mt19937_64 rng_;
-};
-
 double round_cm(double v) { return std::round(v * 100.0) / 100.0; }
-
-bool same(Vec2 a, Vec2 b) { return std::abs(a.x - b.x) < 1e-9 && std::abs(a.y - b.y) < 1e-9; }
-
-// Drops repeated corners and corners that lie on a straight line, so that a corridor flush with a
-// room corner gives one long wall instead of a zero-length one.
-std::vector<Vec2> clean_loop(const std::vector<Vec2>& loop) {
-  std::vector<Vec2> pts;
-  for (const Vec2& p : loop) {
-    if (pts.empty() || !same(pts.back(), p)) pts.push_back(p);
-  }
-  while (pts.size() > 1 && same(pts.front(), pts.back())) pts.pop_back();
-  bool changed = true;
-  while (changed && pts.size() > 3) {
-    changed = false;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const Vec2 prev = pts[(i + pts.size() - 1) % pts.size()], next = pts[(i + 1) % pts.size()];
-      const Vec2 in = pts[i] - prev, out = next - pts[i];
-      if (std::abs(cross(in, out)) < 1e-12 && dot(in, out) > 0.0) {
-        pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(i));
-        changed = true;
-        break;
-      }
-    }
-  }
-  return pts;
-}
 
 }  // namespace
 
 GeneratedRoom generate_escape_room(uint64_t seed) {
-  Draw draw(seed);
+  SeededDraw draw(seed);
   GeneratedRoom room;
   room.room_width = round_cm(draw.uniform(kRoomSideMin, kRoomSideMax));
   room.room_height = round_cm(draw.uniform(kRoomSideMin, kRoomSideMax));
@@ -91,18 +55,7 @@ GeneratedRoom generate_escape_room(uint64_t seed) {
   for (const Vec2& p : canonical) loop.push_back(place(p));
   // Every side of the loop is a wall face; the corridor's open end is the one gap between
   // (end, g0) and (end, g1), which the loop never crosses.
-  const std::vector<Vec2> pts = clean_loop(loop);
-  room.map.source = "generated escape room, seed " + std::to_string(seed);
-  room.map.points = pts;
-  for (std::size_t i = 0; i < pts.size(); ++i) room.map.walls.push_back({pts[i], pts[(i + 1) % pts.size()]});
-  Bounds& bounds = room.map.bounds;
-  bounds = {pts[0].x, pts[0].y, pts[0].x, pts[0].y};
-  for (const Vec2& p : pts) {
-    bounds.min_x = std::min(bounds.min_x, p.x);
-    bounds.min_y = std::min(bounds.min_y, p.y);
-    bounds.max_x = std::max(bounds.max_x, p.x);
-    bounds.max_y = std::max(bounds.max_y, p.y);
-  }
+  room.map = map_from_loop(loop, "generated escape room, seed " + std::to_string(seed));
   const Vec2 f0 = place({a + kFinishDistance, g0}), f1 = place({a + kFinishDistance, g1});
   room.finish_line = {f0, f1};
 

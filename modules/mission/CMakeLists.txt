@@ -2,6 +2,8 @@
 add_library(picopilot_mission
   event_list.cpp
   gap_detector.cpp
+  opening_memory.cpp
+  free_direction.cpp
   corridor_fit.cpp
   corridor_driver.cpp
   clearance_guard.cpp

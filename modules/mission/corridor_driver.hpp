@@ -3,6 +3,10 @@
 // between the corridor's walls: beyond its open end the laser may see nothing at all, which the
 // safety monitor rightly treats as blindness. Narrow corridors are passed sideways: the footprint
 // is 0.4 m wide but only 0.2 m deep, and a 0.5 m corridor leaves 5 cm a side head-on.
+// A bend (a wall across the way ahead, one side open beside it) starts a new leg at the bend's
+// middle, 90 degrees round, at the same heading: the robot never turns in the corridor, a head-on
+// leg goes on sideways. After a bend the drive ends where the side walls end (the open end) or
+// stop_travel into the leg, whichever comes first.
 #pragma once
 
 #include "core/geometry.hpp"
@@ -17,7 +21,7 @@ struct CorridorParams {
   double max_lateral = 0.20;      // m/s
   double heading_gain = 1.5;      // 1/s
   double max_turn = 1.0;          // rad/s
-  double sideways_below_width = 0.80;  // m: narrower corridors are passed sideways
+  double sideways_below_width = 0.60;  // m: narrower corridors are passed sideways (head-on: 10 cm a side at 0.6 m)
   // m past the entrance where the robot stops: its rear (0.2 m behind the centre at most) is then
   // 3.3 m in, and corridors are at least 3.5 m long, so the walls are still in sight.
   double stop_travel = 3.5;
@@ -25,6 +29,7 @@ struct CorridorParams {
   double correction_gain = 0.3;   // share of each scan's wall evidence applied to the centre line
   double front_stop = 0.30;       // m: something this close ahead stops forward motion
 };
+
 
 class CorridorDriver {
  public:
@@ -39,13 +44,19 @@ class CorridorDriver {
   Twist step(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
 
   bool finished() const noexcept { return finished_; }
-  double progress() const noexcept { return s_; }       // m past the entrance line
+  double progress() const noexcept { return travel_ + s_; }  // m along the centre line since the entrance
+  int bends() const noexcept { return bends_; }
+  bool sideways() const noexcept { return heading_offset_ != 0.0; }
   double offset() const noexcept { return t_; }         // m left of the centre line
   double width() const noexcept { return width_; }
   Pose2 axis() const noexcept;                            // odometry frame
   const CorridorParams& params() const noexcept { return p_; }
 
  private:
+  // Starts the next leg if the robot stands in a bend's square: `wall_s` is the wall across the way
+  // ahead (corridor frame).
+  bool take_bend(const sensing::ScanPoints& scan, const Pose2& odom, double wall_s) noexcept;
+
   CorridorParams p_;
   Vec2 origin_;
   Vec2 dir_{1.0, 0.0};
@@ -53,6 +64,9 @@ class CorridorDriver {
   double heading_offset_ = 0.0;
   double s_ = 0.0;
   double t_ = 0.0;
+  double travel_ = 0.0;   // m along earlier legs
+  double fit_from_ = 0.1; // m into the leg where side walls may be fitted (past the bend's corner)
+  int bends_ = 0;
   bool finished_ = false;
 };
 

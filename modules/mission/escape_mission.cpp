@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdarg>
 
+#include "mission/corridor_fit.hpp"
+
 namespace pp::mission {
 
 using msgs::MissionEventKind;
@@ -31,26 +33,6 @@ sensing::ScanParams scan_params() noexcept {
   sensing::ScanParams p;
   p.frozen_repeats = 0;
   return p;
-}
-
-bool matches(const ExitEstimate& x, const ExitEstimate& y) noexcept {
-  return norm(x.mid - y.mid) < 0.4 && dot(x.direction, y.direction) > std::cos(0.5) &&
-         std::fabs(x.width - y.width) < 0.3;
-}
-
-void blend(ExitEstimate& x, const ExitEstimate& y, double alpha) noexcept {
-  x.a = (1.0 - alpha) * x.a + alpha * y.a;
-  x.b = (1.0 - alpha) * x.b + alpha * y.b;
-  x.mid = 0.5 * (x.a + x.b);
-  const Vec2 ab = x.a - x.b;
-  x.width = norm(ab);
-  if (x.width > 1e-6) {
-    const Vec2 u = (1.0 / x.width) * ab;  // b -> a points left of the direction of travel
-    Vec2 dir{u.y, -u.x};
-    if (dot(dir, x.direction) < 0.0) dir = -1.0 * dir;
-    x.direction = dir;
-  }
-  ++x.sightings;
 }
 
 double percentile(std::vector<double>& v, std::size_t n, double q) noexcept {
@@ -87,6 +69,8 @@ const char* to_string(EscapePhase p) noexcept {
 EscapeMission::EscapeMission(const EscapeConfig& config)
     : cfg_(config),
       detector_(config.gap),
+      memory_(config.openings),
+      free_direction_(config.free_direction),
       driver_(config.corridor),
       wall_follower_(config.wall_follow, config.corridor),
       interpreter_(scan_params()),
@@ -204,44 +188,100 @@ void EscapeMission::start_relocate(const Pose2& odom) noexcept {
        target.x, target.y, relocations_);
 }
 
-void EscapeMission::start_approach(const Pose2& odom) noexcept {
-  const double corridor_heading = std::atan2(exit_.direction.y, exit_.direction.x);
-  heading_offset_ = driver_.heading_offset_for(exit_.width, corridor_heading, odom.theta);
-  const Vec2 e = exit_.mid - cfg_.pre_entrance * exit_.direction;
+void EscapeMission::start_approach(int target, const Pose2& odom) noexcept {
+  target_ = target;
+  const Opening& o = memory_[target];
+  const double heading = std::atan2(o.direction.y, o.direction.x);
+  heading_offset_ = driver_.heading_offset_for(o.width, heading, odom.theta);
+  const Vec2 e = o.mid - cfg_.pre_entrance * o.direction;
   enter(EscapePhase::approaching);
   emit(MissionEventKind::state,
-       "[escape] approaching: to (%.2f, %.2f) in front of the entrance, then %s (corridor %.2f m wide)",
-       e.x, e.y, heading_offset_ == 0.0 ? "head-on" : "sideways", exit_.width);
+       "[escape] approaching opening %d: to (%.2f, %.2f) in front of it, then %s (%.2f m wide, seen %.2f m "
+       "deep so far)",
+       target, e.x, e.y, heading_offset_ == 0.0 ? "head-on" : "sideways", o.width, std::min(o.reach, 9.99));
 }
 
-void EscapeMission::observe_gap(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
-  Gap g;
-  if (!detector_.find_exit(scan, g)) return;
-  ExitEstimate m;
-  m.a = transform(odom, g.a);
-  m.b = transform(odom, g.b);
-  m.mid = transform(odom, g.mid);
-  m.direction = rotate(g.direction, odom.theta);
-  m.width = g.width;
-  m.sightings = 1;
-  if (exit_known_) {
-    if (matches(exit_, m)) blend(exit_, m, 0.3);
+void EscapeMission::observe_gaps(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  const int n = detector_.detect(scan);
+  for (int k = 0; k < n; ++k) {
+    const int i = memory_.observe(detector_.gap(k), odom);
+    if (i < 0) continue;
+    const Opening& o = memory_[i];
+    if (o.state == OpeningState::candidate && o.sightings == memory_.params().confirm_detections) {
+      const Vec2 rel = rotate(o.mid - position(odom), -odom.theta);
+      emit(MissionEventKind::state,
+           "[escape] candidate %d: opening %.2f m wide at (%.2f, %.2f), %.2f m away at bearing %.2f rad, "
+           "seen %.2f m deep",
+           i, o.width, o.mid.x, o.mid.y, norm(rel), std::atan2(rel.y, rel.x), std::min(o.reach, 9.99));
+    }
+  }
+}
+
+// A candidate already seen deep enough, often enough: go there without looking any further.
+int EscapeMission::deep_target() const noexcept {
+  for (int i = 0; i < memory_.count(); ++i)
+    if (memory_[i].state == OpeningState::candidate && memory_.confirmed_deep(i)) return i;
+  return -1;
+}
+
+void EscapeMission::next_opening(const Pose2& odom) noexcept {
+  const int n = memory_.next(position(odom));
+  target_ = -1;
+  if (n >= 0) {
+    start_approach(n, odom);
+  } else {
+    start_search(odom);
+  }
+}
+
+void EscapeMission::look_through(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  const Opening& o = memory_[target_];
+  const Pose2 to_robot = inverse(odom);
+  const double reach = reach_behind(scan, transform(to_robot, o.a), transform(to_robot, o.b), cfg_.gap.edge_margin);
+  // A corridor has walls on both sides behind its entrance; an "opening" between a box and a wall
+  // has the room behind it.
+  CorridorWindow w;
+  w.half_width = 0.5 * o.width;
+  w.band = 0.15;
+  w.s_min = 0.15;
+  w.s_max = 1.0;
+  w.s_ref = 0.15;
+  const Pose2 entrance{o.mid.x, o.mid.y, std::atan2(o.direction.y, o.direction.x)};
+  const CorridorFit sides = fit_corridor(scan, compose(to_robot, entrance), w);
+  if (!sides.left() || !sides.right()) {
+    memory_.judge(target_, OpeningState::dead_end);
+    emit(MissionEventKind::state,
+         "[escape] not an opening: %d (%.2f m wide at (%.2f, %.2f)) has no walls behind it: moving on", target_,
+         o.width, o.mid.x, o.mid.y);
+    next_opening(odom);
     return;
   }
-  if (candidate_valid_ && matches(candidate_, m)) {
-    blend(candidate_, m, 0.5);
-  } else {
-    candidate_ = m;
-    candidate_valid_ = true;
-  }
-  if (candidate_.sightings >= cfg_.confirm_detections) {
-    exit_ = candidate_;
-    exit_known_ = true;
-    const Vec2 rel = rotate(exit_.mid - position(odom), -odom.theta);
+  if (reach >= memory_.params().exit_depth) {
+    memory_.judge(target_, OpeningState::exit);
+    driver_.start(o.mid, o.direction, o.width, heading_offset_);
+    enter(EscapePhase::corridor);
     emit(MissionEventKind::state,
-         "[escape] exit found: gap %.2f m wide, entrance %.2f m away at bearing %.2f rad", exit_.width,
-         norm(rel), std::atan2(rel.y, rel.x));
+         "[escape] corridor: opening %d is the exit (open %.2f m behind its entrance), following the centre "
+         "line (%.2f m wide, %s)",
+         target_, std::min(reach, 9.99), o.width, heading_offset_ == 0.0 ? "head-on" : "sideways");
+    return;
   }
+  memory_.judge(target_, OpeningState::dead_end);
+  emit(MissionEventKind::state,
+       "[escape] dead end: opening %d (%.2f m wide at (%.2f, %.2f)) ends %.2f m behind its entrance: moving on",
+       target_, o.width, o.mid.x, o.mid.y, reach);
+  next_opening(odom);
+}
+
+Twist EscapeMission::go_to(const sensing::ScanPoints& scan, Vec2 e, double speed) noexcept {
+  const double d = norm(e);
+  if (d < 1e-6) return {};
+  Vec2 dir;
+  const double clear = free_direction_.choose(scan, e, dir);
+  const double need = std::min(d, free_direction_.params().lookahead);
+  double v = std::min(speed, 1.0 * d);
+  if (clear < need) v *= std::clamp(clear / 0.3, 0.0, 1.0);  // nothing clear far enough: creep
+  return {v * dir.x, v * dir.y, 0.0};
 }
 
 void EscapeMission::accumulate(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
@@ -255,9 +295,9 @@ void EscapeMission::accumulate(const sensing::ScanPoints& scan, const Pose2& odo
 Twist EscapeMission::step_phase(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
   switch (phase_) {
     case EscapePhase::searching: {
-      observe_gap(scan, odom);
-      if (exit_known_) {
-        start_approach(odom);
+      observe_gaps(scan, odom);
+      if (const int d = deep_target(); d >= 0) {
+        start_approach(d, odom);
         return {};
       }
       accumulate(scan, odom);
@@ -265,15 +305,21 @@ Twist EscapeMission::step_phase(const sensing::ScanPoints& scan, const Pose2& od
       last_theta_ = odom.theta;
       max_search_rotation_ = std::max(max_search_rotation_, rotated_);
       if (rotated_ >= cfg_.search_angle || now_ - phase_since_ > cfg_.search_timeout_s) {
-        start_relocate(odom);
+        // Looked all round: the nearest candidate next, else look again from elsewhere.
+        const int n = memory_.next(position(odom));
+        if (n >= 0) {
+          start_approach(n, odom);
+        } else {
+          start_relocate(odom);
+        }
         return {};
       }
       return {0.0, 0.0, search_dir_ * cfg_.search_turn_rate};
     }
     case EscapePhase::relocating: {
-      observe_gap(scan, odom);
-      if (exit_known_) {
-        start_approach(odom);
+      observe_gaps(scan, odom);
+      if (const int d = deep_target(); d >= 0) {
+        start_approach(d, odom);
         return {};
       }
       const Vec2 e = rotate(relocate_target_ - position(odom), -odom.theta);
@@ -284,48 +330,59 @@ Twist EscapeMission::step_phase(const sensing::ScanPoints& scan, const Pose2& od
       }
       Twist turn;
       if (look_first(e, cfg_.max_turn, turn)) return turn;
-      const double v = std::min(cfg_.relocate_speed, 1.0 * d);
-      return {v * e.x / d, v * e.y / d, 0.0};
+      return go_to(scan, e, cfg_.relocate_speed);
     }
     case EscapePhase::approaching: {
-      observe_gap(scan, odom);
-      const Vec2 target = exit_.mid - cfg_.pre_entrance * exit_.direction;
-      const double want = wrap_angle(std::atan2(exit_.direction.y, exit_.direction.x) + heading_offset_);
+      observe_gaps(scan, odom);
+      const Opening& o = memory_[target_];
+      const Vec2 target = o.mid - cfg_.pre_entrance * o.direction;
+      const double want = wrap_angle(std::atan2(o.direction.y, o.direction.x) + heading_offset_);
       const Vec2 e = rotate(target - position(odom), -odom.theta);
       const double d = norm(e);
       const double herr = wrap_angle(want - odom.theta);
       if (d < cfg_.approach_tolerance && std::fabs(herr) < cfg_.approach_heading_tolerance) {
-        driver_.start(exit_.mid, exit_.direction, exit_.width, heading_offset_);
-        enter(EscapePhase::corridor);
-        emit(MissionEventKind::state, "[escape] corridor: following the centre line (%.2f m wide, %s)",
-             exit_.width, heading_offset_ == 0.0 ? "head-on" : "sideways");
-        return driver_.step(scan, odom);
+        look_through(scan, odom);
+        return phase_ == EscapePhase::corridor ? driver_.step(scan, odom) : Twist{};
       }
       if (now_ - phase_since_ > cfg_.approach_timeout_s) {
-        emit(MissionEventKind::state, "[escape] could not reach the entrance in %.0f s: looking again",
+        memory_.failed(target_);
+        emit(MissionEventKind::state, "[escape] could not reach opening %d in %.0f s: trying another", target_,
              cfg_.approach_timeout_s);
-        exit_known_ = false;
-        candidate_valid_ = false;
-        start_search(odom);
+        if (o.failures >= 2) memory_.judge(target_, OpeningState::dead_end);
+        next_opening(odom);
         return {};
       }
       Twist t;
       if (d > cfg_.approach_tolerance && look_first(e, cfg_.max_turn, t)) return t;
-      double v = std::min(cfg_.approach_speed, 1.2 * d);
-      if (std::fabs(herr) > 0.6) v *= 0.3;  // turn mostly first when far off the heading
-      if (d > 1e-6) {
+      // Round whatever stands in the way while far; the last bit straight (in front of an opening
+      // the way is clear, and the free-direction disc would not fit beside a narrow one).
+      t = d > 0.3 ? go_to(scan, e, cfg_.approach_speed) : Twist{};
+      if (d <= 0.3 && d > 1e-6) {
+        const double v = std::min(cfg_.approach_speed, 1.2 * d);
         t.vx = v * e.x / d;
         t.vy = v * e.y / d;
+      }
+      if (std::fabs(herr) > 0.6) {  // turn mostly first when far off the heading
+        t.vx *= 0.3;
+        t.vy *= 0.3;
       }
       t.w = std::clamp(1.5 * herr, -cfg_.max_turn, cfg_.max_turn);
       return t;
     }
     case EscapePhase::corridor: {
+      const int bends = driver_.bends();
       const Twist t = driver_.step(scan, odom);
+      if (driver_.bends() != bends) {
+        const Pose2 ax = driver_.axis();
+        emit(MissionEventKind::state,
+             "[escape] corridor: a bend after %.2f m, the next leg from (%.2f, %.2f) heading %.2f rad, %s",
+             driver_.progress(), ax.x, ax.y, ax.theta, driver_.sideways() ? "sideways" : "head-on");
+      }
       if (driver_.finished()) {
         enter(EscapePhase::done);
-        emit(MissionEventKind::success, "[escape] escaped: %.2f m into the corridor, stopped after %.1f s",
-             driver_.progress(), now_ - start_time_);
+        emit(MissionEventKind::success,
+             "[escape] escaped: %.2f m along the corridor (%d bend%s), stopped after %.1f s", driver_.progress(),
+             driver_.bends(), driver_.bends() == 1 ? "" : "s", now_ - start_time_);
         return {};
       }
       return t;

@@ -1,8 +1,10 @@
 // The escape room from the laser alone (no map; robot-frame scan points and odometry only).
-// Default strategy "gap": find the exit as a gap in the room wall (rotating in place, bounded, when
-// it is not in view, then moving toward the room's middle and looking again), drive to a point in
-// front of the entrance on the corridor's centre line, through the corridor on that line, and stop
-// once the whole robot is through. Alternative "wall-follow": the seed's bounded wall follower,
+// Default strategy "gap": openings in the room wall (gaps) are remembered as candidates (rotating
+// in place, bounded, to see them, then moving toward the room's middle and looking again). The robot
+// goes to a point in front of the best one, on its centre line, and looks through it: a wall within
+// exit_depth behind the entrance is a dead end (an alcove), remembered, and the robot moves on to the
+// next candidate; otherwise it drives the corridor on its centre line, bends included, and stops
+// once the whole robot is through. It goes round boxes on the way (free_direction.hpp). Alternative "wall-follow": the seed's bounded wall follower,
 // which falls back to the gap strategy if it finds no exit in time.
 #pragma once
 
@@ -15,7 +17,9 @@
 #include "mission/clearance_guard.hpp"
 #include "mission/corridor_driver.hpp"
 #include "mission/event_list.hpp"
+#include "mission/free_direction.hpp"
 #include "mission/gap_detector.hpp"
+#include "mission/opening_memory.hpp"
 #include "mission/twist.hpp"
 #include "mission/wall_follower.hpp"
 #include "msgs/base_command.hpp"
@@ -36,7 +40,7 @@ enum class EscapePhase : uint8_t {
   waiting_for_scan,  // no usable scan yet
   searching,         // turning in place (at most search_angle) looking for the gap
   relocating,        // no gap after a full turn: moving toward the room's middle, then search again
-  approaching,       // to the point in front of the entrance, turning to the corridor heading
+  approaching,       // to the point in front of a candidate, turning to face it; there: look through
   corridor,          // along the corridor's centre line
   wall_follow,       // the alternative strategy is driving
   done,              // through: stopped
@@ -58,22 +62,13 @@ struct EscapeConfig {
   double approach_tolerance = 0.08;  // m
   double approach_heading_tolerance = 0.08;  // rad
   double approach_timeout_s = 40.0;
-  int confirm_detections = 2;        // consistent sightings before the gap is believed
   double idle_limit_s = 20.0;        // no motion this long: small safe move (rule: 25 s)
+  OpeningParams openings;            // exit_depth, confirm_detections
   GapParams gap;
+  FreeDirectionParams free_direction;
   CorridorParams corridor;
   ClearanceParams clearance;
   WallFollowParams wall_follow;
-};
-
-// The believed exit, odometry frame.
-struct ExitEstimate {
-  Vec2 a;          // entrance edge left of `direction`
-  Vec2 b;          // entrance edge right of it
-  Vec2 mid;
-  Vec2 direction;  // unit, into the corridor
-  double width = 0.0;
-  int sightings = 0;
 };
 
 struct EscapeOutput {
@@ -92,8 +87,9 @@ class EscapeMission {
   const EscapeOutput& step(int64_t now_ns, const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
 
   EscapePhase phase() const noexcept { return phase_; }
-  bool exit_known() const noexcept { return exit_known_; }
-  const ExitEstimate& exit() const noexcept { return exit_; }
+  // The openings seen so far (odometry frame) and which were judged dead ends; the one driven to.
+  const OpeningMemory& openings() const noexcept { return memory_; }
+  int target() const noexcept { return target_; }
   const CorridorDriver& corridor() const noexcept { return driver_; }
   const WallFollower& wall_follower() const noexcept { return wall_follower_; }
   // Largest single rotation of any search turn so far (rad): bounded by search_angle.
@@ -103,16 +99,22 @@ class EscapeMission {
  private:
   void emit(msgs::MissionEventKind kind, const char* fmt, ...) noexcept __attribute__((format(printf, 3, 4)));
   void enter(EscapePhase p) noexcept;
-  void observe_gap(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
+  void observe_gaps(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
+  int deep_target() const noexcept;
   void start_search(const Pose2& odom) noexcept;
   void start_relocate(const Pose2& odom) noexcept;
-  void start_approach(const Pose2& odom) noexcept;
+  void start_approach(int target, const Pose2& odom) noexcept;
+  void look_through(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
+  void next_opening(const Pose2& odom) noexcept;
+  Twist go_to(const sensing::ScanPoints& scan, Vec2 e, double speed) noexcept;
   void accumulate(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
   Twist step_phase(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
   Twist idle_guard(Twist cmd, const Pose2& odom) noexcept;
 
   EscapeConfig cfg_;
   GapDetector detector_;
+  OpeningMemory memory_;
+  FreeDirection free_direction_;
   CorridorDriver driver_;
   WallFollower wall_follower_;
   sensing::ScanInterpreter interpreter_;
@@ -127,10 +129,7 @@ class EscapeMission {
   double phase_since_ = 0.0;
   uint64_t event_seq_ = 0;
 
-  bool exit_known_ = false;
-  ExitEstimate exit_;
-  bool candidate_valid_ = false;
-  ExitEstimate candidate_;
+  int target_ = -1;  // the opening being approached (memory_ index)
 
   double search_dir_ = 1.0;
   double rotated_ = 0.0;

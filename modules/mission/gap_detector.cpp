@@ -90,6 +90,7 @@ bool evaluate(const sensing::ScanPoints& scan, const Coverage& cov, Vec2 e1, Vec
   }
   g.width = width;
   g.depth = depth;
+  g.reach = reach_behind(scan, e1, e2, params.edge_margin);
   g.free_beams = free_beams;
   g.beams = std::max(beams, valid);
   return true;
@@ -102,6 +103,30 @@ bool already_found(const Gap* gaps, int count, const Gap& g) noexcept {
 }
 
 }  // namespace
+
+double reach_behind(const sensing::ScanPoints& scan, Vec2 e1, Vec2 e2, double margin) noexcept {
+  const double width = norm(e2 - e1);
+  const Coverage cov = coverage_of(scan);
+  if (!cov.ok || width < 2.0 * margin + 1e-6) return 0.0;
+  const Vec2 u = (1.0 / width) * (e2 - e1);
+  Vec2 n{-u.y, u.x};
+  if (dot(n, e1) < 0.0) n = -1.0 * n;
+  const Vec2 m1 = e1 + margin * u, m2 = e2 - margin * u;
+  const double a1 = std::atan2(m1.y, m1.x), a2 = std::atan2(m2.y, m2.x);
+  const double lo = std::max(std::min(a1, a2), cov.angle_min), hi = std::min(std::max(a1, a2), cov.angle_max);
+  if (hi <= lo || std::max(a1, a2) - std::min(a1, a2) > kPi) return 0.0;
+  int valid = 0;
+  double reach = 0.0;
+  for (uint32_t k = 0; k < scan.count; ++k) {
+    const sensing::ScanPoint& sp = scan.items[k];
+    if (sp.angle <= lo || sp.angle >= hi) continue;
+    ++valid;
+    reach = std::max(reach, dot(sp.p - e1, n));
+  }
+  const int beams = static_cast<int>(std::lround((hi - lo) / cov.increment));
+  if (beams - valid >= 2) return 10.0;  // beams through the opening that returned nothing
+  return reach;
+}
 
 int find_gaps(const sensing::ScanPoints& scan, const sensing::Lines& lines, const GapParams& params,
               Gap* out, int max_out) noexcept {
@@ -140,7 +165,7 @@ int find_gaps(const sensing::ScanPoints& scan, const sensing::Lines& lines, cons
   const double min_sin = std::cos(params.perpendicular_tolerance);
   for (int i = 0; i < n_lines && count < max_out; ++i) {
     const sensing::Line& li = lines.items[i];
-    if (li.length() < params.min_piece_length) continue;
+    if (li.length() < params.corner_piece_length) continue;
     const Vec2 ui = (1.0 / li.length()) * (li.b - li.a);
     for (int end = 0; end < 2 && count < max_out; ++end) {
       const Vec2 e = end == 0 ? li.a : li.b;
@@ -167,9 +192,14 @@ int find_gaps(const sensing::ScanPoints& scan, const sensing::Lines& lines, cons
   return count;
 }
 
-bool GapDetector::find_exit(const sensing::ScanPoints& scan, Gap& best) noexcept {
+int GapDetector::detect(const sensing::ScanPoints& scan) noexcept {
   extractor_.extract(scan, lines_);
   gap_count_ = find_gaps(scan, lines_, params_, gaps_, kMaxGaps);
+  return gap_count_;
+}
+
+bool GapDetector::find_exit(const sensing::ScanPoints& scan, Gap& best) noexcept {
+  detect(scan);
   int best_i = -1;
   for (int i = 0; i < gap_count_; ++i)
     if (best_i < 0 || gaps_[i].free_beams > gaps_[best_i].free_beams) best_i = i;

@@ -19,6 +19,9 @@ struct Gap {
   Vec2 direction;    // unit, perpendicular to the wall line, pointing away from the robot
   double width = 0.0;
   double depth = 0.0;     // m: deepest free evidence behind the line (10 m for no return)
+  // m: how far behind the entrance line (perpendicular) the beams through the opening's middle
+  // reach (10 m for no return): an alcove shows its back wall, an exit more than a body length.
+  double reach = 0.0;
   int free_beams = 0;     // beams through the gap that show free space behind the line
   int beams = 0;          // beams between the two edges
 };
@@ -40,12 +43,18 @@ struct GapParams {
   double min_free_fraction = 0.2;
   double occlusion_tolerance = 0.08;  // m: a point this far in front of the line blocks the gap
   double min_piece_length = 0.25;     // m: each side of the gap must be a real piece of wall
+  double corner_piece_length = 0.60;  // m: in the corner case, the room wall's piece (a box's face is 0.4 m)
   double perpendicular_tolerance = 0.15;  // rad: the corner case's side wall is this square
   double on_line_tolerance = 0.05;    // m: a point this close to the line inside the opening ...
   double edge_margin = 0.10;          // m: ... and this far from both edges is wall, not opening
   double side_margin = 0.15;          // m: the crossing may lie this far beyond the side wall's seen end
   sensing::LineParams lines = gap_line_params();
 };
+
+// How far behind the line e1-e2 (perpendicular, away from the robot at the origin) the beams that
+// cross it at least `margin` inside both ends reach; a beam that crosses it without a return counts
+// as 10 m. 0 when no beam crosses there.
+double reach_behind(const sensing::ScanPoints& scan, Vec2 e1, Vec2 e2, double margin) noexcept;
 
 // Finds the gaps between collinear pieces of `lines` (extracted from `scan`), up to max_out.
 int find_gaps(const sensing::ScanPoints& scan, const sensing::Lines& lines, const GapParams& params,
@@ -57,6 +66,8 @@ class GapDetector {
   static constexpr int kMaxGaps = 8;
 
   explicit GapDetector(const GapParams& params = {}) : params_(params), extractor_(params.lines) {}
+  // Every gap in the scan (gap(i), i < the count returned).
+  int detect(const sensing::ScanPoints& scan) noexcept;
   bool find_exit(const sensing::ScanPoints& scan, Gap& best) noexcept;
   int gap_count() const noexcept { return gap_count_; }
   const Gap& gap(int i) const noexcept { return gaps_[i]; }

@@ -109,7 +109,8 @@ Scenario escape_scenario(const std::string& source, const std::string& map_path,
                          const Segment& finish_line, const Pose2& start, uint64_t seed,
                          double time_limit_s = 300.0);
 
+// `boxes` (e.g. map::generate_cluttered_room's) are written as the scenario's boxes.
 std::string escape_scenario_yaml(const std::string& map_ref, const Segment& finish_line, const Pose2& start,
-                                 uint64_t seed, double time_limit_s = 300.0);
+                                 uint64_t seed, double time_limit_s = 300.0, const std::vector<Box>& boxes = {});
 
 }  // namespace pp::scenario

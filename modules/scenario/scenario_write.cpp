@@ -63,7 +63,7 @@ Scenario escape_scenario(const std::string& source, const std::string& map_path,
 }
 
 std::string escape_scenario_yaml(const std::string& map_ref, const Segment& finish_line, const Pose2& start,
-                                 uint64_t seed, double time_limit_s) {
+                                 uint64_t seed, double time_limit_s, const std::vector<Box>& boxes) {
   std::string out = "# Escape room run (written by picopilot).\n";
   out += "map: " + quoted(map_ref) + "\n";
   out += "mission: escape\n";
@@ -72,6 +72,13 @@ std::string escape_scenario_yaml(const std::string& map_ref, const Segment& fini
          ", " + exact(finish_line.b.y) + "]]\n";
   out += "time_limit_s: " + exact(time_limit_s) + "\n";
   out += "seed: " + std::to_string(seed) + "\n";
+  if (!boxes.empty()) {
+    out += "boxes:\n";
+    for (const Box& b : boxes) {
+      out += "  - {x: " + exact(b.pose.x) + ", y: " + exact(b.pose.y) + ", theta: " + exact(b.pose.theta) +
+             ", length: " + exact(b.length) + ", width: " + exact(b.width) + "}\n";
+    }
+  }
   return out;
 }
 

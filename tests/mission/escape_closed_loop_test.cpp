@@ -1,12 +1,16 @@
 // Escape closed loop in the test-only mini world: EscapeMission drives out of rooms (three built
-// here, twenty from the map module's generator) from the laser and perfect odometry alone, without
-// coming within 5 cm of a wall, never still for 25 s, within 2 simulated minutes.
+// here, twenty from the map module's generator, fifty cluttered ones with an alcove, two boxes and a
+// bending corridor) from the laser and perfect odometry alone, without coming within 5 cm of a wall,
+// never still for 25 s, within 2 simulated minutes.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
+#include "map/cluttered_room.hpp"
 #include "map/escape_generator.hpp"
 #include "mini_world.hpp"
 #include "mission/escape_mission.hpp"
@@ -27,6 +31,8 @@ struct Outcome {
   double max_speed = 0.0;
   double max_turn = 0.0;
   std::string log;
+  int dead_ends = 0;
+  Pose2 end;
 };
 
 Outcome run_escape(const Walls& walls, const Pose2& start, const Segment& finish, Vec2 inside,
@@ -49,6 +55,14 @@ Outcome run_escape(const Walls& walls, const Pose2& start, const Segment& finish
     odom.theta = o.theta;
     const EscapeOutput& step = mission.step(scan.header.stamp_ns, scan, odom);
     for (const auto& e : step.events) out.log += std::string(e.text) + "\n";
+    if (std::getenv("PICOPILOT_TRACE") && mission.phase() == EscapePhase::corridor && k % 10 == 0) {
+      const CorridorDriver& c = mission.corridor();
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "  t %.1f s %.2f off %.2f w %.2f axis (%.2f %.2f %.2f) cmd (%.2f %.2f %.2f)\n", t,
+                    c.progress(), c.offset(), c.width(), c.axis().x, c.axis().y, c.axis().theta, step.twist.vx,
+                    step.twist.vy, step.twist.w);
+      out.log += buf;
+    }
     out.max_speed = std::max(out.max_speed, std::hypot(step.twist.vx, step.twist.vy));
     out.max_turn = std::max(out.max_turn, std::fabs(step.twist.w));
     if (step.status == MissionStatus::success) {
@@ -66,12 +80,16 @@ Outcome run_escape(const Walls& walls, const Pose2& start, const Segment& finish
     out.longest_still_s = std::max(out.longest_still_s, t - still_since);
   }
   out.past_finish = footprint_past(pose, finish, inside);
+  out.end = pose;
   out.max_search_rotation = mission.max_search_rotation();
+  for (int i = 0; i < mission.openings().count(); ++i)
+    out.dead_ends += mission.openings()[i].state == OpeningState::dead_end ? 1 : 0;
   return out;
 }
 
 void check(const Outcome& o, const EscapeConfig& config = {}) {
-  INFO(o.log);
+  INFO(o.log << "ended at (" << o.end.x << ", " << o.end.y << ", " << o.end.theta << ") after " << o.time_s
+             << " s, min clearance " << o.min_clearance);
   CHECK(o.success);
   CHECK(o.past_finish);
   CHECK(o.min_clearance >= 0.05);
@@ -115,4 +133,27 @@ TEST_CASE("escape closed loop: twenty generated rooms (map::generate_escape_room
     escaped += (o.success && o.past_finish && o.min_clearance >= 0.05) ? 1 : 0;
   }
   CHECK(escaped == 20);
+}
+
+TEST_CASE("escape closed loop: fifty cluttered rooms (map::generate_cluttered_room seeds 1-50)") {
+  // PICOPILOT_CLUTTERED_SEED=N replays one room.
+  const char* one = std::getenv("PICOPILOT_CLUTTERED_SEED");
+  const uint64_t first = one ? std::strtoull(one, nullptr, 10) : 1, last = one ? first : 50;
+  int escaped = 0;
+  for (uint64_t seed = first; seed <= last; ++seed) {
+    const map::ClutteredRoom room = map::generate_cluttered_room(seed);
+    Walls walls = room.map.walls;
+    for (const Pose2& b : room.boxes) {
+      const double h = 0.5 * map::kBoxSide;
+      const Vec2 c[4] = {transform(b, {h, h}), transform(b, {-h, h}), transform(b, {-h, -h}), transform(b, {h, -h})};
+      for (int k = 0; k < 4; ++k) walls.push_back({c[k], c[(k + 1) % 4]});
+    }
+    INFO("cluttered seed " << seed << ": room " << room.room_width << " x " << room.room_height << ", corridor "
+                           << room.corridor_width << " wide, legs " << room.first_leg << " and " << room.second_leg
+                           << (room.turns_left ? " turning left" : " turning right"));
+    const Outcome o = run_escape(walls, room.start, room.finish_line, room.bend);
+    check(o);
+    escaped += (o.success && o.past_finish && o.min_clearance >= 0.05 && o.longest_still_s < 25.0) ? 1 : 0;
+  }
+  CHECK(escaped == static_cast<int>(last - first + 1));
 }

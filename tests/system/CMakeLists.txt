@@ -1,6 +1,6 @@
 # End-to-end runs of shipped scenarios in lockstep (one embedded RouDi per binary).
 picopilot_add_test(system_tests
-  SOURCES system_fixture.cpp drive_test.cpp escape_test.cpp hospital_test.cpp determinism_test.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/shipped_scenario.cpp
+  SOURCES system_fixture.cpp drive_test.cpp escape_test.cpp escape_cluttered_test.cpp hospital_test.cpp determinism_test.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/shipped_scenario.cpp
   LIBS picopilot_system picopilot_scenario picopilot_map
   ROUDI)
 
