@@ -181,8 +181,9 @@ Twist CorridorDriver::step(const sensing::ScanPoints& scan, const Pose2& odom) n
   double half_across = sideways ? 0.10 : 0.20;
   // Nearest thing straight ahead in the robot's lane.
   double ahead = lane_ahead(scan, q, s_, t_, half_len, half_across, hw);
-  // At a bend: once in its square (or as far in as the front stop lets it), the next leg.
-  if (ahead < 1e8) {
+  // At a bend: once in its square (or as far in as the front stop lets it), the next leg; never
+  // before the robot is past the last bend's corner (its walls are still close round it there).
+  if (ahead < 1e8 && s_ > fit_from_) {
     const double wall = s_ + half_len + ahead;
     if ((s_ >= wall - hw - 0.03 || ahead <= p_.front_stop + 0.08) && take_bend(scan, odom, wall)) {
       ax = axis();

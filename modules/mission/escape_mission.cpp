@@ -13,7 +13,10 @@ using msgs::MissionEventKind;
 
 namespace {
 
+// The room-middle estimate's points: one in kCloudStride scan points, so that the ring holds a whole
+// look round (about 8 s at 50 Hz) and the middle is the room's, not the last wall's.
 constexpr std::size_t kCloudCapacity = 4096;
+constexpr uint32_t kCloudStride = 100;
 
 // Behind the robot the laser is blind, and the safety monitor lets it back up only into space it has
 // seen (it refuses translation more than 0.1 rad behind sideways): a target farther round than this is
@@ -172,8 +175,10 @@ void EscapeMission::start_relocate(const Pose2& odom) noexcept {
     const double lo_y = percentile(scratch_, n, 0.05), hi_y = percentile(scratch_, n, 0.95);
     const Vec2 centre{0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y)};
     const double ex = hi_x - lo_x, ey = hi_y - lo_y;
-    // Look again from the middle first, then from points around it.
-    const Vec2 offsets[5] = {{0, 0}, {0.25 * ex, 0}, {-0.25 * ex, 0}, {0, 0.25 * ey}, {0, -0.25 * ey}};
+    // Look again from the middle first, then from the middles of the room's quarters, crosswise
+    // (a box may hide the exit from one side of the room, never from all).
+    const Vec2 offsets[5] = {
+        {0, 0}, {0.25 * ex, 0.25 * ey}, {-0.25 * ex, -0.25 * ey}, {0.25 * ex, -0.25 * ey}, {-0.25 * ex, 0.25 * ey}};
     target = centre + offsets[relocations_ % 5];
     const double m = 0.45;
     target.x = (lo_x + m < hi_x - m) ? std::clamp(target.x, lo_x + m, hi_x - m) : centre.x;
@@ -285,7 +290,7 @@ Twist EscapeMission::go_to(const sensing::ScanPoints& scan, Vec2 e, double speed
 }
 
 void EscapeMission::accumulate(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
-  for (uint32_t i = 0; i < scan.count; i += 8) {
+  for (uint32_t i = 0; i < scan.count; i += kCloudStride) {
     cloud_[cloud_next_] = transform(odom, scan.items[i].p);
     cloud_next_ = (cloud_next_ + 1) % cloud_.size();
     cloud_size_ = std::min(cloud_size_ + 1, cloud_.size());
