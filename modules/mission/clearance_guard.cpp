@@ -21,6 +21,12 @@ Twist guard_clearance(const sensing::ScanPoints& scan, Twist cmd, const Clearanc
   double nearest_push = params.stop_distance;
   Vec2 push_dir{};
   const double reach = robot::kHalfDiagonal + params.slow_distance;
+  // The band the footprint sweeps when it translates: a point beside it (a corridor's side wall
+  // while driving along it) cannot be reached by this translation and does not slow it.
+  const double speed = std::hypot(cmd.vx, cmd.vy);
+  const Vec2 across = speed > 1e-9 ? Vec2{-cmd.vy / speed, cmd.vx / speed} : Vec2{};
+  const double half_band = 0.5 * (robot::kFootprintXMax - robot::kFootprintXMin) * std::fabs(across.x) +
+                           0.5 * (robot::kFootprintYMax - robot::kFootprintYMin) * std::fabs(across.y);
   for (uint32_t i = 0; i < scan.count; ++i) {
     const sensing::ScanPoint& sp = scan.items[i];
     if (sp.range > reach) continue;
@@ -31,9 +37,10 @@ Twist guard_clearance(const sensing::ScanPoints& scan, Twist cmd, const Clearanc
     const Vec2 u = d > 1e-6 ? (1.0 / d) * (sp.p - c) : Vec2{1.0, 0.0};
     const double allow =
         std::clamp((d - params.stop_distance) / (params.slow_distance - params.stop_distance), 0.0, 1.0);
-    // Translation toward the point.
+    // Translation toward the point, if the point is in the swept band.
     const double toward = cmd.vx * u.x + cmd.vy * u.y;
-    if (toward > 0.0) {
+    const bool in_band = speed <= 1e-9 || std::fabs(dot(sp.p, across)) <= half_band + params.stop_distance;
+    if (toward > 0.0 && in_band) {
       const double cut = toward * (1.0 - allow);
       cmd.vx -= cut * u.x;
       cmd.vy -= cut * u.y;

@@ -1,6 +1,7 @@
 // The laser-only missions' own caution near walls, before the safety monitor: slows any motion
 // that brings the footprint closer than `slow_distance` to a scan point and stops it at
-// `stop_distance`. Motion away from walls is never reduced.
+// `stop_distance`. Motion away from walls is never reduced, nor translation past a point beside the
+// band the footprint sweeps.
 #pragma once
 
 #include "core/geometry.hpp"

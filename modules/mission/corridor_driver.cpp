@@ -19,6 +19,7 @@ void CorridorDriver::start(Vec2 entrance_mid, Vec2 direction, double width, doub
   travel_ = 0.0;
   fit_from_ = 0.10;
   bends_ = 0;
+  turning_ = false;
   finished_ = false;
 }
 
@@ -104,10 +105,11 @@ bool CorridorDriver::take_bend(const sensing::ScanPoints& scan, const Pose2& odo
   origin_ = centre;
   dir_ = rotate(dir_, side * kPi / 2);
   // The same heading: a head-on leg goes on sideways and a sideways one head-on; only where that
-  // would mean backing into the unseen does the robot turn, a quarter, in the bend's square.
+  // would mean backing into the unseen does the robot turn, a quarter, standing in the bend's
+  // square (the only place a narrow corridor leaves room to turn).
   heading_offset_ = wrap_angle(heading_offset_ - side * kPi / 2);
-  if (std::fabs(heading_offset_) > kPi / 2 + 0.1)
-    heading_offset_ = wrap_angle(heading_offset_ - (heading_offset_ > 0.0 ? kPi / 2 : -kPi / 2));
+  turning_ = std::fabs(heading_offset_) > kPi / 2 + 0.1;
+  if (turning_) heading_offset_ = wrap_angle(heading_offset_ - (heading_offset_ > 0.0 ? kPi / 2 : -kPi / 2));
   fit_from_ = hw + 0.15;
   ++bends_;
   return true;
@@ -211,7 +213,14 @@ Twist CorridorDriver::step(const sensing::ScanPoints& scan, const Pose2& odom) n
   const double v_t = std::clamp(-p_.lateral_gain * t_, -p_.max_lateral, p_.max_lateral);
   const double psi = wrap_angle(q.theta);
   const double herr = wrap_angle(heading_offset_ - psi);
-  if (std::fabs(herr) > 0.3) v_s *= 0.3;  // mostly turn first (only in a bend's square)
+  if (turning_) {
+    // The quarter turn at a bend: to the square's middle first, then turn there, then go on.
+    const bool centred = std::fabs(s_) < 0.04 && std::fabs(t_) < 0.04;
+    if (std::fabs(herr) < 0.05) turning_ = false;
+    const Vec2 v = rotate(Vec2{std::clamp(-p_.lateral_gain * s_, -p_.max_lateral, p_.max_lateral), v_t}, -psi);
+    return {v.x, v.y, centred ? std::clamp(p_.heading_gain * herr, -p_.max_turn, p_.max_turn) : 0.0};
+  }
+  if (std::fabs(herr) > 0.3) v_s *= 0.3;  // mostly turn first (never happens once lined up)
   const Vec2 v = rotate(Vec2{v_s, v_t}, -psi);
   Twist out;
   out.vx = v.x;

@@ -4,8 +4,9 @@
 // safety monitor rightly treats as blindness. Narrow corridors are passed sideways: the footprint
 // is 0.4 m wide but only 0.2 m deep, and a 0.5 m corridor leaves 5 cm a side head-on.
 // A bend (a wall across the way ahead, one side open beside it) starts a new leg at the bend's
-// middle, 90 degrees round, at the same heading: the robot never turns in the corridor, a head-on
-// leg goes on sideways. After a bend the drive ends where the side walls end (the open end) or
+// middle, 90 degrees round, at the same heading: a head-on leg goes on sideways, a sideways one
+// head-on (or sideways one turns a quarter in the bend's square where going on head-on
+// would mean backing up). After a bend the drive ends where the side walls end (the open end) or
 // stop_travel into the leg, whichever comes first.
 #pragma once
 
@@ -67,6 +68,7 @@ class CorridorDriver {
   double travel_ = 0.0;   // m along earlier legs
   double fit_from_ = 0.1; // m into the leg where side walls may be fitted (past the bend's corner)
   int bends_ = 0;
+  bool turning_ = false;  // the quarter turn in a bend's square
   bool finished_ = false;
 };
 
