@@ -242,6 +242,11 @@ Result<std::string> SimNode::write_png(const std::string& path, const std::strin
   return impl_->recorder->write_png(path, result);
 }
 
+void SimNode::add_opening(const record::OpeningMark& opening) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (impl_->recorder) impl_->recorder->add_opening(opening);
+}
+
 const sim::World& SimNode::world() const noexcept { return impl_->world; }
 
 }  // namespace pp::nodes

@@ -59,6 +59,8 @@ class SimNode {
   void set_wall_time_s(double seconds);
   // Writes the run's PNG (if recording) with `result` as the picture's second title line.
   Result<std::string> write_png(const std::string& path, const std::string& result);
+  // Marks an escape opening on the picture (if recording).
+  void add_opening(const record::OpeningMark& opening);
   const sim::World& world() const noexcept;
 
   struct Impl;

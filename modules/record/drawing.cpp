@@ -177,6 +177,28 @@ void draw_contacts(cv::Mat& img, const std::vector<ContactMark>& contacts, const
   }
 }
 
+void draw_openings(cv::Mat& img, const std::vector<OpeningMark>& openings, const View& v) {
+  for (const OpeningMark& o : openings) {
+    cv::Scalar colour(0, 160, 230);  // BGR: candidate, orange
+    const char* what = "candidate";
+    if (o.kind == OpeningMark::Kind::dead_end) {
+      colour = cv::Scalar(40, 40, 210);
+      what = "dead end";
+    } else if (o.kind == OpeningMark::Kind::exit) {
+      colour = cv::Scalar(40, 160, 40);
+      what = "exit";
+    }
+    const cv::Point2d a = v.px(o.entrance.a), b = v.px(o.entrance.b);
+    line(img, a, b, colour, 4);
+    if (o.kind == OpeningMark::Kind::dead_end) {  // crossed out
+      const cv::Point2d m = 0.5 * (a + b), d(6, 6);
+      line(img, m - d, m + d, colour, 2);
+      line(img, m + cv::Point2d(6, -6), m - cv::Point2d(6, -6), colour, 2);
+    }
+    text(img, std::to_string(o.index) + " " + what, 0.5 * (a + b) + cv::Point2d(8, -8), colour, 0.42);
+  }
+}
+
 void draw_legend(cv::Mat& img, int left) {
   cv::rectangle(img, cv::Rect(left, kTitleHeight, img.cols - left, img.rows - kTitleHeight), cv::Scalar(248, 248, 248),
                 cv::FILLED);

@@ -57,6 +57,8 @@ void draw_visits(cv::Mat& img, const std::vector<Visit>& visits, const View& v);
 // A contact: a ring where the robot's centre was, red when the robot moved into it, orange when
 // it was struck.
 void draw_contacts(cv::Mat& img, const std::vector<ContactMark>& contacts, const View& v);
+// The escape's openings across their entrances, labelled "N candidate", "N dead end" or "N exit".
+void draw_openings(cv::Mat& img, const std::vector<OpeningMark>& openings, const View& v);
 void draw_legend(cv::Mat& img, int left);
 void draw_title(cv::Mat& img, const std::string& first, const std::string& second, const std::string& right);
 

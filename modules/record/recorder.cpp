@@ -67,6 +67,7 @@ struct Recorder::Impl {
   std::optional<Frame> last;
   std::vector<Visit> visits;
   std::vector<ContactMark> contacts;
+  std::vector<OpeningMark> openings;
   std::size_t frames = 0;
   cv::VideoWriter video;
   std::string video_error;
@@ -85,6 +86,7 @@ struct Recorder::Impl {
     }
     detail::draw_visits(img, visits, view);
     detail::draw_contacts(img, contacts, view);
+    detail::draw_openings(img, openings, view);
     detail::draw_legend(img, map_width);
     detail::draw_title(img, options.title, second_title, last ? time_text(last->t) : std::string());
     return img;
@@ -159,6 +161,7 @@ void Recorder::add_frame(const Frame& frame) {
 
 void Recorder::add_visit(const Visit& visit) { impl_->visits.push_back(visit); }
 void Recorder::add_contact(const ContactMark& contact) { impl_->contacts.push_back(contact); }
+void Recorder::add_opening(const OpeningMark& opening) { impl_->openings.push_back(opening); }
 
 Result<std::string> Recorder::write_png(const std::string& path, const std::string& result) const {
   try {

@@ -53,6 +53,14 @@ struct ContactMark {
   bool robot = true;
 };
 
+// An opening the escape mission remembered (its entrance, map frame) and what it made of it.
+struct OpeningMark {
+  enum class Kind { candidate, dead_end, exit };
+  Segment entrance;
+  int index = 0;  // the mission's number for it, as in its events
+  Kind kind = Kind::candidate;
+};
+
 struct Options {
   double pixels_per_metre = 60.0;
   double margin_m = 0.4;               // around the map bounds
@@ -84,6 +92,7 @@ class Recorder {
   void add_frame(const Frame& frame);
   void add_visit(const Visit& visit);
   void add_contact(const ContactMark& contact);
+  void add_opening(const OpeningMark& opening);
 
   // Draws the whole run (map, last frame's doors/objects/scan/robot, both trajectories, visits,
   // legend, title with `result` as its second line) and writes it as PNG. Returns the path.

@@ -345,6 +345,22 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   referee::Report report = g.sim->report();
   if (!options.record_dir.empty()) {
+    if (g.escape) {
+      // The escape's openings, from its odometry frame (which starts at the start pose) to the map.
+      const Pose2 origin = g.sim->world().start_pose();
+      const mission::OpeningMemory& openings = g.escape->mission().openings();
+      for (int i = 0; i < openings.count(); ++i) {
+        const mission::Opening& o = openings[i];
+        if (o.sightings < openings.params().confirm_detections) continue;
+        record::OpeningMark mark;
+        mark.entrance = {transform(origin, o.a), transform(origin, o.b)};
+        mark.index = i;
+        mark.kind = o.state == mission::OpeningState::dead_end ? record::OpeningMark::Kind::dead_end
+                    : o.state == mission::OpeningState::exit   ? record::OpeningMark::Kind::exit
+                                                               : record::OpeningMark::Kind::candidate;
+        g.sim->add_opening(mark);
+      }
+    }
     const std::string verdict = report.success ? "success" : "FAILED";
     auto png = g.sim->write_png(options.record_dir + "/run.png", verdict);
     if (!png) std::fprintf(stderr, "picopilot: %s\n", png.error().c_str());

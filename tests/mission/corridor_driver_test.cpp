@@ -69,13 +69,50 @@ TEST_CASE("corridor: a wrong believed centre line is corrected from the side wal
   CHECK(run.min_clearance > 0.2);
 }
 
-TEST_CASE("corridor: stops 3.5 m in, whole robot past 3 m and still between the walls") {
+TEST_CASE("corridor: stops 3.5 m in (or where the walls end), whole robot past 3 m and still between the walls") {
   for (double length : {3.6, 4.0, 12.0}) {
     const Run run = drive(1.0, length, Pose2{-0.3, 0.0, 0.0}, Vec2{0.0, 0.0}, 0.0, 0.0);
     REQUIRE(run.finished);
-    CHECK(run.end.x - 0.10 > 3.0);
-    CHECK(run.end.x >= 3.5);
+    CHECK(run.end.x - 0.10 > 3.3);
+    // 3.5 m in, or sooner with the footprint's front at the walls' end.
+    CHECK(run.end.x >= std::min(3.5, length - 0.10 - 0.07));
+    CHECK(run.end.x + 0.10 <= length);
     CHECK(run.end.x < 3.55);
+  }
+}
+
+TEST_CASE("corridor: a 90-degree bend is followed at the same heading, to where the walls end") {
+  // 0.8 m wide, 2 m out along +x to the bend's middle, then 3 m along +y (left) or -y (right), open.
+  for (double side : {1.0, -1.0}) {
+    const double hw = 0.4, bx = 2.0, end = 3.0;
+    const Walls walls = {{{0, -3}, {0, -hw}},
+                         {{0, hw}, {0, 3}},
+                         {{0, -side * hw}, {bx + hw, -side * hw}},  // the outer side, on to the far wall
+                         {{bx + hw, -side * hw}, {bx + hw, side * end}},
+                         {{0, side * hw}, {bx - hw, side * hw}},  // the inner side, round the corner
+                         {{bx - hw, side * hw}, {bx - hw, side * end}}};
+    CorridorDriver driver;
+    driver.start({0.0, 0.0}, {1.0, 0.0}, 2.0 * hw, 0.0);
+    sensing::ScanInterpreter interpreter;
+    sensing::ScanPoints points;
+    Pose2 pose{-0.3, 0.0, 0.0};
+    double min_clearance = 1e9;
+    for (int k = 0; k < 1000 && !driver.finished(); ++k) {
+      msgs::LaserScan scan = cast_scan(walls, pose, 0.005, k + 1);
+      scan.header.stamp_ns = (k + 1) * 50'000'000LL;
+      interpreter.interpret(scan, points);
+      pose = integrate(pose, clip(driver.step(points, pose), 0.5, 1.2), 0.05);
+      min_clearance = std::min(min_clearance, clearance(walls, pose));
+    }
+    INFO("bend to the " << (side > 0 ? "left" : "right"));
+    REQUIRE(driver.finished());
+    CHECK(driver.bends() == 1);
+    CHECK(driver.sideways());                          // head-on, now sideways: the same heading
+    CHECK(std::fabs(pose.theta) < 0.05);
+    CHECK(std::fabs(pose.x - bx) < 0.05);              // on the second leg's centre line
+    CHECK(side * pose.y + 0.20 <= end);                // still between the walls
+    CHECK(side * pose.y + 0.20 >= end - 0.10);         // the front at their end
+    CHECK(min_clearance > 0.15);
   }
 }
 
