@@ -99,8 +99,10 @@ const bool registered = register_command({
     "Without --scenario or --map, runs a room generated from --seed (default 1) within the\n"
     "challenge's rules: 3-6 m a side, one corridor 0.5-1.5 m wide, finish line 3 m in; with\n"
     "--cluttered, one with an alcove, two boxes and a corridor with a 90-degree bend.\n"
-    "The controller uses no map: the map is only the simulator's world. It finds the exit,\n"
-    "drives along the corridor's centre line and stops once the whole robot is past 3 m.\n"
+    "The controller uses no map: the map is only the simulator's world. It looks through each\n"
+    "opening it sees (one with a wall close behind it is a dead end, remembered), goes round\n"
+    "boxes, drives the exit corridor's centre line, bends included, and stops once the whole\n"
+    "robot is past the finish line (3.5 m into the corridor's last leg, or where its walls end).\n"
     "Exit status: 0 escaped, 1 failed (the reason is printed), 2 bad input.",
     escape_options(),
     "",
