@@ -158,7 +158,7 @@ escape:                   # escape room (modules/mission)
   approach_timeout_s: 40.0  # s, [1, 600]
   confirm_detections: 2   # consistent sightings before an opening is a candidate, [1, 100]
   exit_depth: 1.0         # m seen behind an opening's entrance line: no alcove but the exit, [0.3, 5]
-  idle_limit_s: 20.0      # s standing still: a small safe move (rule: 25 s), [1, 24]
+  idle_limit_s: 10.0      # s standing still: a small safe move (rule: 25 s; a refused request should not cost more), [1, 24]
   gap:                    # the exit as a gap in the wall
     min_width: 0.40               # m (rules: 0.5-1.5 m, with margin), [0.1, 3]
     max_width: 1.80               # m; not below min_width, [0.1, 5]

@@ -278,11 +278,13 @@ void EscapeMission::look_through(const sensing::ScanPoints& scan, const Pose2& o
   next_opening(odom);
 }
 
-Twist EscapeMission::go_to(const sensing::ScanPoints& scan, Vec2 e, double speed) noexcept {
+Twist EscapeMission::go_to(const sensing::ScanPoints& scan, Vec2 e, double speed, double* clear_out) noexcept {
   const double d = norm(e);
+  if (clear_out) *clear_out = 1e9;
   if (d < 1e-6) return {};
   Vec2 dir;
   const double clear = free_direction_.choose(scan, e, dir);
+  if (clear_out) *clear_out = clear;
   const double need = std::min(d, free_direction_.params().lookahead);
   double v = std::min(speed, 1.0 * d);
   if (clear < need) v *= std::clamp(clear / 0.3, 0.0, 1.0);  // nothing clear far enough: creep
@@ -335,7 +337,13 @@ Twist EscapeMission::step_phase(const sensing::ScanPoints& scan, const Pose2& od
       }
       Twist turn;
       if (look_first(e, cfg_.max_turn, turn)) return turn;
-      return go_to(scan, e, cfg_.relocate_speed);
+      double clear = 0.0;
+      const Twist t = go_to(scan, e, cfg_.relocate_speed, &clear);
+      if (clear < 0.05) {  // a box (or a wall) stands where it meant to look from: look from here
+        start_search(odom);
+        return {};
+      }
+      return t;
     }
     case EscapePhase::approaching: {
       observe_gaps(scan, odom);

@@ -62,7 +62,7 @@ struct EscapeConfig {
   double approach_tolerance = 0.08;  // m
   double approach_heading_tolerance = 0.08;  // rad
   double approach_timeout_s = 40.0;
-  double idle_limit_s = 20.0;        // no motion this long: small safe move (rule: 25 s)
+  double idle_limit_s = 10.0;        // no motion this long: small safe move (rule: 25 s)
   OpeningParams openings;            // exit_depth, confirm_detections
   GapParams gap;
   FreeDirectionParams free_direction;
@@ -106,7 +106,8 @@ class EscapeMission {
   void start_approach(int target, const Pose2& odom) noexcept;
   void look_through(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
   void next_opening(const Pose2& odom) noexcept;
-  Twist go_to(const sensing::ScanPoints& scan, Vec2 e, double speed) noexcept;
+  // Toward robot-frame offset e round what is in the way; *clear: how far the way is clear.
+  Twist go_to(const sensing::ScanPoints& scan, Vec2 e, double speed, double* clear = nullptr) noexcept;
   void accumulate(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
   Twist step_phase(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
   Twist idle_guard(Twist cmd, const Pose2& odom) noexcept;
