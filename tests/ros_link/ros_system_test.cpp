@@ -19,6 +19,7 @@
 #include "../support/child_process.hpp"
 #include "../support/fake_systemd.hpp"
 #include "../support/ros_master.hpp"
+#include "../support/roudi_wait.hpp"
 #include "rt/bus.hpp"
 
 namespace pp {
@@ -98,8 +99,7 @@ TEST_CASE("over ROS, two processes as the units run them: the hospital demo succ
   REQUIRE(master.up());
   REQUIRE_FALSE(rt::lock_holder(rt::roudi_lock_path()).has_value());
   ChildProcess roudi({"/usr/bin/iox-roudi", "-c", kRoudiConfig}, dir + "/roudi.log");
-  for (int i = 0; i < 250 && !rt::lock_holder(rt::roudi_lock_path()); ++i) sleep_ms(20);
-  REQUIRE(rt::lock_holder(rt::roudi_lock_path()).has_value());
+  REQUIRE(test::wait_for_roudi(5.0));
 
   const std::string scenario = std::string(kScenarios) + "hospital_demo.yaml";
   ChildProcess robot = ros_sim("hospital_demo.yaml", dir + "/report.json", dir + "/ros_sim.log");

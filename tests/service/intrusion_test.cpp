@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "../support/child_process.hpp"
+#include "../support/roudi_wait.hpp"
 #include "msgs/topics.hpp"
 #include "rt/bus.hpp"
 #include "safety/safety_params.hpp"
@@ -48,9 +49,7 @@ TEST_CASE("a stranger on the bus: its commands, scans and requests never reach t
   test::ChildProcess roudi({"/usr/bin/iox-roudi", "-c", PICOPILOT_SOURCE_DIR "/config/roudi.toml"},
                            dir + "/roudi.log");
   REQUIRE(roudi.started());
-  for (int i = 0; i < 250 && !rt::lock_holder(rt::roudi_lock_path()); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  REQUIRE(rt::lock_holder(rt::roudi_lock_path()).has_value());
+  REQUIRE(test::wait_for_roudi(5.0));
 
   test::ChildProcess drive({PICOPILOT_EXE, "drive", kScenario, "--cmd", "0.3,0,0", "--duration", "10",
                             "--realtime", "--bus", "external", "--report", report_path},

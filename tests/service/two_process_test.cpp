@@ -22,6 +22,7 @@
 
 #include "../support/fake_systemd.hpp"
 #include "../support/child_process.hpp"
+#include "../support/roudi_wait.hpp"
 #include "msgs/topics.hpp"
 #include "rt/bus.hpp"
 #include "safety/safety_params.hpp"
@@ -59,8 +60,7 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
   ChildProcess roudi({"/usr/bin/iox-roudi", "-c", PICOPILOT_SOURCE_DIR "/config/roudi.toml"},
                      dir + "/roudi.log");
   REQUIRE(roudi.started());
-  for (int i = 0; i < 250 && !rt::lock_holder(rt::roudi_lock_path()); ++i) sleep_ms(20);
-  REQUIRE(rt::lock_holder(rt::roudi_lock_path()).has_value());
+  REQUIRE(test::wait_for_roudi(5.0));
 
   test::FakeSystemd safety_systemd("safety"), controller_systemd("controller");
   REQUIRE(safety_systemd.bound());
