@@ -1,6 +1,9 @@
 // The release/deadline/skip arithmetic of one cyclic task, kept apart from threads and clocks so it
 // can be tested with plain numbers. Releases lie on a fixed grid t0 + k * period. An overrun skips
 // the releases that passed while the cycle ran (counted), it never runs a burst to catch up.
+// A timer whose period is a fallback (an input-driven task) restarts its grid after every event
+// cycle: the next release is one period after the event, so the timer runs only when the input
+// did not come for a whole period.
 #pragma once
 
 #include <cstdint>
@@ -25,7 +28,8 @@ struct CycleOutcome {
 
 class CycleTimer {
  public:
-  CycleTimer(Nanos period, Nanos deadline) noexcept : period_(period), deadline_(deadline) {}
+  CycleTimer(Nanos period, Nanos deadline, bool period_is_fallback = false) noexcept
+      : period_(period), deadline_(deadline), fallback_(period_is_fallback) {}
 
   // The first release.
   void start(Nanos first_release) noexcept { next_release_ = first_release; }
@@ -33,6 +37,7 @@ class CycleTimer {
   bool due(Nanos now) const noexcept { return now >= next_release_; }
   Nanos period() const noexcept { return period_; }
   Nanos deadline() const noexcept { return deadline_; }
+  bool period_is_fallback() const noexcept { return fallback_; }
 
   // A cycle starting at `now`: a timer cycle if a release is due, else an event cycle (a trigger
   // woke the task between releases; its deadline counts from now).
@@ -46,7 +51,10 @@ class CycleTimer {
   CycleOutcome end(const Cycle& c, Nanos end) noexcept {
     CycleOutcome out;
     out.deadline_missed = end > c.release + deadline_;
-    if (c.kind != CycleKind::timer) return out;
+    if (c.kind != CycleKind::timer) {
+      if (fallback_ && c.start + period_ > next_release_) next_release_ = c.start + period_;
+      return out;
+    }
     out.wakeup_latency = c.start - c.release;
     Nanos next = c.release + period_;
     if (end > next) {
@@ -62,6 +70,7 @@ class CycleTimer {
  private:
   Nanos period_;
   Nanos deadline_;
+  bool fallback_;
   Nanos next_release_ = 0;
 };
 

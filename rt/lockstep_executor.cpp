@@ -9,7 +9,7 @@ namespace pp::rt {
 
 void LockstepExecutor::add(Task& task) {
   tasks_.push_back(&task);
-  timers_.emplace_back(task.spec().period, task.spec().deadline);
+  timers_.emplace_back(task.spec().period, task.spec().deadline, task.spec().period_is_fallback);
   event_runs_.push_back(0);
   if (started_) {
     timers_.back().start(clock_.now());

@@ -229,7 +229,7 @@ void RealtimeExecutor::thread_main(Worker& w) noexcept {
   std::snprintf(name, sizeof name, "%s", spec.name.c_str());
   pthread_setname_np(pthread_self(), name);
 
-  CycleTimer timer(spec.period, spec.deadline);
+  CycleTimer timer(spec.period, spec.deadline, spec.period_is_fallback);
   timer.start(t0_);
   std::unique_ptr<WaitSet> waitset;
   if (!task.triggers().empty()) {

@@ -23,6 +23,10 @@ struct TaskSpec {
   int priority = 1;    // SCHED_FIFO priority 1..99; higher runs first
   int cpu = -1;        // CPU affinity; -1: any
   std::size_t stack_bytes = 256 * 1024;
+  // Input-driven: the task runs when a trigger's sample arrives, and the period is only its
+  // deadline fallback (a timer cycle comes one period after the last event cycle, when the input
+  // is late). false: a fixed grid of releases, besides the events (the safety monitor's own period).
+  bool period_is_fallback = false;
 };
 
 // How a task's thread is scheduled, as the executor found it.
@@ -39,6 +43,7 @@ const char* to_string(SchedMode mode) noexcept;
 struct TaskStats {
   Histogram wakeup;  // timer cycles: start - release
   Histogram exec;    // every cycle: end - start, measured on the monotonic clock
+  Histogram event_exec;  // event cycles only (woken by an input): the work done for an input
   std::atomic<uint64_t> cycles{0};
   std::atomic<uint64_t> timer_cycles{0};
   std::atomic<uint64_t> event_cycles{0};
@@ -65,6 +70,8 @@ class Task {
   // Runs the task also whenever s receives a sample (besides once per period). Call before the
   // executor runs.
   void wake_on(SubscriberBase& s);
+  // Makes the period a fallback (TaskSpec::period_is_fallback). Call before the executor runs.
+  void period_as_fallback() noexcept { spec_.period_is_fallback = true; }
   const std::vector<SubscriberBase*>& triggers() const noexcept { return triggers_; }
   // True if any trigger has a sample waiting.
   bool triggered() const noexcept;

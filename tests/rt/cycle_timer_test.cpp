@@ -70,3 +70,29 @@ TEST_CASE("cycle timer: on time, late start, overrun with skips, event cycles", 
   CHECK(o.skipped == 4);  // 90, 100, 110, 120
   CHECK(timer.next_release() == 130);
 }
+
+TEST_CASE("cycle timer: a fallback period restarts after every event", "[cycle]") {
+  CycleTimer timer(10, 5, true);  // input-driven: the period is the longest wait for input
+  timer.start(0);
+  CycleOutcome o = timer.end(timer.begin(0), 1);
+  CHECK(timer.next_release() == 10);
+
+  // Input at 7: an event cycle, and the fallback moves to one period after it.
+  Cycle c = timer.begin(7);
+  CHECK(c.kind == CycleKind::event);
+  o = timer.end(c, 8);
+  CHECK_FALSE(o.deadline_missed);
+  CHECK(timer.next_release() == 17);
+  CHECK_FALSE(timer.due(16));
+
+  // Input keeps coming faster than the period: the timer never runs.
+  timer.end(timer.begin(15), 15);
+  CHECK(timer.next_release() == 25);
+
+  // The input stops: the fallback runs a period after the last one, then on its grid.
+  c = timer.begin(25);
+  CHECK(c.kind == CycleKind::timer);
+  o = timer.end(c, 26);
+  CHECK(o.wakeup_latency == 0);
+  CHECK(timer.next_release() == 35);
+}
