@@ -29,10 +29,10 @@ threads:
   sensing:      {period_ms: 33.333, deadline_ms: 10, priority: 80, cpu: -1}   # + every raw scan/odometry
   localization: {period_ms: 33.333, deadline_ms: 30, priority: 70, cpu: -1}   # + every validated sample
   obstacles:    {period_ms: 33.333, deadline_ms: 30, priority: 65, cpu: -1}   # + every validated scan
-  control:      {period_ms: 20, deadline_ms: 10, priority: 60, cpu: -1}       # local planner, 50 Hz
+  control:      {period_ms: 20, deadline_ms: 10, priority: 60, cpu: -1}       # every pose/obstacles; period: fallback
   planning:     {period_ms: 200, deadline_ms: 100, priority: 50, cpu: -1}     # global planner, 5 Hz
   mission:      {period_ms: 100, deadline_ms: 50, priority: 40, cpu: -1}      # hospital decisions, 10 Hz
-  escape:       {period_ms: 20, deadline_ms: 10, priority: 60, cpu: -1}       # escape room, 50 Hz
+  escape:       {period_ms: 20, deadline_ms: 10, priority: 60, cpu: -1}       # every scan; period: fallback
   teleop:       {period_ms: 20, deadline_ms: 10, priority: 60, cpu: -1}       # picopilot drive, 50 Hz
   ros_link:     {period_ms: 20, deadline_ms: 10, priority: 30, cpu: -1}       # is the robot over ROS still there? (base ros)
   # Heartbeats: fast enough for safety.heartbeat_max_age.

@@ -1,6 +1,8 @@
-// ControlNode: one local planner and recovery cycle per period. The robot moves toward a goal only
-// while the pose estimate has converged; otherwise (and without a goal) it requests zero, which also
-// keeps the safety monitor's request watchdog satisfied.
+// ControlNode: one local planner and recovery cycle per new pose or obstacle list (so a scan's
+// request leaves as soon as its products exist), and one per period when they do not come (the
+// period is a deadline fallback: it re-issues from the newest data, or zero without it). The robot
+// moves toward a goal only while the pose estimate has converged; otherwise (and without a goal) it
+// requests zero, which also keeps the safety monitor's request watchdog satisfied.
 #include "nodes/control_node.hpp"
 
 #include "sensing/blind_points.hpp"
@@ -40,7 +42,11 @@ ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
       local_(std::make_unique<control::LocalPlanner>(config.local)),
       recovery_(std::make_unique<control::RecoverySupervisor>(config.recovery)),
       memory_(std::make_unique<sensing::ScanMemory>()),
-      points_(control::LocalPlanner::kMaxPoints) {}
+      points_(control::LocalPlanner::kMaxPoints) {
+  wake_on(pose_);
+  wake_on(obstacles_);
+  period_as_fallback();
+}
 
 void ControlNode::publish(rt::Nanos now, const control::Twist& cmd, msgs::CommandSource source) noexcept {
   velocity_ = cmd;

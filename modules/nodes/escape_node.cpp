@@ -1,4 +1,5 @@
-// EscapeNode: one mission step per cycle once a scan and odometry exist; after the mission ends it
+// EscapeNode: one mission step per validated scan (woken by it) once a scan and odometry exist, and
+// one per period when no scan comes (the period is a deadline fallback); after the mission ends it
 // keeps requesting zero so the safety monitor's command watchdog stays quiet.
 #include "nodes/escape_node.hpp"
 
@@ -12,7 +13,10 @@ EscapeNode::EscapeNode(rt::Bus& bus, rt::TaskSpec spec, const mission::EscapeCon
       odom_(bus, topics::kSensingOdom),
       command_pub_(bus, topics::kCommandRequest),
       event_pub_(bus, topics::kMissionEvent),
-      mission_(config) {}
+      mission_(config) {
+  wake_on(scan_);
+  period_as_fallback();
+}
 
 void EscapeNode::step(rt::Nanos now) noexcept {
   scan_.update();

@@ -15,7 +15,7 @@ struct TaskSpecs {
   rt::TaskSpec sensing{"sensing", rt::kNanosPerSecond / 30, rt::from_millis(10), 80};
   rt::TaskSpec localization{"localization", rt::kNanosPerSecond / 30, rt::from_millis(30), 70};
   rt::TaskSpec obstacles{"obstacles", rt::kNanosPerSecond / 30, rt::from_millis(30), 65};
-  rt::TaskSpec control{"control", rt::from_millis(20), rt::from_millis(10), 60};
+  rt::TaskSpec control{"control", rt::from_millis(20), rt::from_millis(10), 60};  // + every pose/obstacles
   rt::TaskSpec planning{"planning", rt::from_millis(200), rt::from_millis(100), 50};
   rt::TaskSpec mission{"mission", rt::from_millis(100), rt::from_millis(50), 40};
   rt::TaskSpec escape{"escape", rt::from_millis(20), rt::from_millis(10), 60};
