@@ -23,6 +23,7 @@ void TaskStats::record(const Cycle& cycle, const CycleOutcome& outcome, Nanos ex
     wakeup.record(outcome.wakeup_latency);
     timer_cycles.fetch_add(1, kRelaxed);
   } else {
+    event_exec.record(exec_ns);
     event_cycles.fetch_add(1, kRelaxed);
   }
   if (outcome.deadline_missed) deadline_misses.fetch_add(1, kRelaxed);

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <thread>
 
+#include "bench/loop_latency.hpp"
 #include "bench/module_cycles.hpp"
 #include "bench/realtime.hpp"
 #include "bench/ros_reflex.hpp"
@@ -208,6 +209,15 @@ void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::M
   system::RunOptions run;
   run.clocking = system::Clocking::realtime;
   run.quiet = true;
+  // Each stage's work beside its latency: the execution time of its cycles woken by an input.
+  std::vector<std::pair<std::string, rt::Histogram>> work;
+  run.on_stopped = [&](const std::vector<const rt::Task*>& tasks) {
+    for (const char* name : {"sensing", "localization", "obstacles", "control", "safety"}) {
+      for (const rt::Task* t : tasks) {
+        if (t->spec().name == name) work.emplace_back(name, t->stats().event_exec);
+      }
+    }
+  };
   double shown = 0.0;
   run.on_watch = [&](double t) {
     if (t >= seconds) system::interrupt();
@@ -244,9 +254,18 @@ void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::M
       continue;
     }
     const rt::Nanos ready = std::max({se->arrival, pe->arrival, oe->arrival});
-    // The first control cycle that started after the scan's products were all there.
+    // The first control request that left after the scan's products were all there, from a cycle
+    // that began after the scan was validated. Control is woken by the pose and the obstacles, so
+    // its cycle may begin before the observer (on the other CPU) has stamped their arrival: the
+    // cycle's start is not compared with `ready`, its request's arrival is.
     std::size_t r = req_from;
-    const Event* re = first_stamped_after(request.log, ready, r);
+    const Event* re = nullptr;
+    for (; r < request.log.size(); ++r) {
+      if (request.log[r].stamp >= se->arrival && request.log[r].arrival >= ready) {
+        re = &request.log[r];
+        break;
+      }
+    }
     if (re == nullptr) {
       ++incomplete;
       continue;
@@ -273,8 +292,9 @@ void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::M
     to_request.push_back(rt::to_micros(re->arrival - pub) / 1000.0);
     to_command.push_back(rt::to_micros(ce->arrival - pub) / 1000.0);
   }
-  char period[64];
-  std::snprintf(period, sizeof period, " (control every %g ms)", rt::to_micros(parameters.tasks.control.period) / 1000.0);
+  char period[96];
+  std::snprintf(period, sizeof period, " (control woken by pose/obstacles, fallback %g ms)",
+                rt::to_micros(parameters.tasks.control.period) / 1000.0);
   s.series.push_back(make_series("pipeline_base_scan", "pipeline: scan stamped -> published (sim ray casting)", std::move(to_raw)));
   s.series.push_back(make_series("pipeline_sensing", "pipeline: scan published -> sensing/scan", std::move(to_sensed)));
   s.series.push_back(make_series("pipeline_pose", "pipeline: scan published -> localization/pose", std::move(to_pose)));
@@ -283,6 +303,15 @@ void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::M
                                  std::move(to_request), "ms"));
   s.series.push_back(make_series("pipeline_command", "pipeline: scan published -> gated base/cmd (full pipeline)",
                                  std::move(to_command), "ms"));
+  // The work of each stage (its event cycles' execution time), to read beside the latencies: their
+  // sum is what the chain costs without the wake-ups and the waiting.
+  double work_p50_sum = 0.0;
+  for (const auto& [name, h] : work) {
+    Series w = series_from_histogram("pipeline_work_" + name, "pipeline work: " + name + " cycle woken by input", h);
+    work_p50_sum += w.summary.p50;
+    s.series.push_back(std::move(w));
+  }
+  s.info["pipeline_work_p50_sum_us"] = work_p50_sum;
   s.info["pipeline"] = {{"scenario", scenario.source},
                         {"seconds", seconds},
                         {"scans", raw.log.size()},

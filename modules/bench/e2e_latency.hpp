@@ -6,9 +6,11 @@
 // - in process: the safety monitor's on_scan + step without the bus (the safety cycle bench).
 // - pipeline: the whole system in real time on a scenario (simulator, sensing, localization,
 //   obstacles, planning, control, mission, safety): scan published (as the observer saw it on
-//   base/scan) -> sensing/scan, pose and obstacles of that scan -> the first control cycle after
-//   all three -> its request's gated command. The control period (20 ms in the shipped
-//   configuration) dominates the last hops by design: control is periodic, not scan-triggered.
+//   base/scan) -> sensing/scan, pose and obstacles of that scan -> the first control request
+//   after all three -> its gated command; every stage is woken by its input (control by the pose
+//   and the obstacles, its period only a fallback). Beside the latencies, each stage's work: the
+//   execution time of its cycles woken by an input (sensing, localization, obstacles, control,
+//   safety).
 #pragma once
 
 #include <cstddef>
