@@ -243,7 +243,8 @@ Bus::~Bus() {
   g_bus_exists.store(false);
 }
 
-pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app_name) {
+pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app_name,
+                                             const std::vector<MemPool>& extra_pools) {
   if (!valid_app_name(app_name)) {
     return pp::Error{"bus: invalid application name '" + app_name +
                      "' (1 to 64 characters of a-z, A-Z, 0-9, '_', '-')"};
@@ -281,6 +282,7 @@ pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app
     if (mode == BusMode::embedded) {
       iox::mepoo::MePooConfig pools;
       for (const MemPool& p : bus_mempools()) pools.addMemPool({p.payload_bytes, p.count});
+      for (const MemPool& p : extra_pools) pools.addMemPool({p.payload_bytes, p.count});
       iox::RouDiConfig_t config;
       const auto group = iox::posix::PosixGroup::getGroupOfCurrentProcess().getName();
       config.m_sharedMemorySegments.push_back({group, group, pools});

@@ -48,7 +48,11 @@ class Bus {
  public:
   // Starts the bus. Errors (never a crash or a hang): another RouDi already runs (embedded), no
   // RouDi runs (external), another process already uses app_name, a Bus already exists here.
-  static pp::Result<std::unique_ptr<Bus>> start(BusMode mode, const std::string& app_name);
+  // extra_pools: embedded only, more mempools beside bus_mempools() for this process's RouDi
+  // (the bus benchmark's megabyte payloads; every other run passes none, so the shared memory stays
+  // small). Larger than every pool of bus_mempools(), in increasing size.
+  static pp::Result<std::unique_ptr<Bus>> start(BusMode mode, const std::string& app_name,
+                                                const std::vector<MemPool>& extra_pools = {});
   ~Bus();
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;

@@ -3,7 +3,9 @@
 # The localization and control cycles reuse those modules' test worlds (tests/localization,
 # tests/control), as their benchmarks always did.
 add_library(picopilot_bench STATIC
+  bus_cases.cpp
   bus_latency.cpp
+  bus_pingpong.cpp
   control_cycle.cpp
   cyclictest.cpp
   e2e_latency.cpp

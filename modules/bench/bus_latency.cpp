@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bus_cases.hpp"
+#include "bench/bus_pingpong.hpp"
 #include "bench/realtime.hpp"
 #include "msgs/laser_scan.hpp"
 #include "rt/clock.hpp"
@@ -294,6 +296,17 @@ Section run_bus(rt::Bus& bus, const BusOptions& o, const Progress& progress) {
     const std::string k = s.series[i].key;
     s.ratios.push_back(ratio(k + "_over_iceoryx", (k == "uds" ? "UDS" : k) + " / iceoryx (p50, p99)",
                              s.series[i], ice));
+  }
+  if (o.cases) {
+    for (const BusCase& c : bus_cases()) run_bus_case(bus, c, o.case_samples, o, progress, s);
+  }
+  if (o.pingpong) run_pingpong(bus, o.case_samples, o, progress, s);
+  if (o.cases || o.pingpong) {
+    s.title = "bus: one-way latency, a " + std::to_string(scan_bytes()) +
+              "-byte LaserScan, payloads 1 kB to 4 MB, fan-out to 4 and 8, ping-pong between processes, " + sched;
+    s.notes.push_back("cases: the Unix socket is SOCK_STREAM (default buffers; a datagram cannot hold 1 MB), the "
+                      "queue's messages are at most fs.mqueue.msgsize_max (" +
+                      std::to_string(msgsize_max) + ") bytes, larger payloads split into such messages");
   }
   return s;
 }

@@ -22,6 +22,10 @@ struct BusOptions {
   int priority = 80;
   bool uds = true;
   bool mqueue = true;
+  // The cases where the transports differ (bus_cases.hpp, bus_pingpong.hpp), after the scan.
+  bool cases = true;
+  bool pingpong = true;
+  std::size_t case_samples = 0;  // messages (round trips) per case; 0: each case's default
 };
 
 struct TransportRun {
@@ -40,7 +44,8 @@ TransportRun run_uds(const BusOptions& options, const Progress& progress);
 TransportRun run_mqueue(const BusOptions& options, const Progress& progress);
 
 // All three, their ratios to iceoryx (UDS / iceoryx, mqueue / iceoryx), and the notes (a
-// transport that failed, fs.mqueue.msgsize_max, scheduling fallbacks).
+// transport that failed, fs.mqueue.msgsize_max, scheduling fallbacks); then, with options.cases
+// and options.pingpong, the payload sweep, the fan-out and the ping-pong between processes.
 Section run_bus(rt::Bus& bus, const BusOptions& options, const Progress& progress);
 
 }  // namespace pp::bench

@@ -1,0 +1,381 @@
+// One paced sender, N blocking receivers, for any payload size; each transport adds its send and
+// its receive of one whole payload.
+#include "bench/bus_cases.hpp"
+
+#include <fcntl.h>
+#include <mqueue.h>
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <thread>
+
+#include "bench/realtime.hpp"
+#include "iceoryx_posh/popo/untyped_publisher.hpp"
+#include "rt/clock.hpp"
+
+namespace pp::bench {
+
+namespace {
+
+constexpr std::size_t kWarmup = 8;
+constexpr std::size_t kKiB = 1024;
+
+// At the start of every payload; the rest is the source's bytes.
+struct PayloadHeader {
+  rt::Nanos stamp;
+  uint64_t seq;
+};
+
+const std::vector<uint8_t>& source_bytes(std::size_t bytes) {
+  static std::vector<uint8_t> source;
+  if (source.size() < bytes) {
+    source.resize(bytes);
+    for (std::size_t i = 0; i < bytes; ++i) source[i] = static_cast<uint8_t>(i * 131u + 7u);
+  }
+  return source;
+}
+
+// What every transport's sender does before the message goes: the payload copied from its source
+// into the outgoing memory (a chunk or a buffer), the stamp written last.
+void fill(uint8_t* out, std::size_t bytes, uint64_t seq) noexcept {
+  std::memcpy(out, source_bytes(bytes).data(), bytes);
+  PayloadHeader h{rt::monotonic_now(), seq};
+  std::memcpy(out, &h, sizeof h);
+}
+
+PayloadHeader header_of(const void* payload) noexcept {
+  PayloadHeader h;
+  std::memcpy(&h, payload, sizeof h);
+  return h;
+}
+
+struct FanResult {
+  std::vector<double> latency;  // us, every delivery
+  uint64_t lost = 0;
+  bool fifo = true;
+};
+
+// Sends samples + kWarmup payloads at the rate from this thread's helper; `receivers` threads each
+// call receive(r, header) (blocks up to about 100 ms; true when a whole payload arrived).
+template <typename Send, typename Receive>
+FanResult run_fan(const BusOptions& o, const BusCase& c, std::size_t samples, Send&& send, Receive&& receive) {
+  FanResult result;
+  const int n = c.subscribers;
+  std::vector<std::vector<double>> per(n);
+  std::vector<uint64_t> lost(n, 0);
+  std::vector<char> fifo(n + 1, 0);
+  for (auto& v : per) v.reserve(samples);
+  std::atomic<int> ready{0};
+  std::atomic<bool> sent_all{false};
+  std::vector<std::thread> threads;
+  for (int r = 0; r < n; ++r) {
+    threads.emplace_back([&, r] {
+      fifo[r] = o.realtime && make_thread_realtime(o.priority + 1);
+      ready.fetch_add(1);
+      uint64_t last = 0;
+      std::size_t got = 0;
+      while (per[r].size() < samples) {
+        const bool ended = sent_all.load();
+        PayloadHeader h{};
+        if (!receive(r, h)) {
+          if (ended) break;
+          continue;
+        }
+        const rt::Nanos arrival = rt::monotonic_now();
+        if (last != 0 && h.seq > last + 1) lost[r] += h.seq - last - 1;
+        last = h.seq;
+        if (++got > kWarmup) per[r].push_back(rt::to_micros(arrival - h.stamp));
+      }
+    });
+  }
+  std::thread sender([&] {
+    fifo[n] = o.realtime && make_thread_realtime(o.priority);
+    while (ready.load() < n) std::this_thread::yield();
+    const rt::Nanos period = static_cast<rt::Nanos>(1e9 / c.rate_hz);
+    rt::Nanos next = rt::monotonic_now() + 20 * rt::kNanosPerMilli;
+    for (std::size_t i = 0; i < samples + kWarmup; ++i) {
+      rt::monotonic_clock().sleep_until(next);
+      next += period;
+      send(static_cast<uint64_t>(i + 1));
+    }
+    sent_all = true;
+  });
+  sender.join();
+  for (std::thread& t : threads) t.join();
+  for (int r = 0; r < n; ++r) {
+    result.latency.insert(result.latency.end(), per[r].begin(), per[r].end());
+    result.lost += lost[r];
+  }
+  for (char f : fifo) result.fifo = result.fifo && f;
+  return result;
+}
+
+struct TransportResult {
+  FanResult fan;
+  std::string error;
+  std::string how;  // what was used, for the info
+};
+
+TransportResult run_iceoryx_case(const BusCase& c, std::size_t samples, const BusOptions& o) {
+  TransportResult out;
+  const auto service = rt::service_for(("bench/" + c.name).c_str());
+  iox::popo::PublisherOptions po;
+  po.historyCapacity = 0;
+  iox::popo::UntypedPublisher pub(service, po);
+  iox::popo::SubscriberOptions so;
+  so.queueCapacity = 4;
+  so.historyRequest = 0;
+  std::vector<std::unique_ptr<iox::popo::UntypedSubscriber>> subs;
+  for (int r = 0; r < c.subscribers; ++r) subs.push_back(std::make_unique<iox::popo::UntypedSubscriber>(service, so));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  auto all_subscribed = [&] {
+    for (auto& s : subs) {
+      if (s->getSubscriptionState() != iox::SubscribeState::SUBSCRIBED) return false;
+    }
+    return true;
+  };
+  while (!all_subscribed() && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (!all_subscribed()) {
+    out.error = "iceoryx " + c.name + ": the subscribers did not connect within 5 s";
+    return out;
+  }
+  uint64_t loan_failures = 0;
+  const auto bytes = static_cast<uint32_t>(c.bytes);
+  auto send = [&](uint64_t seq) {
+    auto loaned = pub.loan(bytes, alignof(PayloadHeader));
+    if (loaned.has_error()) {
+      ++loan_failures;
+      return;
+    }
+    fill(static_cast<uint8_t*>(loaned.value()), c.bytes, seq);
+    pub.publish(loaned.value());
+  };
+  // One WaitSet per receiver, made and attached on its thread.
+  std::vector<std::unique_ptr<rt::WaitSet>> waitsets(c.subscribers);
+  auto receive = [&](int r, PayloadHeader& h) {
+    if (!waitsets[r]) {
+      waitsets[r] = std::make_unique<rt::WaitSet>();
+      (void)waitsets[r]->attachEvent(*subs[r], iox::popo::SubscriberEvent::DATA_RECEIVED);
+    }
+    auto taken = subs[r]->take();
+    if (taken.has_error()) {
+      waitsets[r]->timedWait(iox::units::Duration::fromMilliseconds(100));
+      taken = subs[r]->take();
+      if (taken.has_error()) return false;
+    }
+    h = header_of(taken.value());
+    subs[r]->release(taken.value());
+    return true;
+  };
+  out.fan = run_fan(o, c, samples, send, receive);
+  for (auto& w : waitsets) w.reset();
+  if (loan_failures != 0) out.error = "iceoryx " + c.name + ": " + std::to_string(loan_failures) + " loans failed (no chunk free)";
+  out.how = "untyped publisher, payload written into the loaned chunk";
+  subs.clear();
+  return out;
+}
+
+bool send_all(int fd, const uint8_t* data, std::size_t bytes) noexcept {
+  std::size_t done = 0;
+  while (done < bytes) {
+    const ssize_t n = ::send(fd, data + done, bytes - done, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+TransportResult run_uds_case(const BusCase& c, std::size_t samples, const BusOptions& o) {
+  TransportResult out;
+  out.how = "socketpair(AF_UNIX, SOCK_STREAM) per subscriber, default buffers, sent to each in turn";
+  std::vector<int> tx(c.subscribers, -1), rx(c.subscribers, -1);
+  for (int r = 0; r < c.subscribers; ++r) {
+    int sv[2];
+    if (socketpair(AF_UNIX, SOCK_STREAM, 0, sv) != 0) {
+      out.error = std::string("uds ") + c.name + ": socketpair: " + std::strerror(errno);
+      for (int i = 0; i < r; ++i) {
+        close(tx[i]);
+        close(rx[i]);
+      }
+      return out;
+    }
+    tx[r] = sv[0];
+    rx[r] = sv[1];
+    timeval tv{0, 100'000};
+    setsockopt(rx[r], SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  }
+  std::vector<uint8_t> outgoing(c.bytes);
+  std::vector<std::vector<uint8_t>> incoming(c.subscribers, std::vector<uint8_t>(c.bytes));
+  auto send = [&](uint64_t seq) {
+    fill(outgoing.data(), c.bytes, seq);
+    for (int fd : tx) send_all(fd, outgoing.data(), c.bytes);
+  };
+  auto receive = [&](int r, PayloadHeader& h) {
+    std::size_t got = 0;
+    while (got < c.bytes) {
+      const ssize_t n = ::recv(rx[r], incoming[r].data() + got, c.bytes - got, MSG_WAITALL);
+      if (n > 0) {
+        got += static_cast<std::size_t>(n);
+        continue;
+      }
+      if (n < 0 && errno == EINTR) continue;
+      if (n == 0 || got == 0) return false;  // closed, or timed out between payloads
+    }
+    h = header_of(incoming[r].data());
+    return true;
+  };
+  out.fan = run_fan(o, c, samples, send, receive);
+  for (int r = 0; r < c.subscribers; ++r) {
+    close(tx[r]);
+    close(rx[r]);
+  }
+  return out;
+}
+
+TransportResult run_mqueue_case(const BusCase& c, std::size_t samples, const BusOptions& o) {
+  TransportResult out;
+  const long msgsize_max = mqueue_limit("msgsize_max");
+  const long msg_max = mqueue_limit("msg_max");
+  const std::size_t piece = msgsize_max > 0 ? std::min<std::size_t>(c.bytes, static_cast<std::size_t>(msgsize_max)) : c.bytes;
+  const long depth = msg_max > 0 ? std::min<long>(msg_max, 10) : 8;
+  out.how = "one queue per subscriber, " + std::to_string(depth) + " messages of " + std::to_string(piece) +
+            " bytes" + (piece < c.bytes ? " (the payload split in " + std::to_string((c.bytes + piece - 1) / piece) + ")" : "");
+  std::vector<mqd_t> queues;
+  for (int r = 0; r < c.subscribers; ++r) {
+    const std::string name = "/picopilot_bench_" + std::to_string(getpid()) + "_" + std::to_string(r);
+    mq_attr attr{};
+    attr.mq_maxmsg = depth;
+    attr.mq_msgsize = static_cast<long>(piece);
+    const mqd_t q = mq_open(name.c_str(), O_CREAT | O_EXCL | O_RDWR, 0600, &attr);
+    if (q == static_cast<mqd_t>(-1)) {
+      out.error = "mqueue " + c.name + ": mq_open (" + std::to_string(depth) + " messages of " + std::to_string(piece) +
+                  " bytes): " + std::strerror(errno);
+      for (mqd_t open : queues) mq_close(open);
+      return out;
+    }
+    mq_unlink(name.c_str());  // gone with the descriptor
+    queues.push_back(q);
+  }
+  std::vector<uint8_t> outgoing(c.bytes);
+  std::vector<std::vector<uint8_t>> incoming(c.subscribers, std::vector<uint8_t>(c.bytes + piece));
+  auto send = [&](uint64_t seq) {
+    fill(outgoing.data(), c.bytes, seq);
+    for (mqd_t q : queues) {
+      for (std::size_t off = 0; off < c.bytes; off += piece) {
+        mq_send(q, reinterpret_cast<const char*>(outgoing.data() + off), std::min(piece, c.bytes - off), 0);
+      }
+    }
+  };
+  auto receive = [&](int r, PayloadHeader& h) {
+    std::size_t got = 0;
+    while (got < c.bytes) {
+      timespec until{};
+      clock_gettime(CLOCK_REALTIME, &until);  // mq_timedreceive takes CLOCK_REALTIME
+      until.tv_nsec += 100'000'000;
+      if (until.tv_nsec >= 1'000'000'000) {
+        until.tv_nsec -= 1'000'000'000;
+        ++until.tv_sec;
+      }
+      const ssize_t n = mq_timedreceive(queues[r], reinterpret_cast<char*>(incoming[r].data() + got), piece, nullptr, &until);
+      if (n > 0) {
+        got += static_cast<std::size_t>(n);
+        continue;
+      }
+      if (n < 0 && errno == EINTR) continue;
+      if (got == 0) return false;
+    }
+    h = header_of(incoming[r].data());
+    return true;
+  };
+  out.fan = run_fan(o, c, samples, send, receive);
+  for (mqd_t q : queues) mq_close(q);
+  return out;
+}
+
+}  // namespace
+
+long mqueue_limit(const char* name) {
+  long v = -1;
+  std::ifstream in(std::string("/proc/sys/fs/mqueue/") + name);
+  in >> v;
+  return in ? v : -1;
+}
+
+const std::vector<BusCase>& bus_cases() {
+  static const std::vector<BusCase> cases = {
+      {"1KB", 1 * kKiB, 1, 1000, 2000},
+      {"4KB", 4 * kKiB, 1, 1000, 2000},
+      {"64KB", 64 * kKiB, 1, 1000, 2000},
+      {"1MB", 1024 * kKiB, 1, 200, 1000},
+      {"4MB", 4096 * kKiB, 1, 50, 250},
+      {"fanout4_1MB", 1024 * kKiB, 4, 100, 500},
+      {"fanout8_1MB", 1024 * kKiB, 8, 50, 250},
+  };
+  return cases;
+}
+
+const std::vector<rt::MemPool>& bench_mempools() {
+  // Paced sending keeps one or two chunks in use per case; the counts leave room for the queues.
+  static const std::vector<rt::MemPool> pools = {
+      {64 * kKiB, 16},
+      {1024 * kKiB, 16},
+      {4096 * kKiB, 4},
+  };
+  return pools;
+}
+
+void run_bus_case(rt::Bus& bus, const BusCase& c, std::size_t samples, const BusOptions& o,
+                  const Progress& progress, Section& s) {
+  if (samples == 0) samples = c.samples;
+  (void)source_bytes(c.bytes);  // made before the sender runs
+  if (progress) {
+    progress("bus: " + c.name + ", " + std::to_string(c.subscribers) + " subscriber(s), " + std::to_string(samples) +
+             " messages at " + std::to_string(static_cast<int>(c.rate_hz)) + " Hz per transport");
+  }
+  std::vector<std::pair<std::string, TransportResult>> runs;
+  if (bus.mode() == rt::BusMode::embedded || c.bytes <= rt::bus_mempools().back().payload_bytes) {
+    runs.emplace_back("iceoryx", run_iceoryx_case(c, samples, o));
+    bus.settle();
+  } else {
+    s.notes.push_back("iceoryx " + c.name + ": not run on an external RouDi (config/roudi.toml has no pool this large)");
+  }
+  if (o.uds) runs.emplace_back("uds", run_uds_case(c, samples, o));
+  if (o.mqueue) runs.emplace_back("mqueue", run_mqueue_case(c, samples, o));
+
+  nlohmann::json info = {{"bytes", c.bytes}, {"subscribers", c.subscribers}, {"rate_hz", c.rate_hz},
+                         {"messages", samples}, {"warmup", kWarmup}};
+  const Series* ice = nullptr;
+  std::size_t first = s.series.size();
+  for (auto& [name, r] : runs) {
+    const std::string key = name + "_" + c.name;
+    std::string label = (name == "uds" ? std::string("UDS") : name) + ", " + c.name;
+    if (c.subscribers > 1) label += " (every subscriber's delivery)";
+    info[name] = {{"how", r.how}, {"lost", r.fan.lost}, {"fifo", r.fan.fifo}};
+    if (!r.error.empty()) s.notes.push_back(r.error);
+    if (r.fan.lost != 0) s.notes.push_back(key + ": " + std::to_string(r.fan.lost) + " messages lost");
+    if (o.realtime && !r.fan.fifo) s.notes.push_back(key + ": SCHED_FIFO refused, SCHED_OTHER");
+    s.series.push_back(make_series(key, label, std::move(r.fan.latency)));
+  }
+  for (std::size_t i = first; i < s.series.size(); ++i) {
+    if (s.series[i].key == "iceoryx_" + c.name) ice = &s.series[i];
+  }
+  for (std::size_t i = first; ice != nullptr && i < s.series.size(); ++i) {
+    const Series& other = s.series[i];
+    if (&other == ice || other.summary.n == 0 || ice->summary.n == 0) continue;
+    const std::string t = other.key.substr(0, other.key.find('_'));
+    s.ratios.push_back(ratio(t + "_over_iceoryx_" + c.name, (t == "uds" ? "UDS" : t) + " / iceoryx, " + c.name, other, *ice));
+  }
+  s.info["cases"][c.name] = info;
+}
+
+}  // namespace pp::bench
