@@ -6,6 +6,7 @@ add_library(picopilot_rt
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
   bus.cpp
   clock.cpp
+  cpu_dma_latency.cpp
   health.cpp
   histogram.cpp
   lockstep_executor.cpp

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rt/clock.hpp"
+#include "rt/cpu_dma_latency.hpp"
 #include "rt/task.hpp"
 
 namespace pp::rt {
@@ -36,6 +37,9 @@ class Executor {
 struct RtPolicy {
   bool realtime = true;     // SCHED_FIFO at each task's priority; false: SCHED_OTHER, no warning
   bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE) once per process (with realtime)
+  // With realtime: /dev/cpu_dma_latency held at this many us while run() runs (0: no deep idle
+  // states, as cyclictest); -1: not asked. Where it cannot be opened the run goes on, logged.
+  int cpu_dma_latency_us = 0;
   // Test hooks: act as if sched_setscheduler/pthread_create(SCHED_FIFO) and mlockall said EPERM;
   // act as if creating a SCHED_FIFO thread failed with this errno (0: no) for one task.
   bool simulate_no_permission = false;
@@ -61,6 +65,8 @@ class RealtimeExecutor final : public Executor {
   // Warnings given (the degradation warning counts once however many threads were refused).
   std::size_t warnings() const noexcept { return warnings_.load(); }
   bool running() const noexcept { return running_.load(); }
+  // Whether /dev/cpu_dma_latency was held during run() (RtPolicy::cpu_dma_latency_us).
+  bool cpu_dma_latency_held() const noexcept { return dma_held_.load(); }
 
  private:
   struct Worker;
@@ -75,6 +81,7 @@ class RealtimeExecutor final : public Executor {
   std::atomic<bool> stop_{false};
   std::atomic<bool> running_{false};
   std::atomic<bool> degraded_{false};
+  std::atomic<bool> dma_held_{false};
   std::atomic<std::size_t> warnings_{0};
   std::mutex mutex_;
   std::condition_variable stopped_;

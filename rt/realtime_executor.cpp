@@ -145,6 +145,11 @@ void RealtimeExecutor::run() {
       refused = std::string("mlockall: ") + std::strerror(rc);
     }
   }
+  // Not a warning (that is for refused scheduling): the threads run as asked, only their wake-ups
+  // may be slower out of deep idle states.
+  const CpuDmaLatency dma(policy_.realtime && !policy_.simulate_no_permission ? policy_.cpu_dma_latency_us : -1);
+  dma_held_.store(dma.held());
+  if (!dma.error().empty()) log_info("real-time executor: %s; CPUs may use deep idle states", dma.error().c_str());
   t0_ = clock_.now() + (clock_.simulated() ? 0 : kStartDelay);
   bool fifo = policy_.realtime;
   for (auto& w : workers_) {

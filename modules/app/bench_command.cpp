@@ -9,13 +9,16 @@
 #include "app/app_config.hpp"
 #include "app/cli.hpp"
 #include "app/run_common.hpp"
+#include "bench/bus_cases.hpp"
 #include "bench/bus_latency.hpp"
+#include "bench/bus_pingpong.hpp"
 #include "bench/e2e_latency.hpp"
 #include "bench/loop_latency.hpp"
 #include "bench/module_cycles.hpp"
 #include "bench/report.hpp"
 #include "ros_link/robot_profile.hpp"
 #include "rt/bus.hpp"
+#include "rt/cpu_dma_latency.hpp"
 #include "rt/log.hpp"
 
 namespace pp::app {
@@ -40,6 +43,8 @@ int run_bench(const Args& args) {
   auto samples = args.number("--samples", 0, 1, 1e7);
   auto rate = args.number("--rate", 1000, 1, 100000);
   auto priority = args.number("--priority", 80, 1, 98);
+  auto dma_latency = args.number("--dma-latency", 0, -1, 100000);
+  if (!dma_latency) return usage(dma_latency.error());
   if (!samples) return usage(samples.error());
   if (!rate) return usage(rate.error());
   if (!priority) return usage(priority.error());
@@ -112,7 +117,9 @@ int run_bench(const Args& args) {
   rt::Logger::global().start();
   std::unique_ptr<rt::Bus> bus;
   if (chosen.count("bus") || chosen.count("e2e")) {
-    auto started = rt::Bus::start(*mode, "picopilot_bench");
+    // The bus cases' megabyte payloads need pools of their own, for this run's RouDi only.
+    auto started = rt::Bus::start(*mode, "picopilot_bench",
+                                  chosen.count("bus") ? bench::bench_mempools() : std::vector<rt::MemPool>{});
     if (!started) {
       std::fprintf(stderr, "picopilot: %s\n", started.error().c_str());
       rt::Logger::global().stop();
@@ -121,8 +128,12 @@ int run_bench(const Args& args) {
     bus = std::move(*started);
   }
 
+  // As cyclictest does, the CPUs stay out of deep idle states while the benchmarks run.
+  const rt::CpuDmaLatency dma(realtime ? static_cast<int32_t>(*dma_latency) : -1);
   std::vector<bench::Section> sections;
   auto finish = [&](bench::Section s) {
+    s.info["cpu_dma_latency_us"] = dma.held() ? nlohmann::json(dma.value()) : nlohmann::json("not held");
+    if (!dma.error().empty()) s.notes.push_back("/dev/cpu_dma_latency not held: " + dma.error());
     bench::print_section(stdout, s);
     sections.push_back(std::move(s));
   };
@@ -133,6 +144,7 @@ int run_bench(const Args& args) {
     o.in_place = !args.flag("--copy");
     o.realtime = realtime;
     o.priority = static_cast<int>(*priority);
+    if (given_samples) o.case_samples = n;
     finish(bench::run_bus(*bus, o, progress));
   }
   if (chosen.count("loop")) {
@@ -203,7 +215,10 @@ const bool registered = register_command({
     "status is 0 unless the bus cannot start or an output cannot be written.\n"
     "  bus      one-way latency of a LaserScan between two threads over iceoryx, then over a Unix\n"
     "           domain socket and a POSIX message queue carrying the same bytes; the ratios\n"
-    "           UDS/iceoryx and mqueue/iceoryx (default 5000 samples each at 1000 Hz)\n"
+    "           UDS/iceoryx and mqueue/iceoryx (default 5000 samples each at 1000 Hz); then the\n"
+    "           cases where they differ, each for the three: payloads of 1 kB, 4 kB, 64 kB, 1 MB\n"
+    "           and 4 MB, one 1 MB publisher to 4 and to 8 subscribers, and a 4 kB ping-pong with\n"
+    "           another process (`picopilot bench-peer`), busy polling and blocking (about 2 min)\n"
     "  loop     wake-up latency of a 1 kHz task on the RealtimeExecutor, then of cyclictest\n"
     "           (rt-tests) at the same priority and interval, and the ratio of their p99s\n"
     "           (default 10000 cycles each, about 20 s)\n"
@@ -220,7 +235,7 @@ const bool registered = register_command({
     "(use --bus external with a running iox-roudi). The configuration is read only by e2e (the\n"
     "run's parameters) and by bus without --bus (its bus.mode).",
     {
-        {"--samples", "N", "samples per benchmark instead of each one's default (modules: N per case, N/100 plans per pair)", {}},
+        {"--samples", "N", "samples per benchmark instead of each one's default (bus and modules: N per case, N/100 plans per pair)", {}},
         {"--out", "DIR", "where the plots (and by default the JSON) go (default out/bench)", {}},
         {"--json", "F", "write the JSON document to F (default DIR/bench.json)", {}},
         {"--with-samples", "", "also put every sample into the JSON", {}},
@@ -228,6 +243,7 @@ const bool registered = register_command({
         {"--copy", "", "bus: iceoryx publishes a copy instead of filling the loaned chunk", {}},
         {"--priority", "P", "SCHED_FIFO priority of the bus sender (receiver P+1) and of the loop (default 80)", {}},
         {"--no-realtime", "", "our benchmark threads stay SCHED_OTHER (cyclictest and the e2e pipeline's nodes still ask)", {}},
+        {"--dma-latency", "US", "hold /dev/cpu_dma_latency at US while running (default 0; -1: leave it)", {}},
         {"--no-cyclictest", "", "loop: measure only picopilot's thread", {}},
         {"--cyclictest", "PATH", "loop: the cyclictest to run (default /usr/bin/cyclictest)", {}},
         {"--scenario", "F", "e2e: the pipeline's scenario (default maps/scenarios/hospital_demo.yaml)", {}},
