@@ -37,15 +37,16 @@ class Executor {
 struct RtPolicy {
   bool realtime = true;     // SCHED_FIFO at each task's priority; false: SCHED_OTHER, no warning
   bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE) once per process (with realtime)
-  // With realtime: /dev/cpu_dma_latency held at this many us while run() runs (0: no deep idle
-  // states, as cyclictest); -1: not asked. Where it cannot be opened the run goes on, logged.
-  int cpu_dma_latency_us = 0;
   // Test hooks: act as if sched_setscheduler/pthread_create(SCHED_FIFO) and mlockall said EPERM;
   // act as if creating a SCHED_FIFO thread failed with this errno (0: no) for one task.
   bool simulate_no_permission = false;
   int simulate_fifo_error = 0;
   // Receives the (single) degradation warning and other start-up warnings; default: stderr.
   std::function<void(const std::string&)> warn;
+  // With realtime: /dev/cpu_dma_latency held at this many us while run() runs (0: no deep idle
+  // states, as cyclictest); -1: not asked. Where it cannot be opened the run goes on, logged.
+  // Last, so the positional initializers of the fields above keep their meaning.
+  int cpu_dma_latency_us = 0;
 };
 
 class RealtimeExecutor final : public Executor {

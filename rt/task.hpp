@@ -43,7 +43,7 @@ const char* to_string(SchedMode mode) noexcept;
 struct TaskStats {
   Histogram wakeup;  // timer cycles: start - release
   Histogram exec;    // every cycle: end - start, measured on the monotonic clock
-  Histogram event_exec;  // event cycles only (woken by an input): the work done for an input
+  Histogram input_exec;  // cycles that began with a trigger's sample waiting: the work per input
   std::atomic<uint64_t> cycles{0};
   std::atomic<uint64_t> timer_cycles{0};
   std::atomic<uint64_t> event_cycles{0};
@@ -53,7 +53,7 @@ struct TaskStats {
   std::atomic<Nanos> last_start{0};  // executor clock; the heartbeat
   std::atomic<SchedMode> sched{SchedMode::not_started};
 
-  void record(const Cycle& cycle, const CycleOutcome& outcome, Nanos exec_ns) noexcept;
+  void record(const Cycle& cycle, const CycleOutcome& outcome, Nanos exec_ns, bool had_input) noexcept;
 };
 
 class Task {

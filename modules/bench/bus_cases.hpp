@@ -3,9 +3,12 @@
 // case runs iceoryx (the payload written into the loaned chunk: zero copy), a Unix domain socket
 // (SOCK_STREAM, one socket per subscriber: a datagram cannot hold megabytes) and a POSIX message
 // queue (one per subscriber; payloads split into messages of fs.mqueue.msgsize_max bytes) one after
-// the other, paced, with blocking receivers. The sender copies the payload from its source into the
-// outgoing buffer (or chunk) and stamps it last; a receiver records now - stamp once the whole
-// payload is in (every subscriber's delivery is one sample).
+// the other, paced: first with one thread busy polling every subscriber (the transport's own cost,
+// no wake-up in the path; series <transport>_<case>), then with a blocking thread per subscriber
+// (<transport>_<case>_blocking: what a woken reader sees, mostly the wake-up on this machine). The
+// sender copies the payload from its source into the outgoing buffer (or chunk) and stamps it
+// last; the receiver records now - stamp once the whole payload is in (every subscriber's delivery
+// is one sample).
 #pragma once
 
 #include <cstddef>
@@ -33,8 +36,9 @@ const std::vector<BusCase>& bus_cases();
 // (rt::Bus::start's extra_pools): about 45 MB of shared memory while `picopilot bench bus` runs.
 const std::vector<rt::MemPool>& bench_mempools();
 
-// Runs one case for the three transports (samples: messages; 0: the case's default) and adds its
-// series (<transport>_<case>), ratios (<transport>_over_iceoryx_<case>), notes and info to s.
+// Runs one case for the three transports, busy then blocking (samples: messages; 0: the case's
+// default) and adds its series (<transport>_<case>, <transport>_<case>_blocking), ratios
+// (<transport>_over_iceoryx_<case>[_blocking]), notes and info to s.
 void run_bus_case(rt::Bus& bus, const BusCase& c, std::size_t samples, const BusOptions& options,
                   const Progress& progress, Section& s);
 

@@ -395,7 +395,7 @@ int run_pingpong_peer(const std::vector<std::string>& a) {
 
 void run_pingpong(rt::Bus& bus, std::size_t round_trips, const BusOptions& o, const Progress& progress, Section& s) {
   for (Mode mode : {Mode::busy, Mode::blocking}) {
-    const std::string name = mode == Mode::busy ? "pingpong_4KB" : "pingpong_blocking_4KB";
+    const std::string name = mode == Mode::busy ? "pingpong_4KB" : "pingpong_4KB_blocking";
     const std::size_t n = round_trips != 0 ? round_trips : (mode == Mode::busy ? 10000 : 2000);
     if (progress) progress("bus: " + name + ", " + std::to_string(n) + " round trips per transport");
     std::vector<std::pair<std::string, Measured>> runs;

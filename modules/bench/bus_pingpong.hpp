@@ -16,7 +16,7 @@
 
 namespace pp::bench {
 
-// Adds the series <transport>_pingpong_4KB (busy polling) and <transport>_pingpong_blocking_4KB,
+// Adds the series <transport>_pingpong_4KB (busy polling) and <transport>_pingpong_4KB_blocking,
 // their ratios to iceoryx, notes and info to s. round_trips: 0 for the defaults (10000 busy,
 // 2000 blocking).
 void run_pingpong(rt::Bus& bus, std::size_t round_trips, const BusOptions& options, const Progress& progress,

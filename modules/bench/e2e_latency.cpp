@@ -209,12 +209,12 @@ void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::M
   system::RunOptions run;
   run.clocking = system::Clocking::realtime;
   run.quiet = true;
-  // Each stage's work beside its latency: the execution time of its cycles woken by an input.
+  // Each stage's work beside its latency: the execution time of its cycles that found input.
   std::vector<std::pair<std::string, rt::Histogram>> work;
   run.on_stopped = [&](const std::vector<const rt::Task*>& tasks) {
     for (const char* name : {"sensing", "localization", "obstacles", "control", "safety"}) {
       for (const rt::Task* t : tasks) {
-        if (t->spec().name == name) work.emplace_back(name, t->stats().event_exec);
+        if (t->spec().name == name) work.emplace_back(name, t->stats().input_exec);
       }
     }
   };
@@ -303,11 +303,11 @@ void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::M
                                  std::move(to_request), "ms"));
   s.series.push_back(make_series("pipeline_command", "pipeline: scan published -> gated base/cmd (full pipeline)",
                                  std::move(to_command), "ms"));
-  // The work of each stage (its event cycles' execution time), to read beside the latencies: their
+  // The work of each stage (its cycles' execution time when input was waiting), beside the latencies: their
   // sum is what the chain costs without the wake-ups and the waiting.
   double work_p50_sum = 0.0;
   for (const auto& [name, h] : work) {
-    Series w = series_from_histogram("pipeline_work_" + name, "pipeline work: " + name + " cycle woken by input", h);
+    Series w = series_from_histogram("pipeline_work_" + name, "pipeline work: " + name + ", a cycle with input", h);
     work_p50_sum += w.summary.p50;
     s.series.push_back(std::move(w));
   }

@@ -9,8 +9,8 @@
 //   base/scan) -> sensing/scan, pose and obstacles of that scan -> the first control request
 //   after all three -> its gated command; every stage is woken by its input (control by the pose
 //   and the obstacles, its period only a fallback). Beside the latencies, each stage's work: the
-//   execution time of its cycles woken by an input (sensing, localization, obstacles, control,
-//   safety).
+//   execution time of its cycles that began with input waiting (sensing, localization, obstacles,
+//   control, safety).
 #pragma once
 
 #include <cstddef>

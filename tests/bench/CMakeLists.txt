@@ -5,9 +5,9 @@ picopilot_add_test(bench_unit_test
   SOURCES samples_test.cpp cyclictest_test.cpp report_test.cpp runners_test.cpp
   LIBS picopilot_bench ${OpenCV_LIBS})
 
-# Starts an embedded RouDi: holds the roudi lock. A few seconds.
+# Starts an embedded RouDi: holds the roudi lock. About a minute (the bus cases at 200 messages).
 add_test(NAME bench_cli_smoke
          COMMAND ${CMAKE_COMMAND} -DPICOPILOT=$<TARGET_FILE:picopilot>
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.cmake)
-set_tests_properties(bench_cli_smoke PROPERTIES RESOURCE_LOCK roudi TIMEOUT 120)
+set_tests_properties(bench_cli_smoke PROPERTIES RESOURCE_LOCK roudi TIMEOUT 300)

@@ -9,3 +9,10 @@ picopilot_add_test(system_kidnap_tests
   SOURCES system_fixture.cpp kidnap_test.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/shipped_scenario.cpp
   LIBS picopilot_system picopilot_scenario picopilot_map
   ROUDI)
+
+# No allocation in the pipeline's real-time loops (its own binary: it replaces operator new), in
+# real time on the hospital demo for 12 s.
+picopilot_add_test(system_alloc_tests
+  SOURCES pipeline_no_allocation_test.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/shipped_scenario.cpp
+  LIBS picopilot_system picopilot_scenario picopilot_map
+  ROUDI)
