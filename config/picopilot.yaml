@@ -29,10 +29,10 @@ threads:
   sensing:      {period_ms: 33.333, deadline_ms: 10, priority: 80, cpu: -1}   # + every raw scan/odometry
   localization: {period_ms: 33.333, deadline_ms: 30, priority: 70, cpu: -1}   # + every validated sample
   obstacles:    {period_ms: 33.333, deadline_ms: 30, priority: 65, cpu: -1}   # + every validated scan
-  control:      {period_ms: 20, deadline_ms: 10, priority: 60, cpu: -1}       # every pose/obstacles; period: fallback
+  control:      {period_ms: 40, deadline_ms: 10, priority: 60, cpu: -1}       # every obstacle list (once a scan); period: fallback
   planning:     {period_ms: 200, deadline_ms: 100, priority: 50, cpu: -1}     # global planner, 5 Hz
   mission:      {period_ms: 100, deadline_ms: 50, priority: 40, cpu: -1}      # hospital decisions, 10 Hz
-  escape:       {period_ms: 20, deadline_ms: 10, priority: 60, cpu: -1}       # every scan; period: fallback
+  escape:       {period_ms: 40, deadline_ms: 10, priority: 60, cpu: -1}       # every scan; period: fallback
   teleop:       {period_ms: 20, deadline_ms: 10, priority: 60, cpu: -1}       # picopilot drive, 50 Hz
   ros_link:     {period_ms: 20, deadline_ms: 10, priority: 30, cpu: -1}       # is the robot over ROS still there? (base ros)
   # Heartbeats: fast enough for safety.heartbeat_max_age.
@@ -60,7 +60,7 @@ safety:                   # the independent safety monitor (modules/safety)
   min_clearance: 0.06     # m between footprint and any laser point: 5 cm plus 1 cm of laser noise, [0.05, 0.5]
   scan_max_age: 0.0667    # s: 2 laser periods, [0.01, 1]
   odom_max_age: 0.1       # s, [0.01, 1]
-  command_max_age: 0.08   # s without a request (4 control periods): stop, [0.01, 1]
+  command_max_age: 0.08   # s without a request (2 control fallback periods, 2.4 scans): stop, [0.01, 1]
   heartbeat_max_age: 0.25 # s without progress of a watched thread: stop, [0.01, 10]
   max_deadline_misses: 3  # within deadline_window, of a watched thread: stop, [0, 63]
   deadline_window: 1.0    # s, [0.01, 100]

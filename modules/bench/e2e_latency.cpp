@@ -253,11 +253,13 @@ void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::M
       ++incomplete;
       continue;
     }
-    const rt::Nanos ready = std::max({se->arrival, pe->arrival, oe->arrival});
-    // The first control request that left after the scan's products were all there, from a cycle
-    // that began after the scan was validated. Control is woken by the pose and the obstacles, so
-    // its cycle may begin before the observer (on the other CPU) has stamped their arrival: the
-    // cycle's start is not compared with `ready`, its request's arrival is.
+    const rt::Nanos ready = std::max(se->arrival, oe->arrival);
+    // The first control request that left after the scan's obstacle list was there, from a cycle
+    // that began after the scan was validated. Control is woken by the obstacle list and reads the
+    // newest pose without waiting for this scan's (localization runs beside the tracker), so the
+    // pose is a branch of its own here. The cycle may begin before the observer (on the other CPU)
+    // has stamped the list's arrival: the cycle's start is not compared with `ready`, its
+    // request's arrival is.
     std::size_t r = req_from;
     const Event* re = nullptr;
     for (; r < request.log.size(); ++r) {
@@ -293,7 +295,7 @@ void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::M
     to_command.push_back(rt::to_micros(ce->arrival - pub) / 1000.0);
   }
   char period[96];
-  std::snprintf(period, sizeof period, " (control woken by pose/obstacles, fallback %g ms)",
+  std::snprintf(period, sizeof period, " (control woken by the obstacle list, fallback %g ms)",
                 rt::to_micros(parameters.tasks.control.period) / 1000.0);
   s.series.push_back(make_series("pipeline_base_scan", "pipeline: scan stamped -> published (sim ray casting)", std::move(to_raw)));
   s.series.push_back(make_series("pipeline_sensing", "pipeline: scan published -> sensing/scan", std::move(to_sensed)));

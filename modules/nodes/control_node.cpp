@@ -1,8 +1,11 @@
-// ControlNode: one local planner and recovery cycle per new pose or obstacle list (so a scan's
-// request leaves as soon as its products exist), and one per period when they do not come (the
-// period is a deadline fallback: it re-issues from the newest data, or zero without it). The robot
-// moves toward a goal only while the pose estimate has converged; otherwise (and without a goal) it
-// requests zero, which also keeps the safety monitor's request watchdog satisfied.
+// ControlNode: one local planner and recovery cycle per obstacle list (the last product of a scan,
+// so a scan's request leaves as soon as it can), and one per period when none comes (the period is a
+// deadline fallback, longer than a scan's: it re-issues from the newest data, or zero without it).
+// The pose is read, not waited for: it also moves with every odometry sample, and waking on it ran
+// the planner two or three times per scan with a step of a few microseconds, whose acceleration
+// window and stopping check then held the robot back (recovery loops in the restart test). The
+// robot moves toward a goal only while the pose estimate has converged; otherwise (and without a
+// goal) it requests zero, which also keeps the safety monitor's request watchdog satisfied.
 #include "nodes/control_node.hpp"
 
 #include "sensing/blind_points.hpp"
@@ -43,7 +46,6 @@ ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
       recovery_(std::make_unique<control::RecoverySupervisor>(config.recovery)),
       memory_(std::make_unique<sensing::ScanMemory>()),
       points_(control::LocalPlanner::kMaxPoints) {
-  wake_on(pose_);
   wake_on(obstacles_);
   period_as_fallback();
 }

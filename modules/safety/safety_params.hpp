@@ -53,7 +53,7 @@ struct SafetyParams {
   double cycle_period = 0.01;        // s, the monitor's timer period
   double scan_max_age = 2.0 / 30.0;  // s: 2 laser periods
   double odom_max_age = 0.1;         // s: 3 odometry periods
-  double command_max_age = 0.08;     // s: 4 periods of the 50 Hz controller; a stall is caught within 90 ms
+  double command_max_age = 0.08;     // s: 2.4 scans, 2 of the controller's fallback periods; a stall is caught within 90 ms
   double heartbeat_max_age = 0.25;   // s without a heartbeat, or without the thread's cycle count moving;
                                      // must exceed the health publishing period plus the thread's period
   std::vector<std::string> watched_threads{"control", "localization"};  // at most kMaxWatched

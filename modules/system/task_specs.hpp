@@ -15,10 +15,10 @@ struct TaskSpecs {
   rt::TaskSpec sensing{"sensing", rt::kNanosPerSecond / 30, rt::from_millis(10), 80};
   rt::TaskSpec localization{"localization", rt::kNanosPerSecond / 30, rt::from_millis(30), 70};
   rt::TaskSpec obstacles{"obstacles", rt::kNanosPerSecond / 30, rt::from_millis(30), 65};
-  rt::TaskSpec control{"control", rt::from_millis(20), rt::from_millis(10), 60};  // + every pose/obstacles
+  rt::TaskSpec control{"control", rt::from_millis(40), rt::from_millis(10), 60};  // + every obstacle list
   rt::TaskSpec planning{"planning", rt::from_millis(200), rt::from_millis(100), 50};
   rt::TaskSpec mission{"mission", rt::from_millis(100), rt::from_millis(50), 40};
-  rt::TaskSpec escape{"escape", rt::from_millis(20), rt::from_millis(10), 60};
+  rt::TaskSpec escape{"escape", rt::from_millis(40), rt::from_millis(10), 60};  // + every scan
   rt::TaskSpec teleop{"teleop", rt::from_millis(20), rt::from_millis(10), 60};
   // Judges whether the robot over ROS is still there (base ros only); reads atomics, never ROS.
   rt::TaskSpec ros_link{"ros_link", rt::from_millis(20), rt::from_millis(10), 30};
