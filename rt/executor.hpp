@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rt/clock.hpp"
+#include "rt/cpu_dma_latency.hpp"
 #include "rt/task.hpp"
 
 namespace pp::rt {
@@ -42,6 +43,10 @@ struct RtPolicy {
   int simulate_fifo_error = 0;
   // Receives the (single) degradation warning and other start-up warnings; default: stderr.
   std::function<void(const std::string&)> warn;
+  // With realtime: /dev/cpu_dma_latency held at this many us while run() runs (0: no deep idle
+  // states, as cyclictest); -1: not asked. Where it cannot be opened the run goes on, logged.
+  // Last, so the positional initializers of the fields above keep their meaning.
+  int cpu_dma_latency_us = 0;
 };
 
 class RealtimeExecutor final : public Executor {
@@ -61,6 +66,8 @@ class RealtimeExecutor final : public Executor {
   // Warnings given (the degradation warning counts once however many threads were refused).
   std::size_t warnings() const noexcept { return warnings_.load(); }
   bool running() const noexcept { return running_.load(); }
+  // Whether /dev/cpu_dma_latency was held during run() (RtPolicy::cpu_dma_latency_us).
+  bool cpu_dma_latency_held() const noexcept { return dma_held_.load(); }
 
  private:
   struct Worker;
@@ -75,6 +82,7 @@ class RealtimeExecutor final : public Executor {
   std::atomic<bool> stop_{false};
   std::atomic<bool> running_{false};
   std::atomic<bool> degraded_{false};
+  std::atomic<bool> dma_held_{false};
   std::atomic<std::size_t> warnings_{0};
   std::mutex mutex_;
   std::condition_variable stopped_;

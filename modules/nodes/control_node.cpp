@@ -1,6 +1,11 @@
-// ControlNode: one local planner and recovery cycle per period. The robot moves toward a goal only
-// while the pose estimate has converged; otherwise (and without a goal) it requests zero, which also
-// keeps the safety monitor's request watchdog satisfied.
+// ControlNode: one local planner and recovery cycle per obstacle list (the last product of a scan,
+// so a scan's request leaves as soon as it can), and one per period when none comes (the period is a
+// deadline fallback, longer than a scan's: it re-issues from the newest data, or zero without it).
+// The pose is read, not waited for: it also moves with every odometry sample, and waking on it ran
+// the planner two or three times per scan with a step of a few microseconds, whose acceleration
+// window and stopping check then held the robot back (recovery loops in the restart test). The
+// robot moves toward a goal only while the pose estimate has converged; otherwise (and without a
+// goal) it requests zero, which also keeps the safety monitor's request watchdog satisfied.
 #include "nodes/control_node.hpp"
 
 #include "sensing/blind_points.hpp"
@@ -40,7 +45,10 @@ ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
       local_(std::make_unique<control::LocalPlanner>(config.local)),
       recovery_(std::make_unique<control::RecoverySupervisor>(config.recovery)),
       memory_(std::make_unique<sensing::ScanMemory>()),
-      points_(control::LocalPlanner::kMaxPoints) {}
+      points_(control::LocalPlanner::kMaxPoints) {
+  wake_on(obstacles_);
+  period_as_fallback();
+}
 
 void ControlNode::publish(rt::Nanos now, const control::Twist& cmd, msgs::CommandSource source) noexcept {
   velocity_ = cmd;
