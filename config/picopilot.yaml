@@ -49,7 +49,7 @@ bus:
   mode: embedded          # embedded: RouDi inside picopilot; external: iox-roudi -c config/roudi.toml
 
 health:
-  print_period_s: 1.0     # a health line this often while running; 0: only the table at exit
+  print_period_s: 1.0     # s between health lines while running; 0: only the table at exit, [0, 3600]
 
 safety:                   # the independent safety monitor (modules/safety)
   max_brake: 2.0          # m/s^2 the stop assumes and uses, [0.1, 10]
@@ -284,11 +284,11 @@ control:                  # local planner and recovery ladder (modules/control)
     lookahead: 0.6              # m along the path for the pursuit point and heading, [0.1, 3]
     path_width: 0.3             # m that normalises the distance-to-path cost, [0.05, 2]
     heading_blend: 1.0          # m before the goal where the wanted heading becomes the goal's, [0, 5]
-    blind_angle: 1.75           # rad: translating beyond this (unseen) only back along the trail, [0.5, 3.14159]
+    blind_angle: 1.75           # rad: translating beyond this (unseen) only back along the trail, [0.5, pi]
     blind_speed: 0.1            # m/s at most there, [0, 0.5]
     trail_spacing: 0.05         # m between remembered trail points, [0.01, 0.5]
     trail_lookback: 0.2         # m: backing heads to where the robot was this far back, [0, 2]
-    trail_cone: 0.8             # rad around that direction, [0.05, 3.14159]
+    trail_cone: 0.8             # rad around that direction, [0.05, pi]
     final_approach_radius: 0.45 # m to the goal (path nearly done): the pose controller drives, [0.05, 3]
     final_approach_max: 1.0     # m: ... or path done and goal this close; not below final_approach_radius, [0.05, 5]
     final_speed: 0.25           # m/s of the pose controller, [0.01, 0.5]
@@ -325,7 +325,7 @@ control:                  # local planner and recovery ladder (modules/control)
     back_off_speed: 0.1         # m/s (the safety monitor allows 0.2 backwards), [0.01, 0.2]
     back_off_distance: 0.2      # m, [0, 1]
     stop_clearance: 0.06        # m recovery motions keep from every point, [0.05, 0.5]
-    blind_angle: 1.75           # rad: directions beyond are unseen, never backed into, [0.5, 3.14159]
+    blind_angle: 1.75           # rad: directions beyond are unseen, never backed into, [0.5, pi]
     block_ahead: 0.6            # m ahead: where the block point goes when no obstacle is seen, [0.1, 3]
     idle_limit_s: 20.0          # s standing still: a nudge (rule: 25 s), [1, 24]
     nudge_distance: 0.05        # m, [0.005, 0.5]

@@ -8,14 +8,44 @@
 
 namespace pp::app {
 
+namespace {
+
+// `picopilot demo`'s own tasks, beside the controller's (system::TaskSpecs).
+std::vector<rt::TaskSpec> demo_task_specs() {
+  return {{"demo_scan", rt::kNanosPerSecond / 30, rt::from_millis(10), 80},
+          {"demo_fast", rt::from_millis(10), rt::from_millis(5), 85},
+          {"demo_consume", rt::from_millis(100), rt::from_millis(20), 70}};
+}
+
+config::ThreadParams thread_params(const rt::TaskSpec& t) {
+  config::ThreadParams p;
+  p.period_ms = static_cast<double>(t.period) / 1e6;
+  p.deadline_ms = static_cast<double>(t.deadline) / 1e6;
+  p.priority = t.priority;
+  p.cpu = t.cpu;
+  p.stack_kb = static_cast<int>(t.stack_bytes / 1024);
+  return p;
+}
+
+}  // namespace
+
 const std::vector<std::string>& thread_names() {
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> n = {"demo_scan", "demo_fast", "demo_consume"};
+    std::vector<std::string> n;
+    for (const rt::TaskSpec& t : demo_task_specs()) n.push_back(t.name);
     system::TaskSpecs specs;
     for (const rt::TaskSpec* t : specs.all()) n.push_back(t->name);
     return n;
   }();
   return names;
+}
+
+config::ThreadsConfig default_threads() {
+  config::ThreadsConfig threads;
+  for (const rt::TaskSpec& t : demo_task_specs()) threads.tasks.emplace_back(t.name, thread_params(t));
+  system::TaskSpecs specs;
+  for (const rt::TaskSpec* t : specs.all()) threads.tasks.emplace_back(t->name, thread_params(*t));
+  return threads;
 }
 
 void read_section(config::Node& root, AppConfig& c) {

@@ -20,10 +20,12 @@ namespace pp::app {
 
 // Every task any subcommand runs; each needs an entry under "threads".
 const std::vector<std::string>& thread_names();
+// Their compiled timing (system::TaskSpecs and the demo's), which the file's entries replace.
+config::ThreadsConfig default_threads();
 
 struct AppConfig {
   config::RobotLimits robot;
-  config::ThreadsConfig threads{thread_names()};
+  config::ThreadsConfig threads = default_threads();
   config::BaseParams base;
   config::BusParams bus;
   config::HealthParams health;

@@ -24,6 +24,7 @@ struct State {
   std::map<std::string, YAML::Node> mappings;             // path -> mapping read with child()
   std::map<std::string, std::vector<std::string>> known;  // path -> keys asked for, in order
   std::set<std::string> read;                             // full paths of keys read
+  std::vector<Declaration> declarations;
 };
 
 namespace {
@@ -250,6 +251,49 @@ int64_t Node::integer(const std::string& key, int64_t lo, int64_t hi) {
   return v;
 }
 
+void Node::declare(const std::string& key, Declaration::Kind kind, double lo, double hi,
+                   double compiled, double value, const void* member, std::size_t size) {
+  Declaration d;
+  d.key = key_path(key);
+  d.kind = kind;
+  d.lo = lo;
+  d.hi = hi;
+  d.compiled = compiled;
+  d.value = value;
+  d.member = member;
+  d.size = size;
+  auto m = state_->mappings.find(path_);
+  if (m != state_->mappings.end()) d.line = find_key(m->second, key).Mark().line + 1;
+  state_->declarations.push_back(std::move(d));
+}
+
+void Node::number(const std::string& key, double& member, double lo, double hi) {
+  const bool fine = ok();
+  const double v = number(key, lo, hi);
+  if (!fine || !ok()) return;
+  declare(key, Declaration::Kind::number, lo, hi, member, v, &member, sizeof member);
+  member = v;
+}
+
+void Node::declare_integer(const std::string& key, int64_t& value, int64_t lo, int64_t hi,
+                           const void* member, std::size_t size) {
+  const bool fine = ok();
+  const int64_t v = integer(key, lo, hi);
+  if (!fine || !ok()) return;
+  declare(key, Declaration::Kind::integer, static_cast<double>(lo), static_cast<double>(hi),
+          static_cast<double>(value), static_cast<double>(v), member, size);
+  value = v;
+}
+
+void Node::boolean(const std::string& key, bool& member) {
+  const bool fine = ok();
+  const bool v = boolean(key);
+  if (!fine || !ok()) return;
+  declare(key, Declaration::Kind::boolean, 0.0, 1.0, member ? 1.0 : 0.0, v ? 1.0 : 0.0, &member,
+          sizeof member);
+  member = v;
+}
+
 bool Node::boolean_or(const std::string& key, bool fallback) {
   const auto value = lookup(*state_, path_, key, false, "true or false");
   bool v;
@@ -389,6 +433,8 @@ Result<Document> Document::load(const std::string& path) {
 }
 
 Node Document::root() { return Node(state_, ""); }
+
+const std::vector<Declaration>& Document::declarations() const { return state_->declarations; }
 
 namespace {
 // The first problem in file order: a duplicate key, or a key that no section read.

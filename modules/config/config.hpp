@@ -2,7 +2,7 @@
 // module, found by overload (argument-dependent lookup) from the section's parameter type:
 //
 //   void read_section(config::Node& n, SafetyParams& p) {
-//     p.max_speed = n.number("max_speed", 0.0, 0.5);
+//     n.number("max_speed", p.max_speed, 0.0, 0.5);  // key, member (its default), range
 //   }
 //   root.section("safety", params.safety);
 //
@@ -13,7 +13,10 @@
 
 #include <memory>
 #include <optional>
+#include <cstddef>
+#include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/result.hpp"
@@ -21,6 +24,25 @@
 namespace pp::config {
 
 struct State;
+
+// A tuning parameter as its section declared it: read with a getter that takes the member itself
+// (number(key, member, lo, hi) and the like), so its key, range and compiled default are stated in
+// one place, the section reader. Tests compare these with the shipped file and its comments.
+struct Declaration {
+  enum class Kind : uint8_t { number, integer, boolean };
+  std::string key;        // full path, "safety.max_brake"
+  Kind kind = Kind::number;
+  double lo = 0.0;        // range (booleans: 0..1)
+  double hi = 0.0;
+  double compiled = 0.0;  // the member's value before reading: the code's default
+  double value = 0.0;     // the file's
+  int line = 0;           // 1-based line of the key in the file
+  const void* member = nullptr;  // where it was read into, and its size in bytes
+  std::size_t size = 0;
+  // The member's offset in the configuration object read_file/read_text filled; -1 when it lies
+  // elsewhere (a list's element).
+  std::ptrdiff_t offset = -1;
+};
 
 class Node {
  public:
@@ -36,6 +58,18 @@ class Node {
   // A list of strings (e.g. thread names) with min_count..max_count entries.
   std::vector<std::string> texts(const std::string& key, std::size_t min_count,
                                  std::size_t max_count);
+
+  // Required keys read into a member: the member's value is the compiled default (recorded as a
+  // Declaration), the file's value replaces it. On error the member keeps its value.
+  void number(const std::string& key, double& member, double lo, double hi);
+  void boolean(const std::string& key, bool& member);
+  template <typename I>
+  void integer(const std::string& key, I& member, int64_t lo, int64_t hi) {
+    static_assert(std::is_integral_v<I> && sizeof(I) <= sizeof(int64_t));
+    int64_t v = static_cast<int64_t>(member);
+    declare_integer(key, v, lo, hi, &member, sizeof(I));
+    member = static_cast<I>(v);
+  }
 
   // Optional keys: the fallback when the key is absent; a present key is validated as above.
   double number_or(const std::string& key, double fallback, double lo, double hi);
@@ -75,6 +109,10 @@ class Node {
   friend class Document;
   Node(std::shared_ptr<State> state, std::string path);
   void note_known(const std::string& key);
+  void declare_integer(const std::string& key, int64_t& value, int64_t lo, int64_t hi,
+                       const void* member, std::size_t size);
+  void declare(const std::string& key, Declaration::Kind kind, double lo, double hi, double compiled,
+               double value, const void* member, std::size_t size);
 
   std::shared_ptr<State> state_;
   std::string path_;
@@ -91,6 +129,8 @@ class Document {
   // The first error met while reading, else the first key that no section read; nothing if all
   // is well. Call after every section has been read.
   std::optional<Error> finish() const;
+  // The parameters read into members so far, in reading order.
+  const std::vector<Declaration>& declarations() const;
 
  private:
   explicit Document(std::shared_ptr<State> state) : state_(std::move(state)) {}
@@ -99,25 +139,35 @@ class Document {
 
 // Loads `path` and reads its root with read_section(Node&, C&) into `config` (its values are the
 // starting point), then checks that every key was read.
+// With `declared`, the parameters read are copied there (tests of the shipped file).
 template <typename C>
-Result<C> read_file(const std::string& path, C config = C{}) {
-  auto doc = Document::load(path);
+Result<C> read_document(Result<Document> doc, C config, std::vector<Declaration>* declared) {
   if (!doc) return Error{doc.error()};
   Node root = doc->root();
   read_section(root, config);
   if (auto e = doc->finish()) return *e;
+  if (declared != nullptr) {
+    *declared = doc->declarations();
+    const char* base = reinterpret_cast<const char*>(&config);
+    for (Declaration& d : *declared) {
+      const char* at = static_cast<const char*>(d.member);
+      d.offset = at >= base && at < base + sizeof(C) ? at - base : -1;
+      d.member = nullptr;  // this object is about to be copied out
+    }
+  }
   return config;
+}
+
+template <typename C>
+Result<C> read_file(const std::string& path, C config = C{}, std::vector<Declaration>* declared = nullptr) {
+  return read_document(Document::load(path), std::move(config), declared);
 }
 
 // The same from text (tests, generated files).
 template <typename C>
-Result<C> read_text(const std::string& yaml_text, const std::string& name, C config = C{}) {
-  auto doc = Document::parse(yaml_text, name);
-  if (!doc) return Error{doc.error()};
-  Node root = doc->root();
-  read_section(root, config);
-  if (auto e = doc->finish()) return *e;
-  return config;
+Result<C> read_text(const std::string& yaml_text, const std::string& name, C config = C{},
+                    std::vector<Declaration>* declared = nullptr) {
+  return read_document(Document::parse(yaml_text, name), std::move(config), declared);
 }
 
 }  // namespace pp::config

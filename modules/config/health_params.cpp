@@ -4,7 +4,7 @@
 namespace pp::config {
 
 void read_section(Node& n, HealthParams& params) {
-  params.print_period_s = n.number("print_period_s", 0.0, 3600.0);
+  n.number("print_period_s", params.print_period_s, 0.0, 3600.0);
 }
 
 }  // namespace pp::config

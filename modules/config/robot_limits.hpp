@@ -7,8 +7,8 @@
 namespace pp::config {
 
 struct RobotLimits {
-  double max_speed = 0.5;          // m/s, magnitude of (vx, vy)
-  double max_turn_rate = 1.2;      // rad/s
+  double max_speed = 0.497;        // m/s, magnitude of (vx, vy): PICO's 0.5 less odometry noise
+  double max_turn_rate = 1.193;    // rad/s: 1.2 with the same margin
   double max_accel = 1.0;          // m/s^2
   double max_angular_accel = 3.0;  // rad/s^2
 };

@@ -12,10 +12,10 @@ int max_cpu_index() {
 }
 
 void read_section(Node& n, ThreadParams& p) {
-  p.period_ms = n.number("period_ms", 0.1, 60'000.0);
-  p.deadline_ms = n.number("deadline_ms", 0.01, 60'000.0);
-  p.priority = static_cast<int>(n.integer("priority", 1, 99));
-  p.cpu = static_cast<int>(n.integer("cpu", -1, max_cpu_index()));
+  n.number("period_ms", p.period_ms, 0.1, 60'000.0);
+  n.number("deadline_ms", p.deadline_ms, 0.01, 60'000.0);
+  n.integer("priority", p.priority, 1, 99);
+  n.integer("cpu", p.cpu, -1, max_cpu_index());
   p.stack_kb = static_cast<int>(n.integer_or("stack_kb", p.stack_kb, 64, 65536));
   if (n.ok() && p.deadline_ms > p.period_ms) {
     char buf[64];

@@ -1,5 +1,5 @@
-// Tuning of the localizer. Defaults are the values the tests and the benchmark were run with;
-// validate_params() names the first field that is out of range (start-up check, not per cycle).
+// Tuning of the localizer. Defaults are the values of config/picopilot.yaml; the configuration
+// reader declares each key's range (modules/app/config_sections.cpp).
 #pragma once
 
 #include <cstdint>
@@ -101,7 +101,5 @@ struct LocalizationParams {
   uint64_t seed = 1;
 };
 
-// Ok(params) or an Error naming the first offending field and its allowed range.
-Result<LocalizationParams> validate_params(const LocalizationParams& params);
 
 }  // namespace pp::localization

@@ -64,8 +64,8 @@ struct LocalizerStats {
 class Localizer {
  public:
   // Builds the likelihood field from the map (static segments and doors) and spreads the
-  // particles over the start area (over the free space if the map has none). params should
-  // have passed validate_params().
+  // particles over the start area (over the free space if the map has none). params are
+  // within the ranges the configuration reader declares.
   Localizer(const map::Map& map, const LocalizationParams& params);
 
   void on_odometry(const msgs::Odometry& odom) noexcept;

@@ -6,7 +6,6 @@ add_library(picopilot_safety STATIC
   miss_window.cpp
   odometry_history.cpp
   safety_monitor.cpp
-  safety_params.cpp
   scan_points.cpp
   seen_space.cpp)
 target_link_libraries(picopilot_safety PUBLIC picopilot_msgs picopilot_core picopilot_sensing)

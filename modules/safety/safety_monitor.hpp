@@ -35,7 +35,7 @@ double start_turning_radius(const SafetyParams& params) noexcept;
 
 class SafetyMonitor {
  public:
-  // Allocates every buffer. Expects params that passed validate_safety_params.
+  // Allocates every buffer. Expects params within the ranges the configuration reader declares.
   explicit SafetyMonitor(const SafetyParams& params);
 
   // Inputs, stored as they arrive (raw sensor data, never the localization estimate).

@@ -1,5 +1,7 @@
 // Every limit and watchdog deadline of the safety monitor, with the defaults from the PICO facts.
-// The config loader fills one of these from config/picopilot.yaml; validate_safety_params says what is wrong.
+// The configuration reader fills one of these from config/picopilot.yaml, with the ranges each
+// key is declared with (modules/app/config_sections.cpp). The program starts from
+// system::pico_safety_params() (these with PICO's speed margins and 6 cm), which equals the file.
 #pragma once
 
 #include <cstdint>
@@ -51,7 +53,7 @@ struct SafetyParams {
 
   // Watchdogs (ages are against the message header stamps).
   double cycle_period = 0.01;        // s, the monitor's timer period
-  double scan_max_age = 2.0 / 30.0;  // s: 2 laser periods
+  double scan_max_age = 0.0667;      // s: 2 laser periods (and 33 us)
   double odom_max_age = 0.1;         // s: 3 odometry periods
   double command_max_age = 0.08;     // s: 2.4 scans, 2 of the controller's fallback periods; a stall is caught within 90 ms
   double heartbeat_max_age = 0.25;   // s without a heartbeat, or without the thread's cycle count moving;
@@ -73,7 +75,5 @@ struct SafetyParams {
 constexpr std::size_t kMaxWatched = 8;
 constexpr std::size_t kThreadNameSize = 32;  // as msgs::ThreadHealth::name
 
-// Checks ranges and consistency; the message names the parameter and the allowed range.
-Result<SafetyParams> validate_safety_params(const SafetyParams& params);
 
 }  // namespace pp::safety

@@ -3,6 +3,7 @@
 picopilot_add_test(config_test SOURCES config_test.cpp LIBS picopilot_config)
 picopilot_add_test(config_app_test SOURCES app_config_test.cpp LIBS picopilot_app_config)
 picopilot_add_test(config_shipped_test SOURCES shipped_config_test.cpp LIBS picopilot_app_config yaml-cpp)
+picopilot_add_test(config_declarations_test SOURCES declarations_test.cpp LIBS picopilot_app_config yaml-cpp)
 
 # app_cli_<name>: picopilot <args...> must exit with <rc> and print something matching <regex>.
 function(picopilot_cli_test name rc regex)

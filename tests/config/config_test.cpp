@@ -210,7 +210,7 @@ TEST_CASE("config: optional keys keep their defaults when absent, are checked wh
   CHECK(defaults->count == 5);
   CHECK(defaults->enabled);
   CHECK(defaults->mode == "a");
-  CHECK(defaults->robot.max_speed == 0.5);
+  CHECK(defaults->robot.max_speed == RobotLimits{}.max_speed);
 
   auto set = read_text<Optional>(
       "gain: 3.5\ncount: 7\nenabled: false\nmode: b\nweights: [0.1, 0.9]\nnames: [x, y]\n"

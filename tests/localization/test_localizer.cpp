@@ -42,18 +42,6 @@ msgs::Odometry odom_at(double x, double y, double theta) {
 }
 }  // namespace
 
-TEST_CASE("localizer: parameter validation names the field") {
-  LocalizationParams p;
-  CHECK(validate_params(p).ok());
-  p.max_particles = 100;
-  const auto r = validate_params(p);
-  REQUIRE_FALSE(r.ok());
-  CHECK(r.error().find("max_particles") != std::string::npos);
-  p = {};
-  p.agreement_lost = 0.9;
-  CHECK(validate_params(p).error().find("agreement_lost") != std::string::npos);
-}
-
 TEST_CASE("localizer: starts spread over the start area, not converged") {
   const map::Map m = loctest::make_test_map();
   Localizer loc(m, LocalizationParams{});

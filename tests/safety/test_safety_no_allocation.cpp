@@ -36,8 +36,8 @@ TEST_CASE("the allocation counter sees allocations", "[safety][alloc]") {
     v[3] = 1;
   });
   CHECK(n == 1);
-  // Also inside the safety library (start-up code may allocate; validation builds strings).
-  CHECK(allocations_during([] { (void)validate_safety_params(SafetyParams{}); }) > 0);
+  // Also inside the safety library (construction allocates every buffer).
+  CHECK(allocations_during([] { SafetyMonitor m(SafetyParams{}); }) > 0);
 }
 
 TEST_CASE("no allocation in on_* and step after construction", "[safety][alloc]") {

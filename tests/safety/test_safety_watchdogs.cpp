@@ -331,22 +331,3 @@ TEST_CASE("a heartbeat or request stamped far in the future is not trusted", "[s
   CHECK(s.detected_after > 0.0);
   CHECK(s.detected_after <= 0.02);
 }
-
-TEST_CASE("params validation names the key and the range", "[safety][params]") {
-  CHECK(validate_safety_params(SafetyParams{}).ok());
-  SafetyParams p;
-  p.max_speed = 0.7;  // beyond the robot's 0.5 m/s
-  const auto r = validate_safety_params(p);
-  REQUIRE_FALSE(r.ok());
-  CHECK(r.error().find("safety.max_speed") != std::string::npos);
-  CHECK(r.error().find("[0, 0.5]") != std::string::npos);
-  SafetyParams q;
-  q.min_clearance = 0.03;
-  q.watched_threads = {"", "control"};
-  q.latching_faults = reason_bit(SafetyReason::speed_limit);
-  const auto e = validate_safety_params(q);
-  REQUIRE_FALSE(e.ok());
-  CHECK(e.error().find("safety.min_clearance") != std::string::npos);
-  CHECK(e.error().find("safety.watched_threads[0]") != std::string::npos);
-  CHECK(e.error().find("safety.latching_faults") != std::string::npos);
-}
