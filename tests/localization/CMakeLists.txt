@@ -2,6 +2,7 @@
 # L-shaped room (convergence, accuracy, honesty of the converged flag, kidnapping, doors).
 picopilot_add_test(picopilot_localization_tests
   SOURCES sim_fixture.cpp test_field.cpp test_filter.cpp test_refiner.cpp test_localizer.cpp test_scenarios.cpp test_hospital.cpp test_global_check.cpp
+          ${PICOPILOT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   LIBS picopilot_localization picopilot_map)
 
 # Cross-check on the project's simulator (modules/sim), kept apart so the tests above never

@@ -1,4 +1,4 @@
-// Localizer API: parameter validation, initial state, no-return handling, odometry propagation
+// Localizer API: initial state, no-return handling, odometry propagation
 // (wrap, jumps), global re-localization, the bus message, and no heap allocation per update.
 #include <catch2/catch.hpp>
 
@@ -8,26 +8,8 @@
 #include <limits>
 #include <new>
 
+#include "../support/allocation_counter.hpp"
 #include "sim_fixture.hpp"
-
-// Counts heap allocations in this test binary, so the per-update paths can be shown to make none.
-namespace {
-long g_allocations = 0;
-}
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace pp;
 using namespace pp::localization;
@@ -140,12 +122,14 @@ TEST_CASE("localizer: updates make no heap allocation") {
     od = compose(od, d);
     loctest::cast_scan(world, truth, 0.01, rng, scan);
     const msgs::Odometry o = odom_at(od.x, od.y, od.theta);
-    const long before = g_allocations;
+    const long before = test::g_allocations;
+    test::g_counting = true;
     loc.on_odometry(o);
     loc.on_scan(scan);
     if (k == 150) loc.relocalize_global();
     (void)loc.estimate();
-    during += g_allocations - before;
+    test::g_counting = false;
+    during += test::g_allocations - before;
   }
   CHECK(loc.stats().filter_updates > 100);
   CHECK(loc.stats().resamplings > 10);

@@ -6,7 +6,7 @@ picopilot_add_test(sim_tests
           test_raycast.cpp test_shapes.cpp test_start_determinism.cpp test_door_request.cpp test_kidnap.cpp
   LIBS picopilot_sim)
 # Its own binary: it replaces the global operator new to count allocations.
-picopilot_add_test(sim_alloc_tests SOURCES test_no_allocation.cpp LIBS picopilot_sim)
+picopilot_add_test(sim_alloc_tests SOURCES test_no_allocation.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/allocation_counter.cpp LIBS picopilot_sim)
 if(TARGET picopilot_map)
   picopilot_add_test(sim_map_tests SOURCES test_shipped_maps.cpp LIBS picopilot_sim picopilot_map)
   if(TARGET picopilot_scenario)

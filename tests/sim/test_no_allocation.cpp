@@ -2,29 +2,15 @@
 // odometry, ground_truth, clearance, consume_contact (with every kind of object and fault active).
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "../support/allocation_counter.hpp"
 #include "sim/synthetic_maps.hpp"
 #include "support.hpp"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace pp;
 using namespace pp::sim;
 using namespace pp::sim::test;
+using pp::test::g_allocations;
+using pp::test::g_counting;
 
 TEST_CASE("the per-cycle calls do not allocate", "[sim][realtime]") {
   const map::Map m = hospital_like();
@@ -66,7 +52,7 @@ TEST_CASE("the per-cycle calls do not allocate", "[sim][realtime]") {
   g_counting = true;
   void* probe = ::operator new(16);  // the counter is live (a direct call is never elided)
   ::operator delete(probe);
-  REQUIRE(g_allocations.load() == 1);
+  REQUIRE(g_allocations == 1);
   g_allocations = 0;
   double sum = 0.0;
   for (int64_t t = 0; t < 8 * kSec; t += 10 * kMs) {
@@ -80,6 +66,6 @@ TEST_CASE("the per-cycle calls do not allocate", "[sim][realtime]") {
     sum += w.clearance() + (w.consume_contact() ? 1.0 : 0.0);
   }
   g_counting = false;
-  CHECK(g_allocations.load() == 0);
+  CHECK(g_allocations == 0);
   CHECK(sum != 0.0);
 }
