@@ -22,6 +22,18 @@
 
 namespace pp::bench {
 
+timespec realtime_in(long nanoseconds) {
+  timespec t{};
+  clock_gettime(CLOCK_REALTIME, &t);
+  t.tv_sec += nanoseconds / 1'000'000'000;
+  t.tv_nsec += nanoseconds % 1'000'000'000;
+  if (t.tv_nsec >= 1'000'000'000) {
+    t.tv_nsec -= 1'000'000'000;
+    ++t.tv_sec;
+  }
+  return t;
+}
+
 namespace {
 
 constexpr std::size_t kWarmup = 8;
@@ -358,13 +370,7 @@ TransportResult run_mqueue_case(const BusCase& c, std::size_t samples, bool busy
     }
     std::size_t got = 0;
     while (got < c.bytes) {
-      timespec until{};
-      clock_gettime(CLOCK_REALTIME, &until);  // mq_timedreceive takes CLOCK_REALTIME
-      until.tv_nsec += 100'000'000;
-      if (until.tv_nsec >= 1'000'000'000) {
-        until.tv_nsec -= 1'000'000'000;
-        ++until.tv_sec;
-      }
+      const timespec until = realtime_in(100'000'000);
       const ssize_t n = mq_timedreceive(readers[r], reinterpret_cast<char*>(incoming[r].data() + got), piece, nullptr, &until);
       if (n > 0) {
         got += static_cast<std::size_t>(n);

@@ -11,6 +11,8 @@
 // is one sample).
 #pragma once
 
+#include <time.h>
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -44,5 +46,8 @@ void run_bus_case(rt::Bus& bus, const BusCase& c, std::size_t samples, const Bus
 
 // fs.mqueue.msgsize_max and msg_max (-1 if unreadable).
 long mqueue_limit(const char* name);
+
+// CLOCK_REALTIME now + nanoseconds: mq_timedreceive's absolute timeout.
+timespec realtime_in(long nanoseconds);
 
 }  // namespace pp::bench

@@ -196,13 +196,7 @@ TransportRun run_mqueue(const BusOptions& o, const Progress& progress) {
     mq_send(q, reinterpret_cast<const char*>(&out), sizeof out, 0);
   };
   auto poll = [&](auto&& on) -> std::size_t {
-    timespec until{};
-    clock_gettime(CLOCK_REALTIME, &until);  // mq_timedreceive takes CLOCK_REALTIME
-    until.tv_nsec += 100'000'000;
-    if (until.tv_nsec >= 1'000'000'000) {
-      until.tv_nsec -= 1'000'000'000;
-      ++until.tv_sec;
-    }
+    const timespec until = realtime_in(100'000'000);
     const ssize_t n = mq_timedreceive(q, reinterpret_cast<char*>(&in), sizeof in, nullptr, &until);
     if (n != static_cast<ssize_t>(sizeof in)) return 0;
     on(in.header.stamp_ns, in.header.seq, rt::monotonic_now());

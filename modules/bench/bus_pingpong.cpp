@@ -79,13 +79,7 @@ bool mq_whole(mqd_t q, uint8_t* buf, std::size_t bytes, std::size_t piece, Mode 
     if (mode == Mode::busy) {
       n = mq_receive(q, reinterpret_cast<char*>(buf + got), piece, nullptr);
     } else {
-      timespec until{};
-      clock_gettime(CLOCK_REALTIME, &until);
-      until.tv_nsec += 100'000'000;
-      if (until.tv_nsec >= 1'000'000'000) {
-        until.tv_nsec -= 1'000'000'000;
-        ++until.tv_sec;
-      }
+      const timespec until = realtime_in(100'000'000);
       n = mq_timedreceive(q, reinterpret_cast<char*>(buf + got), piece, nullptr, &until);
     }
     if (n > 0) got += static_cast<std::size_t>(n);
