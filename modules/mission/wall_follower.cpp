@@ -123,179 +123,209 @@ bool WallFollower::enter_corridor_if_in_one(const sensing::ScanPoints& scan, con
   return true;
 }
 
+void WallFollower::say(Step& c, WallFollowPhase next, const char* why) noexcept {
+  enter(next, c.odom, c.now_s);
+  c.events.add(msgs::MissionEventKind::state, -1, c.now_ns, ++c.seq, "[escape] wall-follow phase %s: %s",
+               to_string(next), why);
+}
+
 Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, double now_s, int64_t now_ns,
                          uint64_t& seq, EventList& events) noexcept {
   rotated_ += std::fabs(wrap_angle(odom.theta - last_theta_));
   last_theta_ = odom.theta;
-  const double in_phase = now_s - phase_since_;
-  auto say = [&](WallFollowPhase next, const char* why) {
-    enter(next, odom, now_s);
-    events.add(msgs::MissionEventKind::state, -1, now_ns, ++seq, "[escape] wall-follow phase %s: %s",
-               to_string(next), why);
-  };
+  Step c{scan, odom, now_s, now_ns, seq, events, now_s - phase_since_};
   if (phase_ == WallFollowPhase::align_wall || phase_ == WallFollowPhase::turn_corner ||
       phase_ == WallFollowPhase::align_exit)
     max_rotation_ = std::max(max_rotation_, rotated_);
   if (phase_ != WallFollowPhase::corridor && phase_ != WallFollowPhase::done &&
       phase_ != WallFollowPhase::gave_up && now_s - follow_since_ > p_.follow_timeout_s) {
-    say(WallFollowPhase::gave_up, "no exit found in time, falling back");
+    say(c, WallFollowPhase::gave_up, "no exit found in time, falling back");
     return {};
   }
-
-  Twist cmd;
   switch (phase_) {
-    case WallFollowPhase::find_wall: {
-      // Driving straight may take the robot into the corridor itself.
-      if (enter_corridor_if_in_one(scan, odom, -1.0, 0.0, now_s, now_ns, seq, events)) return {};
-      if (min_range_in(scan, 0.0, p_.front_half_cone) < p_.detect_distance) {
-        say(WallFollowPhase::align_wall, "wall ahead, turning to put it on the right");
-        return {};
-      }
-      if (in_phase > p_.find_wall_timeout_s) {
-        say(WallFollowPhase::align_wall, "no wall ahead in time, aligning with the nearest one");
-        return {};
-      }
-      cmd.vx = p_.speed;
-      return cmd;
-    }
-    case WallFollowPhase::align_wall: {
-      double best = 1e9, bearing = 0.0;
-      for (uint32_t i = 0; i < scan.count; ++i)
-        if (scan.items[i].range < best) {
-          best = scan.items[i].range;
-          bearing = scan.items[i].angle;
-        }
-      const double err = wrap_angle(bearing + kPi / 2);
-      if (std::fabs(err) < 0.05) {
-        say(WallFollowPhase::follow_wall, "parallel to the wall, following it");
-        return {};
-      }
-      if (rotated_ > kPi + 0.3 || in_phase > p_.max_turn_s) {
-        say(WallFollowPhase::follow_wall, "rotation bound reached, following anyway");
-        return {};
-      }
-      cmd.w = std::clamp(1.5 * err, -p_.turn_rate, p_.turn_rate);
-      return cmd;
-    }
-    case WallFollowPhase::follow_wall: {
-      if (min_range_in(scan, 0.0, p_.front_half_cone) < p_.detect_distance) {
-        say(WallFollowPhase::turn_corner, "wall ahead: corner");
-        return {};
-      }
-      extractor_.extract(scan, lines_);
-      double dist = 0.0, angle = 0.0;
-      const bool wall = right_wall(lines_, dist, angle);
-      if (wall) last_wall_distance_ = dist;
-      if (in_phase > 0.5 && enter_corridor_if_in_one(scan, odom, wall ? dist : -1.0, angle, now_s, now_ns, seq, events))
-        return {};
-      if (in_phase > 0.5 &&
-          min_range_in(scan, -kPi / 2, p_.side_half_cone) > p_.wall_distance + p_.exit_free_extra) {
-        hold_heading_ = odom.theta;
-        say(WallFollowPhase::pass_exit, "no wall on the right: an opening");
-        return {};
-      }
-      cmd.vx = p_.speed;
-      if (wall) {
-        cmd.vy = std::clamp(-1.0 * (dist - p_.wall_distance), -0.15, 0.15);
-        cmd.w = std::clamp(1.5 * angle, -p_.turn_rate, p_.turn_rate);
-      }
-      return cmd;
-    }
-    case WallFollowPhase::turn_corner: {
-      if (rotated_ >= kPi / 2 - 0.1 && min_range_in(scan, 0.0, p_.front_half_cone) > p_.detect_distance + 0.1) {
-        say(WallFollowPhase::follow_wall, "turned the corner, following the new wall");
-        return {};
-      }
-      if (rotated_ > kPi / 2 + 0.6 || in_phase > p_.max_turn_s) {
-        say(WallFollowPhase::follow_wall, "rotation bound reached, following anyway");
-        return {};
-      }
-      cmd.w = p_.turn_rate;
-      return cmd;
-    }
-    case WallFollowPhase::pass_exit: {
-      const double travel = dot(position(odom) - position(phase_pose_), Vec2{std::cos(hold_heading_), std::sin(hold_heading_)});
-      const bool wall_again = min_range_in(scan, -kPi / 2, p_.side_half_cone) < p_.wall_distance + 0.5;
-      const bool blocked = min_range_in(scan, 0.0, p_.front_half_cone) < p_.detect_distance;
-      if (wall_again || blocked) {
-        pass_travel_ = travel;
-        exit_width_ = travel + 2.0 * p_.wall_distance * std::tan(p_.side_half_cone);
-        char why[96];
-        std::snprintf(why, sizeof(why), "opening about %.2f m wide, backing up to its middle", exit_width_);
-        say(WallFollowPhase::centre_exit, why);
-        return {};
-      }
-      if (travel > p_.max_pass_distance || in_phase > 20.0) {
-        say(WallFollowPhase::follow_wall, "opening too wide for the exit, following on");
-        return {};
-      }
-      cmd.vx = 0.15;
-      cmd.w = std::clamp(1.5 * wrap_angle(hold_heading_ - odom.theta), -p_.turn_rate, p_.turn_rate);
-      return cmd;
-    }
-    case WallFollowPhase::centre_exit: {
-      const double back = -dot(position(odom) - position(phase_pose_), Vec2{std::cos(hold_heading_), std::sin(hold_heading_)});
-      if (back >= 0.5 * pass_travel_ || in_phase > 15.0) {
-        say(WallFollowPhase::align_exit, "turning right into the exit (narrow cone, bounded)");
-        return {};
-      }
-      cmd.vx = -0.15;
-      cmd.w = std::clamp(1.5 * wrap_angle(hold_heading_ - odom.theta), -p_.turn_rate, p_.turn_rate);
-      return cmd;
-    }
-    case WallFollowPhase::align_exit: {
-      if (facing_middle_) {
-        const double err = wrap_angle(middle_heading_ - odom.theta);
-        if (std::fabs(err) < 0.03 || in_phase > p_.max_turn_s) {
-          const Vec2 h{std::cos(odom.theta), std::sin(odom.theta)};
-          driver_.start(position(odom) + last_wall_distance_ * h, h, exit_width_,
-                        driver_.heading_offset_for(exit_width_, odom.theta, odom.theta));
-          say(WallFollowPhase::corridor, "facing the exit, driving the corridor's centre line");
-          return {};
-        }
-        cmd.w = std::clamp(1.5 * err, -p_.turn_rate, p_.turn_rate);
-        return cmd;
-      }
-      // Turning right from along the wall, the cone first looks down the room (free), then at the
-      // wall beside the exit (blocked), then into the exit (free): only a free interval after a
-      // blocked one is the exit.
-      const bool free = narrow_cone_free(scan, p_.exit_cone_beams, p_.beam_increment, p_.exit_free_range);
-      if (!free) blocked_seen_ = true;
-      if (free && blocked_seen_) {
-        if (!free_seen_) free_from_ = rotated_;
-        free_seen_ = true;
-        free_to_ = rotated_;
-      }
-      const bool bound = rotated_ > kPi / 2 + 0.8 || in_phase > p_.max_turn_s;
-      if (free_seen_ && (!free || bound)) {
-        // Face the middle of the free interval (turning right: headings decrease).
-        middle_heading_ = wrap_angle(phase_pose_.theta - 0.5 * (free_from_ + free_to_));
-        facing_middle_ = true;
-        phase_since_ = now_s;
-        return {};
-      }
-      if (bound) {
-        say(WallFollowPhase::align_wall, "no free cone within the rotation bound, back to the wall");
-        return {};
-      }
-      cmd.w = -0.5 * p_.turn_rate;
-      return cmd;
-    }
-    case WallFollowPhase::corridor: {
-      cmd = driver_.step(scan, odom);
-      if (driver_.finished()) {
-        char why[96];
-        std::snprintf(why, sizeof(why), "%.2f m into the corridor", driver_.progress());
-        say(WallFollowPhase::done, why);
-        return {};
-      }
-      return cmd;
-    }
+    case WallFollowPhase::find_wall: return find_wall(c);
+    case WallFollowPhase::align_wall: return align_wall(c);
+    case WallFollowPhase::follow_wall: return follow_wall(c);
+    case WallFollowPhase::turn_corner: return turn_corner(c);
+    case WallFollowPhase::pass_exit: return pass_exit(c);
+    case WallFollowPhase::centre_exit: return centre_exit(c);
+    case WallFollowPhase::align_exit: return align_exit(c);
+    case WallFollowPhase::corridor: return corridor(c);
     case WallFollowPhase::done:
     case WallFollowPhase::gave_up:
       return {};
   }
   return {};
+}
+
+// Straight ahead until a wall is near (or the robot finds itself in the corridor).
+Twist WallFollower::find_wall(Step& c) noexcept {
+  Twist cmd;
+  // Driving straight may take the robot into the corridor itself.
+  if (enter_corridor_if_in_one(c.scan, c.odom, -1.0, 0.0, c.now_s, c.now_ns, c.seq, c.events)) return {};
+  if (min_range_in(c.scan, 0.0, p_.front_half_cone) < p_.detect_distance) {
+    say(c, WallFollowPhase::align_wall, "wall ahead, turning to put it on the right");
+    return {};
+  }
+  if (c.in_phase > p_.find_wall_timeout_s) {
+    say(c, WallFollowPhase::align_wall, "no wall ahead in time, aligning with the nearest one");
+    return {};
+  }
+  cmd.vx = p_.speed;
+  return cmd;
+}
+
+// Turns until the nearest return is on the right, at most half a turn and a bit.
+Twist WallFollower::align_wall(Step& c) noexcept {
+  Twist cmd;
+  double best = 1e9, bearing = 0.0;
+  for (uint32_t i = 0; i < c.scan.count; ++i)
+    if (c.scan.items[i].range < best) {
+      best = c.scan.items[i].range;
+      bearing = c.scan.items[i].angle;
+    }
+  const double err = wrap_angle(bearing + kPi / 2);
+  if (std::fabs(err) < 0.05) {
+    say(c, WallFollowPhase::follow_wall, "parallel to the wall, following it");
+    return {};
+  }
+  if (rotated_ > kPi + 0.3 || c.in_phase > p_.max_turn_s) {
+    say(c, WallFollowPhase::follow_wall, "rotation bound reached, following anyway");
+    return {};
+  }
+  cmd.w = std::clamp(1.5 * err, -p_.turn_rate, p_.turn_rate);
+  return cmd;
+}
+
+// Along the right wall at wall_distance, until a wall ahead, an opening or the corridor.
+Twist WallFollower::follow_wall(Step& c) noexcept {
+  Twist cmd;
+  if (min_range_in(c.scan, 0.0, p_.front_half_cone) < p_.detect_distance) {
+    say(c, WallFollowPhase::turn_corner, "wall ahead: corner");
+    return {};
+  }
+  extractor_.extract(c.scan, lines_);
+  double dist = 0.0, angle = 0.0;
+  const bool wall = right_wall(lines_, dist, angle);
+  if (wall) last_wall_distance_ = dist;
+  if (c.in_phase > 0.5 && enter_corridor_if_in_one(c.scan, c.odom, wall ? dist : -1.0, angle, c.now_s, c.now_ns, c.seq, c.events))
+    return {};
+  if (c.in_phase > 0.5 &&
+      min_range_in(c.scan, -kPi / 2, p_.side_half_cone) > p_.wall_distance + p_.exit_free_extra) {
+    hold_heading_ = c.odom.theta;
+    say(c, WallFollowPhase::pass_exit, "no wall on the right: an opening");
+    return {};
+  }
+  cmd.vx = p_.speed;
+  if (wall) {
+    cmd.vy = std::clamp(-1.0 * (dist - p_.wall_distance), -0.15, 0.15);
+    cmd.w = std::clamp(1.5 * angle, -p_.turn_rate, p_.turn_rate);
+  }
+  return cmd;
+}
+
+// Left round an inside corner, a quarter turn within its bounds.
+Twist WallFollower::turn_corner(Step& c) noexcept {
+  Twist cmd;
+  if (rotated_ >= kPi / 2 - 0.1 && min_range_in(c.scan, 0.0, p_.front_half_cone) > p_.detect_distance + 0.1) {
+    say(c, WallFollowPhase::follow_wall, "turned the corner, following the new wall");
+    return {};
+  }
+  if (rotated_ > kPi / 2 + 0.6 || c.in_phase > p_.max_turn_s) {
+    say(c, WallFollowPhase::follow_wall, "rotation bound reached, following anyway");
+    return {};
+  }
+  cmd.w = p_.turn_rate;
+  return cmd;
+}
+
+// Straight past an opening on the right, measuring its width.
+Twist WallFollower::pass_exit(Step& c) noexcept {
+  Twist cmd;
+  const double travel = dot(position(c.odom) - position(phase_pose_), Vec2{std::cos(hold_heading_), std::sin(hold_heading_)});
+  const bool wall_again = min_range_in(c.scan, -kPi / 2, p_.side_half_cone) < p_.wall_distance + 0.5;
+  const bool blocked = min_range_in(c.scan, 0.0, p_.front_half_cone) < p_.detect_distance;
+  if (wall_again || blocked) {
+    pass_travel_ = travel;
+    exit_width_ = travel + 2.0 * p_.wall_distance * std::tan(p_.side_half_cone);
+    char why[96];
+    std::snprintf(why, sizeof(why), "opening about %.2f m wide, backing up to its middle", exit_width_);
+    say(c, WallFollowPhase::centre_exit, why);
+    return {};
+  }
+  if (travel > p_.max_pass_distance || c.in_phase > 20.0) {
+    say(c, WallFollowPhase::follow_wall, "opening too wide for the exit, following on");
+    return {};
+  }
+  cmd.vx = 0.15;
+  cmd.w = std::clamp(1.5 * wrap_angle(hold_heading_ - c.odom.theta), -p_.turn_rate, p_.turn_rate);
+  return cmd;
+}
+
+// Back to the opening's middle.
+Twist WallFollower::centre_exit(Step& c) noexcept {
+  Twist cmd;
+  const double back = -dot(position(c.odom) - position(phase_pose_), Vec2{std::cos(hold_heading_), std::sin(hold_heading_)});
+  if (back >= 0.5 * pass_travel_ || c.in_phase > 15.0) {
+    say(c, WallFollowPhase::align_exit, "turning right into the exit (narrow cone, bounded)");
+    return {};
+  }
+  cmd.vx = -0.15;
+  cmd.w = std::clamp(1.5 * wrap_angle(hold_heading_ - c.odom.theta), -p_.turn_rate, p_.turn_rate);
+  return cmd;
+}
+
+// Right into the opening: its free cone after the wall beside it, then its middle.
+Twist WallFollower::align_exit(Step& c) noexcept {
+  Twist cmd;
+  if (facing_middle_) {
+    const double err = wrap_angle(middle_heading_ - c.odom.theta);
+    if (std::fabs(err) < 0.03 || c.in_phase > p_.max_turn_s) {
+      const Vec2 h{std::cos(c.odom.theta), std::sin(c.odom.theta)};
+      driver_.start(position(c.odom) + last_wall_distance_ * h, h, exit_width_,
+                    driver_.heading_offset_for(exit_width_, c.odom.theta, c.odom.theta));
+      say(c, WallFollowPhase::corridor, "facing the exit, driving the corridor's centre line");
+      return {};
+    }
+    cmd.w = std::clamp(1.5 * err, -p_.turn_rate, p_.turn_rate);
+    return cmd;
+  }
+  // Turning right from along the wall, the cone first looks down the room (free), then at the
+  // wall beside the exit (blocked), then into the exit (free): only a free interval after a
+  // blocked one is the exit.
+  const bool free = narrow_cone_free(c.scan, p_.exit_cone_beams, p_.beam_increment, p_.exit_free_range);
+  if (!free) blocked_seen_ = true;
+  if (free && blocked_seen_) {
+    if (!free_seen_) free_from_ = rotated_;
+    free_seen_ = true;
+    free_to_ = rotated_;
+  }
+  const bool bound = rotated_ > kPi / 2 + 0.8 || c.in_phase > p_.max_turn_s;
+  if (free_seen_ && (!free || bound)) {
+    // Face the middle of the free interval (turning right: headings decrease).
+    middle_heading_ = wrap_angle(phase_pose_.theta - 0.5 * (free_from_ + free_to_));
+    facing_middle_ = true;
+    phase_since_ = c.now_s;
+    return {};
+  }
+  if (bound) {
+    say(c, WallFollowPhase::align_wall, "no free cone within the rotation bound, back to the wall");
+    return {};
+  }
+  cmd.w = -0.5 * p_.turn_rate;
+  return cmd;
+}
+
+// The corridor driver, until it has driven far enough in.
+Twist WallFollower::corridor(Step& c) noexcept {
+  const Twist cmd = driver_.step(c.scan, c.odom);
+  if (driver_.finished()) {
+    char why[96];
+    std::snprintf(why, sizeof(why), "%.2f m into the corridor", driver_.progress());
+    say(c, WallFollowPhase::done, why);
+    return {};
+  }
+  return cmd;
 }
 
 }  // namespace pp::mission

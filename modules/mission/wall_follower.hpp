@@ -71,6 +71,26 @@ class WallFollower {
   double max_rotation() const noexcept { return max_rotation_; }
 
  private:
+  // One step's inputs, handed to the phase that runs it.
+  struct Step {
+    const sensing::ScanPoints& scan;
+    const Pose2& odom;
+    double now_s;
+    int64_t now_ns;
+    uint64_t& seq;
+    EventList& events;
+    double in_phase;  // s since the phase began
+  };
+  Twist find_wall(Step& c) noexcept;
+  Twist align_wall(Step& c) noexcept;
+  Twist follow_wall(Step& c) noexcept;
+  Twist turn_corner(Step& c) noexcept;
+  Twist pass_exit(Step& c) noexcept;
+  Twist centre_exit(Step& c) noexcept;
+  Twist align_exit(Step& c) noexcept;
+  Twist corridor(Step& c) noexcept;
+  // Enters `next` and tells why.
+  void say(Step& c, WallFollowPhase next, const char* why) noexcept;
   void enter(WallFollowPhase p, const Pose2& odom, double now_s) noexcept;
   // right: the right wall's distance when known (< 0: measure it); angle: its direction.
   bool enter_corridor_if_in_one(const sensing::ScanPoints& scan, const Pose2& odom, double right,
