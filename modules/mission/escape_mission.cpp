@@ -301,125 +301,140 @@ void EscapeMission::accumulate(const sensing::ScanPoints& scan, const Pose2& odo
 
 Twist EscapeMission::step_phase(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
   switch (phase_) {
-    case EscapePhase::searching: {
-      observe_gaps(scan, odom);
-      if (const int d = deep_target(); d >= 0) {
-        start_approach(d, odom);
-        return {};
-      }
-      accumulate(scan, odom);
-      rotated_ += std::fabs(wrap_angle(odom.theta - last_theta_));
-      last_theta_ = odom.theta;
-      max_search_rotation_ = std::max(max_search_rotation_, rotated_);
-      if (rotated_ >= cfg_.search_angle || now_ - phase_since_ > cfg_.search_timeout_s) {
-        // Looked all round: the nearest candidate next, else look again from elsewhere.
-        const int n = memory_.next(position(odom));
-        if (n >= 0) {
-          start_approach(n, odom);
-        } else {
-          start_relocate(odom);
-        }
-        return {};
-      }
-      return {0.0, 0.0, search_dir_ * cfg_.search_turn_rate};
-    }
-    case EscapePhase::relocating: {
-      observe_gaps(scan, odom);
-      if (const int d = deep_target(); d >= 0) {
-        start_approach(d, odom);
-        return {};
-      }
-      const Vec2 e = rotate(relocate_target_ - position(odom), -odom.theta);
-      const double d = norm(e);
-      if (d < 0.10 || now_ - phase_since_ > cfg_.relocate_timeout_s) {
-        start_search(odom);
-        return {};
-      }
-      Twist turn;
-      if (look_first(e, cfg_.max_turn, turn)) return turn;
-      double clear = 0.0;
-      const Twist t = go_to(scan, e, cfg_.relocate_speed, &clear);
-      if (clear < 0.05) {  // a box (or a wall) stands where it meant to look from: look from here
-        start_search(odom);
-        return {};
-      }
-      return t;
-    }
-    case EscapePhase::approaching: {
-      observe_gaps(scan, odom);
-      const Opening& o = memory_[target_];
-      const Vec2 target = o.mid - cfg_.pre_entrance * o.direction;
-      const double want = wrap_angle(std::atan2(o.direction.y, o.direction.x) + heading_offset_);
-      const Vec2 e = rotate(target - position(odom), -odom.theta);
-      const double d = norm(e);
-      const double herr = wrap_angle(want - odom.theta);
-      if (d < cfg_.approach_tolerance && std::fabs(herr) < cfg_.approach_heading_tolerance) {
-        look_through(scan, odom);
-        return phase_ == EscapePhase::corridor ? driver_.step(scan, odom) : Twist{};
-      }
-      if (now_ - phase_since_ > cfg_.approach_timeout_s) {
-        memory_.failed(target_);
-        emit(MissionEventKind::state, "[escape] could not reach opening %d in %.0f s: trying another", target_,
-             cfg_.approach_timeout_s);
-        if (o.failures >= 2) memory_.judge(target_, OpeningState::dead_end);
-        next_opening(odom);
-        return {};
-      }
-      Twist t;
-      if (d > cfg_.approach_tolerance && look_first(e, cfg_.max_turn, t)) return t;
-      // Round whatever stands in the way while far; the last bit straight (in front of an opening
-      // the way is clear, and the free-direction disc would not fit beside a narrow one).
-      t = d > 0.3 ? go_to(scan, e, cfg_.approach_speed) : Twist{};
-      if (d <= 0.3 && d > 1e-6) {
-        const double v = std::min(cfg_.approach_speed, 1.2 * d);
-        t.vx = v * e.x / d;
-        t.vy = v * e.y / d;
-      }
-      if (std::fabs(herr) > 0.6) {  // turn mostly first when far off the heading
-        t.vx *= 0.3;
-        t.vy *= 0.3;
-      }
-      t.w = std::clamp(1.5 * herr, -cfg_.max_turn, cfg_.max_turn);
-      return t;
-    }
-    case EscapePhase::corridor: {
-      const int bends = driver_.bends();
-      const Twist t = driver_.step(scan, odom);
-      if (driver_.bends() != bends) {
-        const Pose2 ax = driver_.axis();
-        emit(MissionEventKind::state,
-             "[escape] corridor: a bend after %.2f m, the next leg from (%.2f, %.2f) heading %.2f rad, %s",
-             driver_.progress(), ax.x, ax.y, ax.theta, driver_.sideways() ? "sideways" : "head-on");
-      }
-      if (driver_.finished()) {
-        enter(EscapePhase::done);
-        emit(MissionEventKind::success,
-             "[escape] escaped: %.2f m along the corridor (%d bend%s), stopped after %.1f s", driver_.progress(),
-             driver_.bends(), driver_.bends() == 1 ? "" : "s", now_ - start_time_);
-        return {};
-      }
-      return t;
-    }
-    case EscapePhase::wall_follow: {
-      const Twist t = wall_follower_.step(scan, odom, now_, now_ns_, event_seq_, out_.events);
-      if (wall_follower_.phase() == WallFollowPhase::done) {
-        enter(EscapePhase::done);
-        emit(MissionEventKind::success, "[escape] escaped (wall-follow): %.2f m into the corridor, "
-             "stopped after %.1f s", wall_follower_.driver().progress(), now_ - start_time_);
-        return {};
-      }
-      if (wall_follower_.phase() == WallFollowPhase::gave_up) {
-        emit(MissionEventKind::state, "[escape] wall-follow found no exit: falling back to the gap strategy");
-        start_search(odom);
-        return {};
-      }
-      return t;
-    }
+    case EscapePhase::searching: return search(scan, odom);
+    case EscapePhase::relocating: return relocate(scan, odom);
+    case EscapePhase::approaching: return approach(scan, odom);
+    case EscapePhase::corridor: return drive_corridor(scan, odom);
+    case EscapePhase::wall_follow: return follow_wall(scan, odom);
     case EscapePhase::waiting_for_scan:
     case EscapePhase::done:
       return {};
   }
   return {};
+}
+
+// Turning on the spot to look all round, until an opening is deep enough or the turn is done.
+Twist EscapeMission::search(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  observe_gaps(scan, odom);
+  if (const int d = deep_target(); d >= 0) {
+    start_approach(d, odom);
+    return {};
+  }
+  accumulate(scan, odom);
+  rotated_ += std::fabs(wrap_angle(odom.theta - last_theta_));
+  last_theta_ = odom.theta;
+  max_search_rotation_ = std::max(max_search_rotation_, rotated_);
+  if (rotated_ >= cfg_.search_angle || now_ - phase_since_ > cfg_.search_timeout_s) {
+    // Looked all round: the nearest candidate next, else look again from elsewhere.
+    const int n = memory_.next(position(odom));
+    if (n >= 0) {
+      start_approach(n, odom);
+    } else {
+      start_relocate(odom);
+    }
+    return {};
+  }
+  return {0.0, 0.0, search_dir_ * cfg_.search_turn_rate};
+}
+
+// To another place to look from (a box where it meant to go: look from here).
+Twist EscapeMission::relocate(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  observe_gaps(scan, odom);
+  if (const int d = deep_target(); d >= 0) {
+    start_approach(d, odom);
+    return {};
+  }
+  const Vec2 e = rotate(relocate_target_ - position(odom), -odom.theta);
+  const double d = norm(e);
+  if (d < 0.10 || now_ - phase_since_ > cfg_.relocate_timeout_s) {
+    start_search(odom);
+    return {};
+  }
+  Twist turn;
+  if (look_first(e, cfg_.max_turn, turn)) return turn;
+  double clear = 0.0;
+  const Twist t = go_to(scan, e, cfg_.relocate_speed, &clear);
+  if (clear < 0.05) {  // a box (or a wall) stands where it meant to look from: look from here
+    start_search(odom);
+    return {};
+  }
+  return t;
+}
+
+// To the point in front of the target opening, facing it; then a look through it.
+Twist EscapeMission::approach(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  observe_gaps(scan, odom);
+  const Opening& o = memory_[target_];
+  const Vec2 target = o.mid - cfg_.pre_entrance * o.direction;
+  const double want = wrap_angle(std::atan2(o.direction.y, o.direction.x) + heading_offset_);
+  const Vec2 e = rotate(target - position(odom), -odom.theta);
+  const double d = norm(e);
+  const double herr = wrap_angle(want - odom.theta);
+  if (d < cfg_.approach_tolerance && std::fabs(herr) < cfg_.approach_heading_tolerance) {
+    look_through(scan, odom);
+    return phase_ == EscapePhase::corridor ? driver_.step(scan, odom) : Twist{};
+  }
+  if (now_ - phase_since_ > cfg_.approach_timeout_s) {
+    memory_.failed(target_);
+    emit(MissionEventKind::state, "[escape] could not reach opening %d in %.0f s: trying another", target_,
+         cfg_.approach_timeout_s);
+    if (o.failures >= 2) memory_.judge(target_, OpeningState::dead_end);
+    next_opening(odom);
+    return {};
+  }
+  Twist t;
+  if (d > cfg_.approach_tolerance && look_first(e, cfg_.max_turn, t)) return t;
+  // Round whatever stands in the way while far; the last bit straight (in front of an opening
+  // the way is clear, and the free-direction disc would not fit beside a narrow one).
+  t = d > 0.3 ? go_to(scan, e, cfg_.approach_speed) : Twist{};
+  if (d <= 0.3 && d > 1e-6) {
+    const double v = std::min(cfg_.approach_speed, 1.2 * d);
+    t.vx = v * e.x / d;
+    t.vy = v * e.y / d;
+  }
+  if (std::fabs(herr) > 0.6) {  // turn mostly first when far off the heading
+    t.vx *= 0.3;
+    t.vy *= 0.3;
+  }
+  t.w = std::clamp(1.5 * herr, -cfg_.max_turn, cfg_.max_turn);
+  return t;
+}
+
+// The corridor driver, bends told, until past the finish.
+Twist EscapeMission::drive_corridor(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  const int bends = driver_.bends();
+  const Twist t = driver_.step(scan, odom);
+  if (driver_.bends() != bends) {
+    const Pose2 ax = driver_.axis();
+    emit(MissionEventKind::state,
+         "[escape] corridor: a bend after %.2f m, the next leg from (%.2f, %.2f) heading %.2f rad, %s",
+         driver_.progress(), ax.x, ax.y, ax.theta, driver_.sideways() ? "sideways" : "head-on");
+  }
+  if (driver_.finished()) {
+    enter(EscapePhase::done);
+    emit(MissionEventKind::success,
+         "[escape] escaped: %.2f m along the corridor (%d bend%s), stopped after %.1f s", driver_.progress(),
+         driver_.bends(), driver_.bends() == 1 ? "" : "s", now_ - start_time_);
+    return {};
+  }
+  return t;
+}
+
+// The seed's wall follower, until it escapes or gives up (then the gap strategy).
+Twist EscapeMission::follow_wall(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
+  const Twist t = wall_follower_.step(scan, odom, now_, now_ns_, event_seq_, out_.events);
+  if (wall_follower_.phase() == WallFollowPhase::done) {
+    enter(EscapePhase::done);
+    emit(MissionEventKind::success, "[escape] escaped (wall-follow): %.2f m into the corridor, "
+         "stopped after %.1f s", wall_follower_.driver().progress(), now_ - start_time_);
+    return {};
+  }
+  if (wall_follower_.phase() == WallFollowPhase::gave_up) {
+    emit(MissionEventKind::state, "[escape] wall-follow found no exit: falling back to the gap strategy");
+    start_search(odom);
+    return {};
+  }
+  return t;
 }
 
 Twist EscapeMission::idle_guard(Twist cmd, const Pose2& odom) noexcept {

@@ -110,6 +110,12 @@ class EscapeMission {
   Twist go_to(const sensing::ScanPoints& scan, Vec2 e, double speed, double* clear = nullptr) noexcept;
   void accumulate(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
   Twist step_phase(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
+  // One per phase, called by step_phase.
+  Twist search(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
+  Twist relocate(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
+  Twist approach(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
+  Twist drive_corridor(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
+  Twist follow_wall(const sensing::ScanPoints& scan, const Pose2& odom) noexcept;
   Twist idle_guard(Twist cmd, const Pose2& odom) noexcept;
 
   EscapeConfig cfg_;
