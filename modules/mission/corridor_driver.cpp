@@ -115,6 +115,77 @@ bool CorridorDriver::take_bend(const sensing::ScanPoints& scan, const Pose2& odo
   return true;
 }
 
+// Corrects the believed centre line (origin_, dir_) and width from the side walls seen now,
+// fitted up to a corridor width short of wall_s (a wall across the way: a bend).
+void CorridorDriver::correct_centre_line(const sensing::ScanPoints& scan, const Pose2& odom,
+                                         double wall_s) noexcept {
+  const double hw = 0.5 * width_;
+  const Pose2 ax = axis();
+  const Pose2 corridor_in_robot = compose(inverse(odom), ax);
+  CorridorWindow w;
+  w.half_width = hw;
+  w.band = std::min(0.25, 0.6 * hw);
+  w.s_min = std::max(fit_from_, s_ - 1.0);
+  w.s_max = std::min(s_ + 1.5, wall_s - width_ - 0.1);
+  w.s_ref = s_;
+  const CorridorFit fit = w.s_max > w.s_min ? fit_corridor(scan, corridor_in_robot, w) : CorridorFit{};
+  bool have = false;
+  double c = 0.0, slope = 0.0;
+  // Both walls: their middle and the width, unless the two disagree with the width believed (one
+  // of them caught something else, e.g. a wall across the way seen through the bend).
+  const double measured = fit.left_offset - fit.right_offset;
+  // Near a bend the walls are seen only behind the robot, at the laser's edge: a fit of few points
+  // is no evidence.
+  const bool left = fit.left_points >= kMinFitPoints, right = fit.right_points >= kMinFitPoints;
+  if (left && right && std::fabs(measured - width_) < 0.2) {
+    c = 0.5 * (fit.left_offset + fit.right_offset);
+    slope = 0.5 * (fit.left_slope + fit.right_slope);
+    width_ = 0.8 * width_ + 0.2 * measured;
+    have = true;
+  } else if (left && right) {
+    have = false;
+  } else if (left) {
+    c = fit.left_offset - hw;
+    slope = fit.left_slope;
+    have = true;
+  } else if (right) {
+    c = fit.right_offset + hw;
+    slope = fit.right_slope;
+    have = true;
+  }
+  if (have && std::fabs(c) < 0.3 && std::fabs(slope) < 0.3) {
+    const Vec2 at_robot = origin_ + s_ * dir_;
+    const Vec2 new_dir = rotate(dir_, p_.correction_gain * std::atan(slope));
+    const Vec2 left{-new_dir.y, new_dir.x};
+    origin_ = at_robot + (p_.correction_gain * c) * left - s_ * new_dir;
+    dir_ = new_dir;
+  }
+}
+
+// The request in the robot frame: along the centre line at speed (slower to line up, before
+// something ahead and while far off the heading), back to it across, the quarter turn at a bend.
+Twist CorridorDriver::command(double psi, double ahead) noexcept {
+  double v_s = p_.speed;
+  if (s_ < 0.3) v_s *= std::clamp(1.0 - std::fabs(t_) / 0.15, 0.2, 1.0);  // line up before entering
+  v_s *= std::clamp((ahead - p_.front_stop) / 0.4, 0.0, 1.0);
+  const double v_t = std::clamp(-p_.lateral_gain * t_, -p_.max_lateral, p_.max_lateral);
+  const double herr = wrap_angle(heading_offset_ - psi);
+  if (turning_) {
+    // The quarter turn at a bend: to the square's middle first, then turn there, then go on.
+    const bool centred = std::fabs(s_) < 0.04 && std::fabs(t_) < 0.04;
+    if (std::fabs(herr) < 0.05) turning_ = false;
+    const Vec2 v = rotate(Vec2{std::clamp(-p_.lateral_gain * s_, -p_.max_lateral, p_.max_lateral), v_t}, -psi);
+    return {v.x, v.y, centred ? std::clamp(p_.heading_gain * herr, -p_.max_turn, p_.max_turn) : 0.0};
+  }
+  if (std::fabs(herr) > 0.3) v_s *= 0.3;  // mostly turn first (never happens once lined up)
+  const Vec2 v = rotate(Vec2{v_s, v_t}, -psi);
+  Twist out;
+  out.vx = v.x;
+  out.vy = v.y;
+  out.w = std::clamp(p_.heading_gain * herr, -p_.max_turn, p_.max_turn);
+  return out;
+}
+
 Twist CorridorDriver::step(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
   if (finished_) return {};
   const bool sideways0 = std::fabs(heading_offset_) > 0.1;
@@ -131,50 +202,10 @@ Twist CorridorDriver::step(const sensing::ScanPoints& scan, const Pose2& odom) n
   }
 
   // Correct the believed centre line from the side walls seen now.
-  {
-    const Pose2 corridor_in_robot = compose(inverse(odom), ax);
-    CorridorWindow w;
-    w.half_width = hw;
-    w.band = std::min(0.25, 0.6 * hw);
-    w.s_min = std::max(fit_from_, s_ - 1.0);
-    w.s_max = std::min(s_ + 1.5, wall_s - width_ - 0.1);
-    w.s_ref = s_;
-    const CorridorFit fit = w.s_max > w.s_min ? fit_corridor(scan, corridor_in_robot, w) : CorridorFit{};
-    bool have = false;
-    double c = 0.0, slope = 0.0;
-    // Both walls: their middle and the width, unless the two disagree with the width believed (one
-    // of them caught something else, e.g. a wall across the way seen through the bend).
-    const double measured = fit.left_offset - fit.right_offset;
-    // Near a bend the walls are seen only behind the robot, at the laser's edge: a fit of few points
-    // is no evidence.
-    const bool left = fit.left_points >= kMinFitPoints, right = fit.right_points >= kMinFitPoints;
-    if (left && right && std::fabs(measured - width_) < 0.2) {
-      c = 0.5 * (fit.left_offset + fit.right_offset);
-      slope = 0.5 * (fit.left_slope + fit.right_slope);
-      width_ = 0.8 * width_ + 0.2 * measured;
-      have = true;
-    } else if (left && right) {
-      have = false;
-    } else if (left) {
-      c = fit.left_offset - hw;
-      slope = fit.left_slope;
-      have = true;
-    } else if (right) {
-      c = fit.right_offset + hw;
-      slope = fit.right_slope;
-      have = true;
-    }
-    if (have && std::fabs(c) < 0.3 && std::fabs(slope) < 0.3) {
-      const Vec2 at_robot = origin_ + s_ * dir_;
-      const Vec2 new_dir = rotate(dir_, p_.correction_gain * std::atan(slope));
-      const Vec2 left{-new_dir.y, new_dir.x};
-      origin_ = at_robot + (p_.correction_gain * c) * left - s_ * new_dir;
-      dir_ = new_dir;
-      ax = axis();
-      q = compose(inverse(ax), odom);
-      s_ = q.x;
-    }
-  }
+  correct_centre_line(scan, odom, wall_s);
+  ax = axis();
+  q = compose(inverse(ax), odom);
+  s_ = q.x;
   hw = 0.5 * width_;
   t_ = q.y;
 
@@ -207,26 +238,7 @@ Twist CorridorDriver::step(const sensing::ScanPoints& scan, const Pose2& odom) n
     return {};
   }
 
-  double v_s = p_.speed;
-  if (s_ < 0.3) v_s *= std::clamp(1.0 - std::fabs(t_) / 0.15, 0.2, 1.0);  // line up before entering
-  v_s *= std::clamp((ahead - p_.front_stop) / 0.4, 0.0, 1.0);
-  const double v_t = std::clamp(-p_.lateral_gain * t_, -p_.max_lateral, p_.max_lateral);
-  const double psi = wrap_angle(q.theta);
-  const double herr = wrap_angle(heading_offset_ - psi);
-  if (turning_) {
-    // The quarter turn at a bend: to the square's middle first, then turn there, then go on.
-    const bool centred = std::fabs(s_) < 0.04 && std::fabs(t_) < 0.04;
-    if (std::fabs(herr) < 0.05) turning_ = false;
-    const Vec2 v = rotate(Vec2{std::clamp(-p_.lateral_gain * s_, -p_.max_lateral, p_.max_lateral), v_t}, -psi);
-    return {v.x, v.y, centred ? std::clamp(p_.heading_gain * herr, -p_.max_turn, p_.max_turn) : 0.0};
-  }
-  if (std::fabs(herr) > 0.3) v_s *= 0.3;  // mostly turn first (never happens once lined up)
-  const Vec2 v = rotate(Vec2{v_s, v_t}, -psi);
-  Twist out;
-  out.vx = v.x;
-  out.vy = v.y;
-  out.w = std::clamp(p_.heading_gain * herr, -p_.max_turn, p_.max_turn);
-  return out;
+  return command(wrap_angle(q.theta), ahead);
 }
 
 }  // namespace pp::mission

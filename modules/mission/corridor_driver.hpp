@@ -57,6 +57,9 @@ class CorridorDriver {
   // Starts the next leg if the robot stands in a bend's square: `wall_s` is the wall across the way
   // ahead (corridor frame).
   bool take_bend(const sensing::ScanPoints& scan, const Pose2& odom, double wall_s) noexcept;
+  void correct_centre_line(const sensing::ScanPoints& scan, const Pose2& odom, double wall_s) noexcept;
+  // psi: the robot's heading in the corridor frame; ahead: free length in its lane.
+  Twist command(double psi, double ahead) noexcept;
 
   CorridorParams p_;
   Vec2 origin_;
