@@ -196,6 +196,22 @@ uint32_t GlobalPlanner::reconstruct(int end) noexcept {
   return n;
 }
 
+// An acceptable cell stands free and sees the goal. The search's target is the goal cell when the
+// robot centre may stand there, else the nearest acceptable cell of the goal region; after a
+// search that did not reach it (reached_only), the nearest acceptable one the search closed.
+int GlobalPlanner::search_target(const Costmap& cm, Cell gc, Vec2 goal, int goal_index,
+                                 bool reached_only) const noexcept {
+  if (!reached_only && cm.cost(gc.row, gc.col) < kLethal) return goal_index;
+  for (const Offset& o : region_) {
+    const int r = gc.row + o.dr, c = gc.col + o.dc;
+    if (!in_grid(spec_, r, c)) continue;
+    const int i = cell_index(spec_, r, c);
+    if (reached_only && closed_[i] != generation_) continue;
+    if (cm.cost(r, c) < kLethal && sees_goal(cm, r, c, goal, goal_index)) return i;
+  }
+  return -1;
+}
+
 PlanResult GlobalPlanner::plan(const Costmap& cm, const Pose2& start, const Pose2& goal, msgs::Path& out) noexcept {
   PlanResult result;
   out.count = 0;
@@ -224,43 +240,17 @@ PlanResult GlobalPlanner::plan(const Costmap& cm, const Pose2& start, const Pose
   const double escape_cells = config_.start_escape_radius / spec_.resolution;
   traversal_.escape_cells_sq = static_cast<int>(escape_cells * escape_cells);
 
-  // The target: the goal cell when the robot centre may stand there, else the nearest free cell of
-  // the goal region that sees the goal.
-  auto acceptable = [&](int r, int c) {
-    return in_grid(spec_, r, c) && cm.cost(r, c) < kLethal && sees_goal(cm, r, c, position(goal), goal_index);
-  };
-  int target = -1;
-  if (cm.cost(gc.row, gc.col) < kLethal) {
-    target = goal_index;
-  } else {
-    for (const Offset& o : region_) {
-      if (acceptable(gc.row + o.dr, gc.col + o.dc)) {
-        target = cell_index(spec_, gc.row + o.dr, gc.col + o.dc);
-        break;
-      }
-    }
-    if (target < 0) {
-      result.status = PlanStatus::goal_blocked;
-      return result;
-    }
+  const int target = search_target(cm, gc, position(goal), goal_index, false);
+  if (target < 0) {
+    result.status = PlanStatus::goal_blocked;
+    return result;
   }
   uint32_t expansions = 0;
-  int end = -1;
-  if (search(cm, start_index, target, expansions)) {
-    end = target;
-  } else {
-    // The search exhausted everything reachable: every closed cell has its optimal cost, so the
-    // nearest reachable acceptable cell of the goal region can be read off directly.
-    for (const Offset& o : region_) {
-      const int r = gc.row + o.dr, c = gc.col + o.dc;
-      if (!in_grid(spec_, r, c)) continue;
-      const int i = cell_index(spec_, r, c);
-      if (closed_[i] == generation_ && acceptable(r, c)) {
-        end = i;
-        break;
-      }
-    }
-  }
+  // The search exhausted everything reachable: every closed cell has its optimal cost, so the
+  // nearest reachable acceptable cell of the goal region can be read off directly.
+  const int end = search(cm, start_index, target, expansions)
+                      ? target
+                      : search_target(cm, gc, position(goal), goal_index, true);
   result.expansions = expansions;
   if (end < 0) {
     result.status = PlanStatus::no_route;
@@ -272,11 +262,17 @@ PlanResult GlobalPlanner::plan(const Costmap& cm, const Pose2& start, const Pose
   path_size_ = reconstruct(end);
   result.grid_cells = path_size_;
   result.grid_cost = g_[end];
-
-  // Raw polyline: exact start, cell centres, exact goal (or the approach cell's centre).
   const Vec2 end_point = exact ? position(goal) : cell_centre(spec_, end / spec_.cols, end % spec_.cols);
+  result.length = write_path(cm, position(start), end_point, end, goal.theta, out);
+  result.end = {end_point.x, end_point.y, wrap_angle(goal.theta)};
+  return result;
+}
+
+double GlobalPlanner::write_path(const Costmap& cm, Vec2 start, Vec2 end_point, int end, double goal_theta,
+                                 msgs::Path& out) noexcept {
+  // Raw polyline: exact start, cell centres, exact goal (or the approach cell's centre).
   uint32_t n = 0;
-  raw_points_[n] = position(start);
+  raw_points_[n] = start;
   raw_costs_[n++] = 0.0;
   for (uint32_t i = 1; i + 1 < path_size_; ++i) {
     const int c = path_cells_[i];
@@ -298,14 +294,12 @@ PlanResult GlobalPlanner::plan(const Costmap& cm, const Pose2& start, const Pose
       p.theta = std::atan2(d.y, d.x);
       length += norm(pts[i + 1] - pts[i]);
     } else {
-      p.theta = wrap_angle(goal.theta);
+      p.theta = wrap_angle(goal_theta);
     }
   }
   out.count = m;
   out.status = msgs::PathStatus::valid;
-  result.length = length;
-  result.end = {end_point.x, end_point.y, wrap_angle(goal.theta)};
-  return result;
+  return length;
 }
 
 }  // namespace pp::planning

@@ -73,6 +73,10 @@ class GlobalPlanner {
   bool search(const Costmap& cm, int start, int target, uint32_t& expansions) noexcept;
   bool sees_goal(const Costmap& cm, int row, int col, Vec2 goal, int goal_index) const noexcept;
   uint32_t reconstruct(int end) noexcept;
+  int search_target(const Costmap& cm, Cell goal_cell, Vec2 goal, int goal_index, bool reached_only) const noexcept;
+  // Smooths the cell path into out (headings along it, the goal's at the end); returns its length.
+  double write_path(const Costmap& cm, Vec2 start, Vec2 end_point, int end, double goal_theta,
+                    msgs::Path& out) noexcept;
 
   GridSpec spec_;
   PlannerConfig config_;
