@@ -11,10 +11,10 @@
 // The first error wins; after it, getters return their lower bound or fallback and record nothing.
 #pragma once
 
-#include <memory>
-#include <optional>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
