@@ -82,7 +82,7 @@ int run_bench(const Args& args) {
       std::fprintf(stderr, "picopilot: %s\n", s.error().c_str());
       return kExitUsage;
     }
-    auto m = map::load_map(s->map_path);
+    auto m = map::load_map(s->map_path, s->map_side_path);
     if (!m) {
       std::fprintf(stderr, "picopilot: %s\n", m.error().c_str());
       return kExitUsage;

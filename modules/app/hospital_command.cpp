@@ -44,13 +44,14 @@ int run_hospital(const Args& args) {
   }
   map::Map map;
   if (auto map_file = args.value("--map")) {
-    auto m = map::load_map(*map_file);
+    auto m = map::load_map(*map_file, args.value_or("--map-side", ""));
     if (!m) {
       std::fprintf(stderr, "picopilot hospital: %s\n", m.error().c_str());
       return kExitUsage;
     }
     map = *m;
     scenario->map_path = *map_file;
+    scenario->map_side_path = args.value_or("--map-side", "");
     // The scenario's objects belong to its own map; on another map only the mission remains.
     scenario->boxes.clear();
     scenario->actors.clear();
@@ -59,7 +60,7 @@ int run_hospital(const Args& args) {
     scenario->faults.clear();
     scenario->random_start = true;
   } else {
-    auto m = map::load_map(scenario->map_path);
+    auto m = map::load_map(scenario->map_path, scenario->map_side_path);
     if (!m) {
       std::fprintf(stderr, "picopilot hospital: %s\n", m.error().c_str());
       return kExitUsage;
@@ -86,7 +87,8 @@ int run_hospital(const Args& args) {
 std::vector<OptionSpec> hospital_options() {
   std::vector<OptionSpec> o = {
       {"--scenario", "F", "the world: boxes, people, doors, start (default maps/scenarios/hospital_demo.yaml)", {}},
-      {"--map", "F", "another hospital map (course JSON format); start random in its start_area", {}},
+      {"--map", "F", "another hospital map (course JSON, or map_server YAML); start random in its start_area", {}},
+      {"--map-side", "F", "the side file of a grid --map (cabinets, doors, start area)", {}},
   };
   for (const OptionSpec& r : run_options()) o.push_back(r);
   return o;

@@ -27,7 +27,7 @@ int run_ros_sim(const Args& args) {
     return kExitUsage;
   }
   auto robot = ros_link::load_robot_profile(robot_profile_path(args, config_path, config->base.robot));
-  auto map = map::load_map(scenario->map_path);
+  auto map = map::load_map(scenario->map_path, scenario->map_side_path);
   for (const std::string* e : {robot ? nullptr : &robot.error(), map ? nullptr : &map.error()}) {
     if (e != nullptr) {
       std::fprintf(stderr, "picopilot ros-sim: %s\n", e->c_str());

@@ -130,7 +130,7 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
     std::fprintf(stderr, "picopilot: %s\n", config.error().c_str());
     return kExitUsage;
   }
-  Result<map::Map> map = given_map ? Result<map::Map>(*given_map) : map::load_map(scenario.map_path);
+  Result<map::Map> map = given_map ? Result<map::Map>(*given_map) : map::load_map(scenario.map_path, scenario.map_side_path);
   if (!map) {
     std::fprintf(stderr, "picopilot: %s\n", map.error().c_str());
     return kExitUsage;

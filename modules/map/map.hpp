@@ -8,6 +8,7 @@
 
 #include "core/geometry.hpp"
 #include "core/result.hpp"
+#include "map/occupancy_grid.hpp"
 
 namespace pp::map {
 
@@ -41,7 +42,11 @@ struct Map {
   std::vector<Cabinet> cabinets;
   std::vector<Polygon> doors;      // each door as its outline polygon
   std::optional<Polygon> start_area;
-  Bounds bounds;                   // of every point
+  Bounds bounds;                   // of every point (a grid map: of the image)
+  // A grid map (map_server YAML + image, grid_map.hpp): its walls are grid_outline(*grid), its
+  // cabinets, doors and start area come from the side file. The cabinets are drawn in the image,
+  // so they are not added to the walls again (static_segments).
+  std::optional<OccupancyGrid> grid;
 };
 
 // The map extent: every point within |x|, |y| <= kMaxMapCoordinate (a 200 m square around the
@@ -53,8 +58,9 @@ constexpr double kMaxMapCoordinate = 100.0;  // m
 // Parses map JSON text; `source` names it in error messages. A key given twice in one object is
 // refused (JSON itself would silently keep the last).
 Result<Map> parse_map(const std::string& json_text, const std::string& source);
-// Reads and parses a file.
-Result<Map> load_map(const std::string& path);
+// Reads and parses a file: a map_server YAML (.yaml, .yml) with its image and the side file
+// `side_path` (grid_map.hpp), anything else as the course's JSON (which takes no side file).
+Result<Map> load_map(const std::string& path, const std::string& side_path = "");
 
 // Writes a map in the course's JSON format (points deduplicated, one item per line); parse_map of
 // the result gives the same geometry back.
@@ -73,7 +79,8 @@ bool in_visit_square(const Cabinet& cabinet, Vec2 p);
 // The visit square's corners: front.a, front.b, then the two corners at front_length outward.
 std::vector<Vec2> visit_square(const Cabinet& cabinet);
 
-// Every segment that is solid in the static map: walls and cabinet sides (doors excluded).
+// Every segment that is solid in the static map: walls and cabinet sides (doors excluded); for a
+// grid map the outline of its occupied cells, cabinets included.
 std::vector<Segment> static_segments(const Map& map);
 // Door outlines as segments (solid only while the door is closed).
 std::vector<Segment> door_segments(const Map& map, int door_index);
@@ -93,7 +100,8 @@ struct Raster {
   std::vector<unsigned char> cells;  // row-major
 };
 // Rasterises every static segment (and, if include_doors, every door) with a margin of `padding_m`
-// around the map bounds.
+// around the map bounds; for a grid map also every cell whose centre is in an occupied or unknown
+// grid cell (unknown is not known to be free, so a planner must not go there).
 Raster rasterize(const Map& map, double resolution_m, double padding_m, bool include_doors);
 // Marks every cell segment s passes through (cells outside the raster are skipped).
 void rasterize_segment(Raster& raster, const Segment& s);

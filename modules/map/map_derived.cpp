@@ -66,6 +66,7 @@ std::vector<Vec2> visit_square(const Cabinet& cabinet) {
 
 std::vector<Segment> static_segments(const Map& map) {
   std::vector<Segment> out = map.walls;
+  if (map.grid) return out;  // the cabinets are occupied cells, already in the outline
   for (const Cabinet& c : map.cabinets) out.insert(out.end(), c.shape.sides.begin(), c.shape.sides.end());
   return out;
 }

@@ -1,6 +1,7 @@
 // Loads the course's JSON map format and validates every part of it, so that no module ever sees a
 // half-valid map: the first problem found is returned as one message naming the key and index.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/input_file.hpp"
+#include "map/grid_map.hpp"
 #include "map/map.hpp"
 
 namespace pp::map {
@@ -283,7 +285,11 @@ Result<Map> parse_map(const std::string& json_text, const std::string& source) {
   return Parser(root, source).run();
 }
 
-Result<Map> load_map(const std::string& path) {
+Result<Map> load_map(const std::string& path, const std::string& side_path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".yaml" || ext == ".yml") return load_grid_map(path, side_path);
+  if (!side_path.empty())
+    return Error{side_path + ": a side file belongs to a grid map (map_server YAML), and " + path + " is a JSON map"};
   if (auto bad = check_input_file(path, "the map file")) return *bad;
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open the map file"};

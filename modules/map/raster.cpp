@@ -75,6 +75,14 @@ Raster rasterize(const Map& map, double resolution_m, double padding_m, bool inc
   r.rows = cell_count(map.bounds.max_y - map.bounds.min_y + 2.0 * padding_m, resolution_m);
   r.cells.assign(static_cast<std::size_t>(r.rows) * static_cast<std::size_t>(r.cols), 0);
   for (const Segment& s : static_segments(map)) rasterize_segment(r, s);
+  if (map.grid) {
+    for (int row = 0; row < r.rows; ++row)
+      for (int col = 0; col < r.cols; ++col) {
+        const Vec2 centre{r.origin_x + (col + 0.5) * resolution_m, r.origin_y + (row + 0.5) * resolution_m};
+        if (map.grid->state_at(centre) != CellState::free)
+          r.cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(r.cols) + static_cast<std::size_t>(col)] = 1;
+      }
+  }
   if (include_doors) {
     for (const Polygon& door : map.doors) {
       for (const Segment& s : door.sides) rasterize_segment(r, s);

@@ -37,6 +37,18 @@ std::vector<Vec2> box_corners(const BoxShape& b) {
           transform(b.pose, {hl, -hw})};
 }
 
+// A grid map's occupied and unknown cells (free cells stay background), so the picture shows what
+// the image says and not only the outline the modules use.
+void draw_cells(cv::Mat& img, const map::OccupancyGrid& g, const View& v) {
+  for (int r = 0; r < g.rows; ++r)
+    for (int c = 0; c < g.cols; ++c) {
+      const map::CellState s = g.at(r, c);
+      if (s == map::CellState::free) continue;
+      fill(img, {g.corner(r, c), g.corner(r, c + 1), g.corner(r + 1, c + 1), g.corner(r + 1, c)}, v,
+           s == map::CellState::occupied ? colour::kOccupiedCell : colour::kUnknownCell);
+    }
+}
+
 int wall_thickness(const View& v) { return std::max(1, static_cast<int>(std::lround(0.03 * v.ppm))); }
 
 }  // namespace
@@ -69,6 +81,7 @@ void draw_static(cv::Mat& img, const map::Map& map, const View& v, const Options
   for (double y = std::ceil(b.min_y - v.margin); y <= b.max_y + v.margin; y += 1.0) {
     line(img, v.px({b.min_x - v.margin, y}), v.px({b.max_x + v.margin, y}), colour::kGrid, 1);
   }
+  if (map.grid) draw_cells(img, *map.grid, v);
   if (map.start_area) {
     fill(img, map::corners(*map.start_area), v, colour::kStartFill);
     outline(img, map::corners(*map.start_area), v, colour::kStartEdge, 1);

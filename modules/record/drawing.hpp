@@ -22,6 +22,8 @@ namespace colour {
 const cv::Scalar kBackground(255, 255, 255);
 const cv::Scalar kGrid(236, 236, 236);
 const cv::Scalar kWall(30, 30, 30);
+const cv::Scalar kOccupiedCell(120, 120, 120);  // a grid map's occupied cells, under their outline
+const cv::Scalar kUnknownCell(222, 222, 222);
 const cv::Scalar kCabinet(150, 190, 220);
 const cv::Scalar kCabinetRequested(60, 150, 240);
 const cv::Scalar kCabinetEdge(40, 70, 110);
@@ -47,7 +49,8 @@ void line(cv::Mat& img, cv::Point2d a, cv::Point2d b, const cv::Scalar& c, int t
 void dashed(cv::Mat& img, cv::Point2d a, cv::Point2d b, const cv::Scalar& c, int thickness, double dash_px);
 void text(cv::Mat& img, const std::string& s, cv::Point2d at, const cv::Scalar& c, double scale = 0.45);
 
-// The parts that never change during a run: grid, start area, visit squares, walls, cabinets, finish.
+// The parts that never change during a run: grid, a grid map's cells, start area, visit squares,
+// walls, cabinets, finish.
 void draw_static(cv::Mat& img, const map::Map& map, const View& v, const Options& options);
 void draw_doors(cv::Mat& img, const map::Map& map, const std::vector<bool>& closed, const View& v);
 void draw_objects(cv::Mat& img, const Frame& f, const View& v);

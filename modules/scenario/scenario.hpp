@@ -73,6 +73,7 @@ struct Fault {
 struct Scenario {
   std::string source;          // the file, for messages
   std::string map_path;        // resolved absolute path
+  std::string map_side_path;   // a grid map's side file (cabinets, doors, start area), resolved; or empty
   Mission mission = Mission::hospital;
   std::vector<int> cabinets;   // hospital visit order
   bool random_start = false;   // uniform in start_area, any heading (drawn from seed)

@@ -211,10 +211,10 @@ class Parser {
     s.source = source;
     if (!root.IsMap()) invalid("", "a scenario must be a mapping of keys, not " + kind_of(root));
     refuse_duplicates(root, "");
-    require_keys(root, "", {"map", "mission", "cabinets", "start", "finish_line", "time_limit_s", "seed", "boxes",
+    require_keys(root, "", {"map", "map_side", "mission", "cabinets", "start", "finish_line", "time_limit_s", "seed", "boxes",
                             "actors", "people", "doors", "faults"});
     if (!root["map"]) invalid("map", "missing (the map file, e.g. map: hospital.json)");
-    load_map(root["map"], s);
+    load_map(root["map"], root["map_side"], s);
     if (!root["mission"]) invalid("mission", "missing (hospital, escape or drive)");
     const std::string mission = text(root["mission"], "mission");
     if (mission == "hospital") {
@@ -245,9 +245,10 @@ class Parser {
   }
 
  private:
-  void load_map(const YAML::Node& n, Scenario& s) {
-    const std::string name = text(n, "map");
-    if (name.empty()) invalid("map", "is empty");
+  // A file the scenario names (map, map_side): relative to the scenario's folder, then to maps/.
+  std::string resolve(const YAML::Node& n, const std::string& key, std::string& resolved_out) const {
+    const std::string name = text(n, key);
+    if (name.empty()) invalid(key, "is empty");
     std::vector<fs::path> tried;
     fs::path found;
     if (fs::path(name).is_absolute()) {
@@ -266,14 +267,21 @@ class Parser {
     if (found.empty()) {
       std::string where;
       for (const fs::path& p : tried) where += (where.empty() ? "" : ", ") + p.lexically_normal().string();
-      invalid("map", "'" + name + "' not found (looked for " + where + ")");
+      invalid(key, "'" + name + "' not found (looked for " + where + ")");
     }
     std::error_code ec;
     fs::path resolved = fs::weakly_canonical(fs::absolute(found), ec);
     if (ec) resolved = fs::absolute(found).lexically_normal();
-    s.map_path = resolved.string();
-    auto m = map::load_map(found.lexically_normal().string());
-    if (!m.ok()) invalid("map", m.error());
+    resolved_out = resolved.string();
+    return found.lexically_normal().string();
+  }
+
+  void load_map(const YAML::Node& n, const YAML::Node& side, Scenario& s) {
+    const std::string found = resolve(n, "map", s.map_path);
+    std::string side_found;
+    if (side) side_found = resolve(side, "map_side", s.map_side_path);
+    auto m = map::load_map(found, side_found);
+    if (!m.ok()) invalid(side && m.error().rfind(side_found, 0) == 0 ? "map_side" : "map", m.error());
     map_ = std::move(*m);
   }
 

@@ -99,10 +99,9 @@ Result<World> World::create(const map::Map& map, const scenario::Scenario& scena
 
 World::World(const map::Map& map, const scenario::Scenario& scenario, const SimParams& params)
     : params_(params), base_(params) {
-  std::vector<Segment> statics = map.walls;
-  for (const auto& cab : map.cabinets)
-    statics.insert(statics.end(), cab.shape.sides.begin(), cab.shape.sides.end());
-  grid_.build(statics, params_.grid_cell_m, 1.0);
+  // Walls and cabinets; on a grid map the outline of its occupied cells, so a beam stops at the
+  // first occupied cell's edge (ray casting into the grid, exactly).
+  grid_.build(map::static_segments(map), params_.grid_cell_m, 1.0);
 
   std::mt19937_64 master(scenario.seed);
   rng_start_ = Rng(master());
