@@ -122,13 +122,14 @@ OccupancyGrid grid_of(const Map& m, double res) {
     const double len = length(s);
     const Vec2 u = (1.0 / len) * (s.b - s.a), nrm{-u.y, u.x};
     const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.25 * res))));
-    for (int k = 0; k <= steps; ++k) {
-      const Vec2 p = s.a + (len * k / steps) * u;
+    // Sample midway between steps: an end point on a cell corner would pick a cell at random.
+    for (int k = 0; k < steps; ++k) {
+      const Vec2 p = s.a + (len * (k + 0.5) / steps) * u;
       const std::size_t here = state(p), left = state(p + (0.75 * res) * nrm), right = state(p - (0.75 * res) * nrm);
       if (here == static_cast<std::size_t>(-1) || left == static_cast<std::size_t>(-1) ||
           right == static_cast<std::size_t>(-1))
         continue;
-      if (g.cells[left] != CellState::occupied && g.cells[right] != CellState::occupied && comp[left] == comp[right])
+      if (g.cells[left] != CellState::occupied && g.cells[right] != CellState::occupied)
         g.cells[here] = CellState::occupied;
     }
   }

@@ -119,7 +119,8 @@ class SideParser {
     Polygon poly;
     for (std::size_t k = 0; k < pts.size(); ++k) {
       const Segment s{pts[k], pts[(k + 1) % pts.size()]};
-      if (length(s) < 1e-9) fail(key + "[" + std::to_string(k) + "]", "repeats the previous corner (a zero-length side)");
+      if (length(s) < 1e-9)
+        fail(key + "[" + std::to_string((k + 1) % pts.size()) + "]", "repeats the previous corner (a zero-length side)");
       poly.sides.push_back(s);
     }
     if (std::abs(signed_area(poly)) < 1e-9) fail(key, "polygon has zero area");

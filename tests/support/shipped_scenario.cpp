@@ -18,7 +18,7 @@ Loaded load_shipped(const std::string& file, const std::function<void(scenario::
   INFO(s.error());
   REQUIRE(s.ok());
   if (edit) edit(*s);
-  auto m = map::load_map(s->map_path);
+  auto m = map::load_map(s->map_path, s->map_side_path);
   INFO(m.error());
   REQUIRE(m.ok());
   return Loaded{std::move(*s), std::move(*m)};

@@ -16,3 +16,10 @@ TEST_CASE("the hospital demo twice gives the same report; another seed does not"
       false);
   CHECK(other != first);
 }
+
+// Issue 17: a grid world (ray casting into the converted hospital's cells) is as deterministic.
+TEST_CASE("the hospital demo on the grid map twice gives the same report") {
+  const std::string first = referee::to_json(test::run_file("hospital_grid_demo.yaml"), false);
+  const std::string second = referee::to_json(test::run_file("hospital_grid_demo.yaml"), false);
+  CHECK(first == second);
+}

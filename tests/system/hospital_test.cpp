@@ -20,17 +20,16 @@ std::vector<int> shuffled(std::vector<int> v, uint64_t seed) {
   return v;
 }
 
-}  // namespace
-
-TEST_CASE("hospital: 20 seeds, all 7 cabinets in a shuffled order, boxes, actors, a door shutting on the route") {
+// The 20-seed run of a hospital_full scenario, with every bar the challenge and issue 5 set.
+void check_full_hospital(const std::string& file) {
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const std::vector<int> order = shuffled({0, 1, 2, 3, 4, 5, 6}, seed);
-    const referee::Report r = test::run_file("hospital_full.yaml", std::nullopt, {}, [&](scenario::Scenario& s) {
+    const referee::Report r = test::run_file(file, std::nullopt, {}, [&](scenario::Scenario& s) {
       s.seed = seed;
       s.cabinets = order;
     });
     std::ostringstream what;
-    what << "seed " << seed << ", order";
+    what << file << ", seed " << seed << ", order";
     for (int c : order) what << " " << c;
     for (const std::string& f : r.failures) what << "\n  " << f;
     INFO(what.str());
@@ -49,6 +48,33 @@ TEST_CASE("hospital: 20 seeds, all 7 cabinets in a shuffled order, boxes, actors
     CHECK(r.localization.convergence_time_s <= 5.0);
     CHECK(r.localization.rmse_m <= 0.03);
     CHECK(r.localization.max_err_m <= 0.10);
+    CHECK(r.localization.rmse_heading_rad <= kPi / 180.0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("hospital: 20 seeds, all 7 cabinets in a shuffled order, boxes, actors, a door shutting on the route") {
+  check_full_hospital("hospital_full.yaml");
+}
+
+// Issue 17: the same hospital converted to a map_server grid (0.025 m) and its side file.
+TEST_CASE("hospital on the grid map: 20 seeds, all 7 cabinets in a shuffled order, boxes, actors, a door shutting") {
+  check_full_hospital("hospital_grid_full.yaml");
+}
+
+// The demo scenario on the grid map over a few seeds: a closed door to route round, one that
+// closes during the run, a box, a trolley and a person.
+TEST_CASE("hospital demo on the grid map: seeds 1 to 5") {
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    const referee::Report r =
+        test::run_file("hospital_grid_demo.yaml", std::nullopt, {}, [&](scenario::Scenario& s) { s.seed = seed; });
+    INFO("seed " << seed);
+    CHECK(r.success);
+    CHECK(r.collisions == 0);
+    CHECK(r.min_clearance_m >= 0.05);
+    CHECK(r.localization.convergence_time_s <= 5.0);
+    CHECK(r.localization.rmse_m <= 0.03);
     CHECK(r.localization.rmse_heading_rad <= kPi / 180.0);
   }
 }
