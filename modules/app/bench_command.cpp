@@ -163,6 +163,8 @@ int run_bench(const Args& args) {
     o.plan_repetitions = given_samples ? std::max(1, static_cast<int>(n / 100)) : 20;
     o.realtime = realtime;
     o.hospital_map = maps_dir() + "/hospital.json";
+    o.hospital_grid_map = maps_dir() + "/hospital_grid.yaml";
+    o.hospital_grid_side = maps_dir() + "/hospital_grid.side.yaml";
     finish(bench::run_modules(o, progress));
   }
   bus.reset();

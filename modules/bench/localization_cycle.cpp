@@ -1,6 +1,6 @@
 // One Localizer::on_scan with a 1000-beam scan, on the localization tests' synthetic L-shaped room
-// and on the shipped hospital map: converged and moving (filter update + refinement), converged
-// and still (refinement only), and unconverged with the full particle set (global spread).
+// and on the shipped hospital map (JSON and its grid version): converged and moving (filter update
+// + refinement), converged and still (refinement only), and unconverged with the full particle set.
 #include <chrono>
 
 #include "bench/module_cycles.hpp"
@@ -92,6 +92,14 @@ Section run_localization_cycle(const ModuleOptions& o) {
             o.samples, s);
   } else {
     s.notes.push_back("hospital map not loaded: " + hospital.error());
+  }
+  // The same hospital as a 0.025 m grid: the field is built from the outline of its cells.
+  const auto grid = map::load_map(o.hospital_grid_map, o.hospital_grid_side);
+  if (grid.ok()) {
+    run_map("hospital_grid", *grid, world_from_map(*grid, false), {3.25, -2.5, 1.5708}, {0.025, 0.0, 0.0},
+            o.samples, s);
+  } else {
+    s.notes.push_back("hospital grid map not loaded: " + grid.error());
   }
   return s;
 }

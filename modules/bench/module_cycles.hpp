@@ -15,15 +15,19 @@ struct ModuleOptions {
   std::size_t samples = 2000;    // per case (localization unconverged: a quarter; control: up to 10 runs)
   int plan_repetitions = 20;     // per place pair
   std::string hospital_map;      // maps/hospital.json
+  std::string hospital_grid_map;   // maps/hospital_grid.yaml: the same hospital as a map_server grid
+  std::string hospital_grid_side;  // its side file (cabinets, doors, start area)
   bool realtime = true;          // run_modules: on SCHED_FIFO `priority` (less preemption), else as is
   int priority = 70;
 };
 
 // Four scenes from open space to the worst case (a curve blocked by a post: every fallback swept).
 Section run_safety_cycle(const ModuleOptions& options);
-// The tests' L-shaped room and the hospital: converged and moving, converged and still, unconverged.
+// The tests' L-shaped room, the hospital and its grid version: converged and moving, converged and
+// still, unconverged.
 Section run_localization_cycle(const ModuleOptions& options);
-// Cross-map plans at 5 cm between the start area and every cabinet; all doors closed; costmap.
+// Cross-map plans at 5 cm between the start area and every cabinet; all doors closed; costmap;
+// on the JSON hospital and on its grid version.
 Section run_planning_cycle(const ModuleOptions& options);
 // LocalPlanner::step closed loop from a hallway through a door to a cabinet, and a corridor 8 cm
 // wider than the body on each side; RecoverySupervisor::step and ScanMemory update.

@@ -1,6 +1,7 @@
 // Cross-map plans on the hospital map at 5 cm resolution (start area <-> every cabinet, and
 // cabinet <-> cabinet), the A* worst case (every door closed, unreachable goals), one costmap
-// update and one laser marking pass.
+// update and one laser marking pass; on the JSON hospital and on its grid version (series keys
+// prefixed grid_), so both are measured in the same run.
 #include <chrono>
 #include <cmath>
 
@@ -12,17 +13,12 @@
 
 namespace pp::bench {
 
-Section run_planning_cycle(const ModuleOptions& o) {
+namespace {
+
+// One map's series into s, keys and titles prefixed (empty for the JSON hospital).
+void measure_map(const map::Map& m, const std::string& key, const std::string& label, const ModuleOptions& o,
+                 Section& s) {
   using namespace pp::planning;
-  Section s;
-  s.name = "planning";
-  s.title = "planning: global plans on the hospital map at 5 cm";
-  auto loaded = map::load_map(o.hospital_map);
-  if (!loaded) {
-    s.notes.push_back("planning not measured: " + loaded.error());
-    return s;
-  }
-  const map::Map& m = *loaded;
   const int reps = std::max(1, o.plan_repetitions);
   const auto t_build = std::chrono::steady_clock::now();
   Costmap cm(map::rasterize(m, 0.05, 0.5, false));
@@ -87,15 +83,16 @@ Section run_planning_cycle(const ModuleOptions& o) {
     for (double& v : us) v /= 1000.0;
     return us;
   };
-  s.series.push_back(make_series("plan_all_pairs", "global plan, all place pairs", ms(all.wall_us), "ms"));
-  s.series.push_back(make_series("plan_all_pairs_cpu", "global plan, all place pairs", ms(all.cpu_us), "ms", "cpu time"));
-  s.series.push_back(make_series("plan_longest", "global plan, longest pair", ms(longest.wall_us), "ms"));
-  s.series.push_back(make_series("plan_doors_closed", "global plan, every door closed (unreachable)",
+  s.series.push_back(make_series(key + "plan_all_pairs", "global plan, all place pairs" + label, ms(all.wall_us), "ms"));
+  s.series.push_back(
+      make_series(key + "plan_all_pairs_cpu", "global plan, all place pairs" + label, ms(all.cpu_us), "ms", "cpu time"));
+  s.series.push_back(make_series(key + "plan_longest", "global plan, longest pair" + label, ms(longest.wall_us), "ms"));
+  s.series.push_back(make_series(key + "plan_doors_closed", "global plan, every door closed (unreachable)" + label,
                                  ms(closed_t.wall_us), "ms"));
-  s.series.push_back(make_series("costmap_update", "costmap update", ms(update_t.wall_us), "ms"));
-  s.series.push_back(make_series("mark_scan", "costmap mark_scan, 1000 beams", ms(mark_t.wall_us), "ms"));
-  s.info = {{"map", o.hospital_map},
-            {"cols", cm.cols()},
+  s.series.push_back(make_series(key + "costmap_update", "costmap update" + label, ms(update_t.wall_us), "ms"));
+  s.series.push_back(make_series(key + "mark_scan", "costmap mark_scan, 1000 beams" + label, ms(mark_t.wall_us), "ms"));
+  s.info[key.empty() ? "json" : "grid"] = {{"map", m.source},
+                                           {"cols", cm.cols()},
             {"rows", cm.rows()},
             {"costmap_built_ms", build_ms},
             {"places", places.size()},
@@ -103,6 +100,20 @@ Section run_planning_cycle(const ModuleOptions& o) {
             {"longest_path_m", max_len},
             {"status_counts", {{"ok", statuses[0]}, {"approach", statuses[1]}, {"no_route", statuses[2]},
                                {"goal_blocked", statuses[3]}, {"invalid", statuses[4]}}}};
+}
+
+}  // namespace
+
+Section run_planning_cycle(const ModuleOptions& o) {
+  Section s;
+  s.name = "planning";
+  s.title = "planning: global plans on the hospital map at 5 cm (JSON and grid)";
+  auto json = map::load_map(o.hospital_map);
+  if (json) measure_map(*json, "", "", o, s);
+  else s.notes.push_back("planning not measured on the JSON hospital: " + json.error());
+  auto grid = map::load_map(o.hospital_grid_map, o.hospital_grid_side);
+  if (grid) measure_map(*grid, "grid_", ", grid map", o, s);
+  else s.notes.push_back("planning not measured on the grid hospital: " + grid.error());
   return s;
 }
 

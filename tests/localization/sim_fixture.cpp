@@ -46,8 +46,7 @@ map::Map make_test_map() {
 
 World world_from_map(const map::Map& m, bool door_closed) {
   World w;
-  w.solid = m.walls;
-  for (const auto& c : m.cabinets) w.solid.insert(w.solid.end(), c.shape.sides.begin(), c.shape.sides.end());
+  w.solid = map::static_segments(m);  // walls and cabinets; a grid map's outline
   if (door_closed)
     for (const auto& d : m.doors) w.solid.insert(w.solid.end(), d.sides.begin(), d.sides.end());
   return w;
