@@ -395,12 +395,16 @@ double Localizer::see_through(const Pose2& pose, int n) const noexcept {
     const int wall = field_.first_wall_cell(origin, end);
     if (wall < 0) continue;
     // A shallow beam along a wall grazes that wall's raster before its end: not a crossing when
-    // the beam ends on the map near the same face it touched. Ending off the map, or on another
-    // face (the far side of a wall), is one.
+    // the beam ends on the map near the same face it touched, or within two field cells of the
+    // stop (a curve in a grid map is a staircase of short faces, and the beam grazes the step
+    // beside the one it ends on). Ending off the map, or on another face beyond that (the far
+    // side of a wall, at least a wall's thickness on), is one.
     const Vec2 tip = transform(pose, b);
     const int cell = field_.cell(tip.x, tip.y);
     const bool explained = cell >= 0 && field_.distance_mm(cell) <= agreement_mm;
-    if (explained && field_.nearest_segment(cell) == field_.nearest_segment(wall)) continue;
+    const Vec2 wall_centre = field_.cell_corner(wall) + Vec2{0.5 * field_.resolution(), 0.5 * field_.resolution()};
+    const bool beside_end = norm(wall_centre - end) <= 2.0 * field_.resolution();
+    if (explained && (beside_end || field_.nearest_segment(cell) == field_.nearest_segment(wall))) continue;
     ++crossing;
   }
   return checked > 0 ? static_cast<double>(crossing) / checked : 0.0;

@@ -20,12 +20,14 @@ std::vector<int> shuffled(std::vector<int> v, uint64_t seed) {
   return v;
 }
 
-// The 20-seed run of a hospital_full scenario, with every bar the challenge and issue 5 set.
-void check_full_hospital(const std::string& file) {
-  for (uint64_t seed = 1; seed <= 20; ++seed) {
-    const std::vector<int> order = shuffled({0, 1, 2, 3, 4, 5, 6}, seed);
+// Runs `file` for seeds 1..seeds, each with the cabinets `cabinets` in an order shuffled by the
+// seed (none: the scenario's own order), and checks every bar the challenge and issue 5 set.
+void check_hospital(const std::string& file, uint64_t seeds, const std::vector<int>& cabinets = {}) {
+  for (uint64_t seed = 1; seed <= seeds; ++seed) {
+    std::vector<int> order = cabinets.empty() ? std::vector<int>{} : shuffled(cabinets, seed);
     const referee::Report r = test::run_file(file, std::nullopt, {}, [&](scenario::Scenario& s) {
       s.seed = seed;
+      if (order.empty()) order = s.cabinets;
       s.cabinets = order;
     });
     std::ostringstream what;
@@ -55,26 +57,20 @@ void check_full_hospital(const std::string& file) {
 }  // namespace
 
 TEST_CASE("hospital: 20 seeds, all 7 cabinets in a shuffled order, boxes, actors, a door shutting on the route") {
-  check_full_hospital("hospital_full.yaml");
+  check_hospital("hospital_full.yaml", 20, {0, 1, 2, 3, 4, 5, 6});
 }
 
 // Issue 17: the same hospital converted to a map_server grid (0.025 m) and its side file.
 TEST_CASE("hospital on the grid map: 20 seeds, all 7 cabinets in a shuffled order, boxes, actors, a door shutting") {
-  check_full_hospital("hospital_grid_full.yaml");
+  check_hospital("hospital_grid_full.yaml", 20, {0, 1, 2, 3, 4, 5, 6});
 }
 
 // The demo scenario on the grid map over a few seeds: a closed door to route round, one that
 // closes during the run, a box, a trolley and a person.
-TEST_CASE("hospital demo on the grid map: seeds 1 to 5") {
-  for (uint64_t seed = 1; seed <= 5; ++seed) {
-    const referee::Report r =
-        test::run_file("hospital_grid_demo.yaml", std::nullopt, {}, [&](scenario::Scenario& s) { s.seed = seed; });
-    INFO("seed " << seed);
-    CHECK(r.success);
-    CHECK(r.collisions == 0);
-    CHECK(r.min_clearance_m >= 0.05);
-    CHECK(r.localization.convergence_time_s <= 5.0);
-    CHECK(r.localization.rmse_m <= 0.03);
-    CHECK(r.localization.rmse_heading_rad <= kPi / 180.0);
-  }
+TEST_CASE("hospital demo on the grid map: seeds 1 to 5") { check_hospital("hospital_grid_demo.yaml", 5); }
+
+// The hand-drawn grid world: curved walls, a pillar and clutter in the image, a box and a person
+// besides, all 5 cabinets in a shuffled order.
+TEST_CASE("hospital mission on the hand-drawn clinic grid map: 10 seeds") {
+  check_hospital("clinic_grid.yaml", 10, {0, 1, 2, 3, 4});
 }
