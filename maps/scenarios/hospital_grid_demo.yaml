@@ -1,3 +1,5 @@
+# hospital_demo.yaml on the hospital converted to a map_server grid (issue 17):
+#   picopilot map convert maps/hospital.json maps/hospital_grid.yaml   (0.025 m)
 # Hospital demo: three cabinets; the L2 door (1) is closed from the start, so cabinet 3 is reached
 # through L1 and the L1-L2 door (2); the south door of R2 (6) closes at 60 s, so cabinet 6 is
 # reached through its north door (8). A box stands in the hallway, a trolley (actor) rolls across R2

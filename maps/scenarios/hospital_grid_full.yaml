@@ -1,3 +1,5 @@
+# hospital_full.yaml on the hospital converted to a map_server grid (issue 17):
+#   picopilot map convert maps/hospital.json maps/hospital_grid.yaml   (0.025 m)
 # The hospital challenge at full difficulty: all 7 cabinets, 3 unknown boxes, 2 moving objects
 # shuttling across the hallway and room R2, and R2's south door (6), the short way from the
 # hallway to cabinet 6, shutting in front of the robot the first time it comes within 1.2 m of it.

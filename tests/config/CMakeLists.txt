@@ -21,7 +21,7 @@ picopilot_cli_test(help_subcommand 0 "Usage: picopilot demo.*--duration S.*--loc
                    ARGS help demo)
 picopilot_cli_test(demo_help 0 "Usage: picopilot demo.*--no-realtime" ARGS demo --help)
 picopilot_cli_test(unknown_option 2 "picopilot hospital: unknown option '--frobnicate'" ARGS --frobnicate)
-picopilot_cli_test(unknown_subcommand 2 "unknown subcommand 'fly' \\(subcommands: bench, controller, demo, drive, escape, gen, hospital, ros-sim, run, safety, sim\\)" ARGS fly)
+picopilot_cli_test(unknown_subcommand 2 "unknown subcommand 'fly' \\(subcommands: bench, controller, demo, drive, escape, gen, hospital, map, ros-sim, run, safety, sim\\)" ARGS fly)
 picopilot_cli_test(missing_value 2 "option --duration needs a value" ARGS demo --duration)
 picopilot_cli_test(bad_bus 2 "--bus must be embedded or external, got 'shared'" ARGS --bus shared)
 picopilot_cli_test(bad_duration 2 "--duration must be a number in \\[0, 1e\\+07\\], got 'long'"
@@ -53,6 +53,21 @@ picopilot_cli_test(ros_record 2 "--record, --video and --view draw the simulator
 picopilot_cli_test(ros_bad_robot 2 "picopilot escape: nope.yaml: cannot read the file" ARGS escape --base ros --robot nope.yaml)
 picopilot_cli_test(robot_without_ros 2 "--robot needs --base ros" ARGS escape --robot config/robots/pico.yaml)
 picopilot_cli_test(ros_sim_help 0 "Usage: picopilot ros-sim.*/pico/laser.*--report F.*--robot F" ARGS ros-sim --help)
+# Grid maps (issue 17): convert the hospital and read it back, draw it, and the command's refusals.
+picopilot_cli_test(map_convert 0 "hospital.json: 288 x 436 cells of 0.025 m, 102 outline segments, 7 cabinets, 10 doors, a start area.*hospital_grid.yaml.*hospital_grid.pgm.*hospital_grid.side.yaml"
+                   ARGS map convert maps/hospital.json ${CMAKE_CURRENT_BINARY_DIR}/hospital_grid.yaml)
+picopilot_cli_test(map_convert_coarse 0 "hospital.json: 73 x 110 cells of 0.1 m, 102 outline segments"
+                   ARGS map convert maps/hospital.json ${CMAKE_CURRENT_BINARY_DIR}/hospital_coarse.yaml --resolution 0.1)
+picopilot_cli_test(map_show_grid 0 "hospital_grid.png" ARGS map show maps/hospital_grid.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/hospital_grid.png --side maps/hospital_grid.side.yaml)
+picopilot_cli_test(map_show_json 0 "hospital.png" ARGS map show maps/hospital.json ${CMAKE_CURRENT_BINARY_DIR}/hospital.png)
+picopilot_cli_test(map_show_bad_side 2 "picopilot map show: nope.side.yaml: cannot open the side file"
+                   ARGS map show maps/hospital_grid.yaml ${CMAKE_CURRENT_BINARY_DIR}/x.png --side nope.side.yaml)
+picopilot_cli_test(map_convert_grid 2 "maps/hospital_grid.yaml is a grid map already"
+                   ARGS map convert maps/hospital_grid.yaml ${CMAKE_CURRENT_BINARY_DIR}/again.yaml)
+picopilot_cli_test(map_convert_bad_resolution 2 "--resolution must be a number in \\[0.001, 1\\], got '0'"
+                   ARGS map convert maps/hospital.json ${CMAKE_CURRENT_BINARY_DIR}/zero.yaml --resolution 0)
+picopilot_cli_test(map_usage 2 "expected 'convert IN OUT' or 'show MAP OUT.png'" ARGS map draw maps/hospital.json)
 # Bad input (issue 15): each is refused with exit 2 and names the file, key or option, before any
 # bus starts (the loaders' own sweep is tests/bad_input). The bad files are in tests/bad_input/files.
 set(good_scenario maps/scenarios/drive_open.yaml)
