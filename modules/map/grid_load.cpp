@@ -3,39 +3,31 @@
 // order, an image with no known cell, a map beyond the extent every raster is sized for.
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "core/input_file.hpp"
 #include "map/grid_map.hpp"
+#include "map/yaml_fields.hpp"
 
 namespace pp::map {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::fmt;
+using detail::YamlFailure;
 
 // More cells than this is not a building floor at any sensible resolution (8000 x 8000 cells is
 // 200 m at 0.025 m), and would cost every raster built from it gigabytes.
 constexpr double kMaxCells = 64e6;
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-struct Failure {
-  std::string message;
-};
 
 class GridParser {
  public:
   explicit GridParser(std::string path) : path_(std::move(path)) {}
 
   OccupancyGrid run(const YAML::Node& root) {
-    if (!root.IsMap()) throw Failure{path_ + ": a map_server map must be a YAML mapping (image, resolution, origin, ...)"};
+    if (!root.IsMap()) throw YamlFailure{path_ + ": a map_server map must be a YAML mapping (image, resolution, origin, ...)"};
     for (const auto& kv : root) {
       const std::string k = kv.first.as<std::string>();
       if (k != "image" && k != "resolution" && k != "origin" && k != "occupied_thresh" && k != "free_thresh" &&
@@ -87,25 +79,13 @@ class GridParser {
 
  private:
   [[noreturn]] void fail(const std::string& key, const std::string& message) const {
-    throw Failure{path_ + ": key '" + key + "': " + message};
+    detail::yaml_fail(path_, key, message);
   }
   std::string scalar(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar()) fail(key, "must be a single value");
     return n.Scalar();
   }
-  double as_number(const YAML::Node& n, const std::string& key) const {
-    const std::string s = scalar(n, key);
-    std::size_t used = 0;
-    double d = 0.0;
-    try {
-      d = std::stod(s, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != s.size() || s.empty()) fail(key, "must be a number, not '" + s + "'");
-    if (!std::isfinite(d)) fail(key, "must be finite, not " + s);
-    return d;
-  }
+  double as_number(const YAML::Node& n, const std::string& key) const { return detail::yaml_number(n, path_, key); }
   double number(const YAML::Node& root, const std::string& key) const {
     if (!root[key]) fail(key, "missing");
     return as_number(root[key], key);
@@ -173,7 +153,7 @@ Result<Map> load_grid_map(const std::string& yaml_path, const std::string& side_
   map.source = yaml_path;
   try {
     map.grid = GridParser(yaml_path).run(YAML::LoadFile(yaml_path));
-  } catch (const Failure& f) {
+  } catch (const YamlFailure& f) {
     return Error{f.message};
   } catch (const YAML::Exception& e) {
     return Error{yaml_path + ": not valid YAML: " + e.what()};

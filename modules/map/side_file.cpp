@@ -2,25 +2,18 @@
 // where its front is, where the doors and the start area are), checked against the image so that a
 // cabinet that is not drawn, a door drawn as wall or a start area off the map is refused at load.
 #include <cmath>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "core/input_file.hpp"
 #include "map/grid_map.hpp"
+#include "map/yaml_fields.hpp"
 
 namespace pp::map {
 namespace {
 
-struct Failure {
-  std::string message;
-};
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using detail::fmt;
+using detail::YamlFailure;
 
 std::string at(Vec2 p) { return "(" + fmt(p.x) + ", " + fmt(p.y) + ")"; }
 
@@ -36,7 +29,7 @@ class SideParser {
 
   void run(const YAML::Node& root) {
     if (root.IsNull()) return;  // an empty side file: no cabinets, doors or start area
-    if (!root.IsMap()) throw Failure{path_ + ": a side file must be a YAML mapping (cabinets, doors, start_area)"};
+    if (!root.IsMap()) throw YamlFailure{path_ + ": a side file must be a YAML mapping (cabinets, doors, start_area)"};
     for (const auto& kv : root) {
       const std::string k = kv.first.as<std::string>();
       if (k != "cabinets" && k != "doors" && k != "start_area")
@@ -79,7 +72,7 @@ class SideParser {
 
  private:
   [[noreturn]] void fail(const std::string& key, const std::string& message) const {
-    throw Failure{path_ + ": key '" + key + "': " + message};
+    detail::yaml_fail(path_, key, message);
   }
 
   YAML::Node corners_of(const YAML::Node& n, const std::string& key) const {
@@ -89,18 +82,7 @@ class SideParser {
     return n["corners"];
   }
 
-  double number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(key, "must be a number");
-    std::size_t used = 0;
-    double d = 0.0;
-    try {
-      d = std::stod(n.Scalar(), &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != n.Scalar().size() || !std::isfinite(d)) fail(key, "must be a finite number, not '" + n.Scalar() + "'");
-    return d;
-  }
+  double number(const YAML::Node& n, const std::string& key) const { return detail::yaml_number(n, path_, key); }
 
   // Corners on the map (inside the image), at least 3, no side of zero length, non-zero area.
   Polygon polygon(const YAML::Node& n, const std::string& key) const {
@@ -138,7 +120,7 @@ Result<bool> apply_side_file(Map& map, const std::string& side_path) {
   if (auto bad = check_input_file(side_path, "the side file")) return *bad;
   try {
     SideParser(side_path, map).run(YAML::LoadFile(side_path));
-  } catch (const Failure& f) {
+  } catch (const YamlFailure& f) {
     return Error{f.message};
   } catch (const YAML::BadFile&) {
     return Error{side_path + ": cannot open the side file"};
