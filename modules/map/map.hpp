@@ -80,8 +80,14 @@ bool in_visit_square(const Cabinet& cabinet, Vec2 p);
 std::vector<Vec2> visit_square(const Cabinet& cabinet);
 
 // Every segment that is solid in the static map: walls and cabinet sides (doors excluded); for a
-// grid map the outline of its occupied cells, cabinets included.
-std::vector<Segment> static_segments(const Map& map);
+// grid map the outline of its occupied cells, cabinets included. Inline: the simulator uses map.hpp
+// as a data contract without linking the loaders.
+inline std::vector<Segment> static_segments(const Map& map) {
+  std::vector<Segment> out = map.walls;
+  if (map.grid) return out;  // the cabinets are occupied cells, already in the outline
+  for (const Cabinet& c : map.cabinets) out.insert(out.end(), c.shape.sides.begin(), c.shape.sides.end());
+  return out;
+}
 // Door outlines as segments (solid only while the door is closed).
 std::vector<Segment> door_segments(const Map& map, int door_index);
 

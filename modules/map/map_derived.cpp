@@ -64,13 +64,6 @@ std::vector<Vec2> visit_square(const Cabinet& cabinet) {
   return {front.a, front.b, front.b + out, front.a + out};
 }
 
-std::vector<Segment> static_segments(const Map& map) {
-  std::vector<Segment> out = map.walls;
-  if (map.grid) return out;  // the cabinets are occupied cells, already in the outline
-  for (const Cabinet& c : map.cabinets) out.insert(out.end(), c.shape.sides.begin(), c.shape.sides.end());
-  return out;
-}
-
 std::vector<Segment> door_segments(const Map& map, int door_index) {
   if (door_index < 0 || door_index >= static_cast<int>(map.doors.size())) return {};
   return map.doors[static_cast<std::size_t>(door_index)].sides;
