@@ -155,7 +155,7 @@ TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
   SECTION("not a mapping") { CHECK(error_of("- 1\n- 2\n") == "x.yaml: a scenario must be a mapping of keys, not a list"); }
   SECTION("unknown key") {
     CHECK(error_of(std::string(kExample) + "colour: red\n") ==
-          "x.yaml: key 'colour': unknown key (allowed: map, mission, cabinets, start, finish_line, time_limit_s, "
+          "x.yaml: key 'colour': unknown key (allowed: map, map_side, mission, cabinets, start, finish_line, time_limit_s, "
           "seed, boxes, actors, people, doors, faults)");
   }
   SECTION("missing map") {
