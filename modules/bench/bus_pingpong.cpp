@@ -36,6 +36,26 @@ constexpr rt::Nanos kGiveUp = 3 * rt::kNanosPerSecond;  // no echo (or ping) thi
 constexpr const char* kPing = "bench/ping";
 constexpr const char* kPong = "bench/pong";
 
+// One end of the iceoryx ping-pong: it publishes on one topic and listens on the other (no
+// history, a short queue), the same on the measuring side and in the peer.
+struct IceoryxEnd {
+  IceoryxEnd(const char* out_topic, const char* in_topic)
+      : out(rt::service_for(out_topic), publisher_options()), in(rt::service_for(in_topic), subscriber_options()) {}
+  static iox::popo::PublisherOptions publisher_options() {
+    iox::popo::PublisherOptions po;
+    po.historyCapacity = 0;
+    return po;
+  }
+  static iox::popo::SubscriberOptions subscriber_options() {
+    iox::popo::SubscriberOptions so;
+    so.queueCapacity = 4;
+    so.historyRequest = 0;
+    return so;
+  }
+  iox::popo::UntypedPublisher out;
+  iox::popo::UntypedSubscriber in;
+};
+
 enum class Mode { busy, blocking };
 
 // Calls done() (true when the message is in) until it holds or kGiveUp passed: busy, it spins
@@ -181,13 +201,9 @@ struct Measured {
 
 Measured pingpong_iceoryx(rt::Bus& bus, Mode mode, std::size_t n, const BusOptions& o) {
   Measured m;
-  iox::popo::PublisherOptions po;
-  po.historyCapacity = 0;
-  iox::popo::UntypedPublisher ping(rt::service_for(kPing), po);
-  iox::popo::SubscriberOptions so;
-  so.queueCapacity = 4;
-  so.historyRequest = 0;
-  iox::popo::UntypedSubscriber pong(rt::service_for(kPong), so);
+  IceoryxEnd end(kPing, kPong);
+  iox::popo::UntypedPublisher& ping = end.out;
+  iox::popo::UntypedSubscriber& pong = end.in;
   const pid_t peer = spawn_peer({own_executable(), "bench-peer", "iceoryx", mode == Mode::busy ? "busy" : "blocking",
                                  std::to_string(kBytes), std::to_string(n + kWarmup)});
   if (peer < 0) {
@@ -312,13 +328,9 @@ int peer_iceoryx(Mode mode, std::size_t bytes, std::size_t count) {
     std::fprintf(stderr, "picopilot bench-peer: %s\n", bus.error().c_str());
     return 3;
   }
-  iox::popo::PublisherOptions po;
-  po.historyCapacity = 0;
-  iox::popo::UntypedPublisher pong(rt::service_for(kPong), po);
-  iox::popo::SubscriberOptions so;
-  so.queueCapacity = 4;
-  so.historyRequest = 0;
-  iox::popo::UntypedSubscriber ping(rt::service_for(kPing), so);
+  IceoryxEnd end(kPong, kPing);
+  iox::popo::UntypedPublisher& pong = end.out;
+  iox::popo::UntypedSubscriber& ping = end.in;
   rt::WaitSet ws;
   (void)ws.attachEvent(ping, iox::popo::SubscriberEvent::DATA_RECEIVED);
   int status = 0;
