@@ -86,6 +86,12 @@ class RealtimeExecutor final : public Executor {
   std::atomic<std::size_t> warnings_{0};
   std::mutex mutex_;
   std::condition_variable stopped_;
+  // The start gate: every thread sets itself up (its WaitSet is a request to RouDi, slow under
+  // load), then waits; the first release is fixed only when all are ready, so no task's first
+  // cycle is late for its own start-up.
+  std::condition_variable start_;
+  std::size_t ready_ = 0;
+  bool released_ = false;
   Nanos t0_ = 0;
 };
 

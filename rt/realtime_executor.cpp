@@ -4,7 +4,7 @@
 // names every cause (degraded mode). Memory is prepared as a real-time process does at start-up
 // (as cactus-rt does): locked (mlockall), never given back to the system by malloc (no trimming,
 // no mmap'd chunks, so a free and a later malloc in a loop never page-fault), with a heap reserve
-// faulted in once.
+// faulted in once. The first release is fixed once every thread has set itself up.
 #include <malloc.h>
 #include <pthread.h>
 #include <sched.h>
@@ -27,7 +27,7 @@ namespace pp::rt {
 namespace {
 constexpr Nanos kStopSlice = 100 * kNanosPerMilli;  // longest sleep between stop checks
 constexpr Nanos kSimPoll = 1 * kNanosPerMilli;      // WaitSet poll (real time) on a SimClock
-constexpr Nanos kStartDelay = 10 * kNanosPerMilli;  // first release after run(), real clock
+constexpr Nanos kStartDelay = 10 * kNanosPerMilli;  // first release after the last thread is ready
 
 std::atomic<bool> g_memory_locked{false};
 // Faulted in once after mlockall and kept by malloc (no trimming): later allocations below it
@@ -150,7 +150,6 @@ void RealtimeExecutor::run() {
   const CpuDmaLatency dma(policy_.realtime && !policy_.simulate_no_permission ? policy_.cpu_dma_latency_us : -1);
   dma_held_.store(dma.held());
   if (!dma.error().empty()) log_info("real-time executor: %s; CPUs may use deep idle states", dma.error().c_str());
-  t0_ = clock_.now() + (clock_.simulated() ? 0 : kStartDelay);
   bool fifo = policy_.realtime;
   for (auto& w : workers_) {
     const TaskSpec& spec = w->task->spec();
@@ -195,6 +194,15 @@ void RealtimeExecutor::run() {
          "); running with SCHED_OTHER, reported as degraded. Run as root or grant CAP_SYS_NICE "
          "and CAP_IPC_LOCK (or raise the rtprio and memlock limits) for real-time threads.");
   }
+  const std::size_t started = static_cast<std::size_t>(
+      std::count_if(workers_.begin(), workers_.end(), [](const auto& w) { return w->started; }));
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    start_.wait(lock, [&] { return stop_.load() || ready_ == started; });
+    t0_ = clock_.now() + (clock_.simulated() ? 0 : kStartDelay);
+    released_ = true;
+  }
+  start_.notify_all();
   {
     std::unique_lock<std::mutex> lock(mutex_);
     stopped_.wait(lock, [&] { return stop_.load(); });
@@ -216,6 +224,7 @@ void RealtimeExecutor::request_stop() noexcept {
     }
   }
   stopped_.notify_all();
+  start_.notify_all();
 }
 
 bool RealtimeExecutor::sleep_to(Nanos t) noexcept {
@@ -234,8 +243,6 @@ void RealtimeExecutor::thread_main(Worker& w) noexcept {
   std::snprintf(name, sizeof name, "%s", spec.name.c_str());
   pthread_setname_np(pthread_self(), name);
 
-  CycleTimer timer(spec.period, spec.deadline, spec.period_is_fallback);
-  timer.start(t0_);
   std::unique_ptr<WaitSet> waitset;
   if (!task.triggers().empty()) {
     waitset = std::make_unique<WaitSet>();
@@ -247,6 +254,14 @@ void RealtimeExecutor::thread_main(Worker& w) noexcept {
     std::lock_guard<std::mutex> lock(mutex_);
     w.waitset.store(waitset.get());
     if (stop_.load()) waitset->markForDestruction();
+  }
+  CycleTimer timer(spec.period, spec.deadline, spec.period_is_fallback);
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ++ready_;
+    start_.notify_all();
+    start_.wait(lock, [&] { return released_ || stop_.load(); });
+    timer.start(t0_);
   }
 
   while (!stop_.load(std::memory_order_relaxed)) {

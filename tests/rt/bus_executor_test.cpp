@@ -134,6 +134,49 @@ TEST_CASE("realtime executor: a triggered thread is woken by its WaitSet", "[rea
   CHECK(sub.missed() == 0);
 }
 
+// A trigger whose attachment takes 150 ms, as a WaitSet's request to RouDi can under load.
+struct SlowToAttach final : rt::SubscriberBase {
+  SlowToAttach() noexcept : SubscriberBase("test/slow") {}
+  bool has_data() const noexcept override { return false; }
+  bool subscribed() const noexcept override { return true; }
+  bool attach(rt::WaitSet&) noexcept override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    return true;
+  }
+};
+
+TEST_CASE("realtime executor: the first release comes after every thread has set itself up",
+          "[realtime_executor][bus]") {
+  test_bus();  // a WaitSet needs the runtime
+  rt::RtPolicy policy;
+  policy.realtime = false;
+  rt::RealtimeExecutor ex(policy);
+  SlowToAttach slow_trigger;
+  // Before the gate, the first release was 10 ms after run(): the slow task started 140 ms late
+  // (a deadline miss and skipped releases), and its periodic sibling ran before it was ready.
+  rt::FunctionTask slow({"slow", ms(50), ms(40), 20}, [](Nanos) {});
+  slow.wake_on(slow_trigger);
+  std::atomic<Nanos> sibling_first{0};
+  rt::FunctionTask sibling({"sibling", ms(50), ms(40), 10}, [&](Nanos now) {
+    Nanos none = 0;
+    sibling_first.compare_exchange_strong(none, now);
+  });
+  ex.add(slow);
+  ex.add(sibling);
+  const Nanos started = rt::monotonic_clock().now();
+  std::thread runner([&] { ex.run(); });
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (slow.stats().timer_cycles.load() < 3) {
+    REQUIRE(std::chrono::steady_clock::now() < until);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ex.request_stop();
+  runner.join();
+  CHECK(sibling_first.load() - started >= ms(150));
+  CHECK(slow.stats().deadline_misses.load() == 0);
+  CHECK(slow.stats().skipped_cycles.load() == 0);
+}
+
 TEST_CASE("health: the publisher sends every task's ThreadHealth each period", "[health][bus]") {
   rt::SimClock clock(0);
   rt::LockstepExecutor ex(clock);
