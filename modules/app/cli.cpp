@@ -10,6 +10,10 @@
 
 namespace pp::app {
 
+// Parses words[first..] as `command`'s options and positionals and runs it (a friend of Args).
+int parse_and_run(const Command& command, const std::vector<std::string>& words, std::size_t first,
+                  const std::string& usage_name);
+
 namespace {
 // Function-local so registration from other files' static initializers finds it constructed.
 std::vector<Command>& registry() {
@@ -64,11 +68,14 @@ void print_general_help() {
   print_options(common_options());
   std::printf(
       "\nExit status: 0 success, 1 failure while running (for example the bus could not start),\n"
-      "2 bad command line or configuration.\n");
+      "2 bad command line or configuration.\n"
+      "\nThe latency benchmarks are a program of their own, picopilot-bench, built beside picopilot in\n"
+      "the build tree (picopilot-bench --help).\n");
 }
 
-void print_command_help(const Command& c) {
-  std::printf("Usage: picopilot %s [OPTIONS]%s%s\n\n%s\n", c.name.c_str(),
+// usage_name: "picopilot run" for a subcommand, "picopilot-bench" for a single-command program.
+void print_command_help(const Command& c, const std::string& usage_name) {
+  std::printf("Usage: %s [OPTIONS]%s%s\n\n%s\n", usage_name.c_str(),
               c.positionals.empty() ? "" : " ", c.positionals.c_str(), c.summary.c_str());
   if (!c.description.empty()) std::printf("\n%s\n", c.description.c_str());
   std::printf("\nOptions:\n");
@@ -76,11 +83,12 @@ void print_command_help(const Command& c) {
   print_options(common_options());
 }
 
-int usage_error(const std::string& context, const std::string& message) {
-  std::fprintf(stderr, "picopilot%s: %s (see picopilot%s --help)\n", context.c_str(),
-               message.c_str(), context.c_str());
+int usage_error(const std::string& usage_name, const std::string& message) {
+  std::fprintf(stderr, "%s: %s (see %s --help)\n", usage_name.c_str(), message.c_str(), usage_name.c_str());
   return kExitUsage;
 }
+
+std::string subcommand_usage(const Command& c) { return "picopilot " + c.name; }
 
 const OptionSpec* find_option(const Command& c, const std::string& name) {
   for (const OptionSpec& o : c.options) {
@@ -158,8 +166,8 @@ int run_cli(int argc, char** argv) {
       return kExitOk;
     }
     const Command* c = find_command(words[1]);
-    if (c == nullptr) return usage_error("", "unknown subcommand '" + words[1] + "'");
-    print_command_help(*c);
+    if (c == nullptr) return usage_error("picopilot", "unknown subcommand '" + words[1] + "'");
+    print_command_help(*c, subcommand_usage(*c));
     return kExitOk;
   }
   if (!words.empty() && (words[0] == "--help" || words[0] == "-h")) {
@@ -174,25 +182,37 @@ int run_cli(int argc, char** argv) {
     if (command == nullptr) {
       std::string known;
       for (const Command* c : sorted_commands()) known += (known.empty() ? "" : ", ") + c->name;
-      return usage_error("", "unknown subcommand '" + words[0] + "' (subcommands: " + known + ")");
+      return usage_error("picopilot", "unknown subcommand '" + words[0] + "' (subcommands: " + known + ")");
     }
     i = 1;
   } else {
     command = default_command();
-    if (command == nullptr) return usage_error("", "no default subcommand is registered");
+    if (command == nullptr) return usage_error("picopilot", "no default subcommand is registered");
   }
+  return parse_and_run(*command, words, i, subcommand_usage(*command));
+}
 
-  const std::string context = " " + command->name;
+int run_single(const Command& command, int argc, char** argv) {
+  const std::vector<std::string> words(argv + 1, argv + argc);
+  if (!words.empty() && words[0] == "--version") {
+    std::printf("%s\n", rt::version_line().c_str());
+    return kExitOk;
+  }
+  return parse_and_run(command, words, 0, command.name);
+}
+
+int parse_and_run(const Command& command, const std::vector<std::string>& words, std::size_t first,
+                  const std::string& usage_name) {
   Args args;
-  args.command_ = command->name;
-  for (; i < words.size(); ++i) {
+  args.command_ = command.name;
+  for (std::size_t i = first; i < words.size(); ++i) {
     const std::string& w = words[i];
     if (w == "-h" || w == "--help") {
-      print_command_help(*command);
+      print_command_help(command, usage_name);
       return kExitOk;
     }
     if (w.rfind("-", 0) != 0) {
-      if (command->positionals.empty()) return usage_error(context, "unexpected argument '" + w + "'");
+      if (command.positionals.empty()) return usage_error(usage_name, "unexpected argument '" + w + "'");
       args.positionals_.push_back(w);
       continue;
     }
@@ -203,30 +223,30 @@ int run_cli(int argc, char** argv) {
       value = w.substr(eq + 1);
       has_value = true;
     }
-    const OptionSpec* spec = find_option(*command, name);
-    if (spec == nullptr) return usage_error(context, "unknown option '" + name + "'");
+    const OptionSpec* spec = find_option(command, name);
+    if (spec == nullptr) return usage_error(usage_name, "unknown option '" + name + "'");
     if (spec->value.empty()) {
-      if (has_value) return usage_error(context, "option " + name + " takes no value");
+      if (has_value) return usage_error(usage_name, "option " + name + " takes no value");
     } else if (!has_value) {
       if (i + 1 >= words.size()) {
-        return usage_error(context, "option " + name + " needs a value (" + spec->value + ")");
+        return usage_error(usage_name, "option " + name + " needs a value (" + spec->value + ")");
       }
       value = words[++i];
     }
     // A path option given as "--config=" (or "") would read or write "", whose message names nothing.
     if (value.empty() && (spec->value == "FILE" || spec->value == "F" || spec->value == "DIR")) {
-      return usage_error(context, "option " + name + " needs a " + (spec->value == "DIR" ? "folder" : "file") +
+      return usage_error(usage_name, "option " + name + " needs a " + (spec->value == "DIR" ? "folder" : "file") +
                                       " name (" + spec->value + "), got an empty value");
     }
     if (!spec->choices.empty() &&
         std::find(spec->choices.begin(), spec->choices.end(), value) == spec->choices.end()) {
       std::string allowed;
-      for (const auto& c : spec->choices) allowed += (allowed.empty() ? "" : " or ") + c;
-      return usage_error(context, name + " must be " + allowed + ", got '" + value + "'");
+      for (const auto& choice : spec->choices) allowed += (allowed.empty() ? "" : " or ") + choice;
+      return usage_error(usage_name, name + " must be " + allowed + ", got '" + value + "'");
     }
     args.given_.emplace_back(name, value);
   }
-  return command->run(args);
+  return command.run(args);
 }
 
 }  // namespace pp::app

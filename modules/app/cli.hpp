@@ -27,6 +27,8 @@ struct OptionSpec {
   std::vector<std::string> choices;  // if not empty, the value must be one of these
 };
 
+struct Command;
+
 class Args {
  public:
   const std::string& command() const { return command_; }
@@ -38,7 +40,8 @@ class Args {
   const std::vector<std::string>& positionals() const { return positionals_; }
 
  private:
-  friend int run_cli(int argc, char** argv);
+  friend int parse_and_run(const Command& command, const std::vector<std::string>& words, std::size_t first,
+                           const std::string& usage_name);
   std::string command_;
   std::vector<std::pair<std::string, std::string>> given_;  // name, value ("" for flags)
   std::vector<std::string> positionals_;
@@ -60,5 +63,8 @@ bool register_command(Command command);
 const std::vector<OptionSpec>& common_options();
 // Parses the command line, prints help or errors, runs the subcommand; returns the exit status.
 int run_cli(int argc, char** argv);
+// A program that is one command (picopilot-bench): argv[1..] are `command`'s options and
+// positionals (its name is the program's, in its help and errors); --version as in run_cli.
+int run_single(const Command& command, int argc, char** argv);
 
 }  // namespace pp::app

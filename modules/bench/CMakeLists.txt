@@ -1,7 +1,8 @@
-# bench: the latency and compute-time benchmarks behind `picopilot bench` and perf/. Unlike the
+# bench: the latency and compute-time benchmarks behind picopilot-bench and perf/. Unlike the
 # other modules it runs threads and the bus (it measures them); it reports and never fails.
 # The localization and control cycles reuse those modules' test worlds (tests/localization,
-# tests/control), as their benchmarks always did.
+# tests/control), as their benchmarks always did: so picopilot-bench is a tool of the build tree,
+# never installed, and the shipped picopilot links none of this.
 add_library(picopilot_bench STATIC
   bus_cases.cpp
   bus_latency.cpp
@@ -26,3 +27,7 @@ target_include_directories(picopilot_bench PRIVATE ${OpenCV_INCLUDE_DIRS}
 target_link_libraries(picopilot_bench
   PUBLIC picopilot_rt picopilot_system nlohmann_json::nlohmann_json
   PRIVATE ${OpenCV_LIBS})
+
+add_executable(picopilot-bench bench_main.cpp)
+target_link_libraries(picopilot-bench PRIVATE picopilot_bench picopilot_cli picopilot_app_config)
+set_target_properties(picopilot-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -35,7 +35,7 @@ struct BusCase {
 const std::vector<BusCase>& bus_cases();
 
 // The pools the cases need beyond rt::bus_mempools(), for the benchmark's own embedded RouDi only
-// (rt::Bus::start's extra_pools): about 33 MB of shared memory while `picopilot bench bus` runs.
+// (rt::Bus::start's extra_pools): about 33 MB of shared memory while `picopilot-bench bus` runs.
 const std::vector<rt::MemPool>& bench_mempools();
 
 // Runs one case for the three transports, busy then blocking (samples: messages; 0: the case's

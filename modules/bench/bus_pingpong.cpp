@@ -140,7 +140,7 @@ void stamp(uint8_t* payload, uint64_t seq) noexcept {
 std::string own_executable() {
   std::error_code ec;
   const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("picopilot") : p.string();
+  return ec ? std::string("picopilot-bench") : p.string();
 }
 
 pid_t spawn_peer(const std::vector<std::string>& argv) {
@@ -204,10 +204,10 @@ Measured pingpong_iceoryx(rt::Bus& bus, Mode mode, std::size_t n, const BusOptio
   IceoryxEnd end(kPing, kPong);
   iox::popo::UntypedPublisher& ping = end.out;
   iox::popo::UntypedSubscriber& pong = end.in;
-  const pid_t peer = spawn_peer({own_executable(), "bench-peer", "iceoryx", mode == Mode::busy ? "busy" : "blocking",
+  const pid_t peer = spawn_peer({own_executable(), "peer", "iceoryx", mode == Mode::busy ? "busy" : "blocking",
                                  std::to_string(kBytes), std::to_string(n + kWarmup)});
   if (peer < 0) {
-    m.error = "iceoryx ping-pong: could not start picopilot bench-peer";
+    m.error = "iceoryx ping-pong: could not start picopilot-bench peer";
     return m;
   }
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
@@ -257,12 +257,12 @@ Measured pingpong_uds(Mode mode, std::size_t n, const BusOptions& o) {
   fcntl(sv[0], F_SETFD, FD_CLOEXEC);  // the peer keeps only its end
   timeval tv{0, 100'000};
   setsockopt(sv[0], SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  const pid_t peer = spawn_peer({own_executable(), "bench-peer", "uds", mode == Mode::busy ? "busy" : "blocking",
+  const pid_t peer = spawn_peer({own_executable(), "peer", "uds", mode == Mode::busy ? "busy" : "blocking",
                                  std::to_string(kBytes), std::to_string(n + kWarmup), std::to_string(sv[1])});
   close(sv[1]);
   if (peer < 0) {
     close(sv[0]);
-    m.error = "uds ping-pong: could not start picopilot bench-peer";
+    m.error = "uds ping-pong: could not start picopilot-bench peer";
     return m;
   }
   std::vector<uint8_t> out(kBytes, 0x5a), in(kBytes);
@@ -299,7 +299,7 @@ Measured pingpong_mqueue(Mode mode, std::size_t n, const BusOptions& o) {
       return m;
     }
   }
-  const pid_t peer = spawn_peer({own_executable(), "bench-peer", "mqueue", mode == Mode::busy ? "busy" : "blocking",
+  const pid_t peer = spawn_peer({own_executable(), "peer", "mqueue", mode == Mode::busy ? "busy" : "blocking",
                                  std::to_string(kBytes), std::to_string(n + kWarmup), names[0], names[1]});
   if (peer >= 0) {
     std::vector<uint8_t> out(kBytes, 0x5a), in(kBytes + piece);
@@ -312,7 +312,7 @@ Measured pingpong_mqueue(Mode mode, std::size_t n, const BusOptions& o) {
     });
     m.peer_status = reap(peer);
   } else {
-    m.error = "mqueue ping-pong: could not start picopilot bench-peer";
+    m.error = "mqueue ping-pong: could not start picopilot-bench peer";
   }
   for (int i = 0; i < 2; ++i) {
     mq_close(q[i]);
@@ -325,7 +325,7 @@ Measured pingpong_mqueue(Mode mode, std::size_t n, const BusOptions& o) {
 int peer_iceoryx(Mode mode, std::size_t bytes, std::size_t count) {
   auto bus = rt::Bus::start(rt::BusMode::external, "picopilot_bench_peer");
   if (!bus) {
-    std::fprintf(stderr, "picopilot bench-peer: %s\n", bus.error().c_str());
+    std::fprintf(stderr, "picopilot-bench peer: %s\n", bus.error().c_str());
     return 3;
   }
   IceoryxEnd end(kPong, kPing);

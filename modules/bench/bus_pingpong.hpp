@@ -1,5 +1,5 @@
-// Ping-pong between two processes: this one sends a 4 KB payload, a peer process (`picopilot
-// bench-peer`, started from this executable) sends it back, over iceoryx, a Unix domain socket
+// Ping-pong between two processes: this one sends a 4 KB payload, a peer process (`picopilot-bench
+// peer`, started from this executable) sends it back, over iceoryx, a Unix domain socket
 // (SOCK_STREAM) or a pair of POSIX message queues. With busy polling on both sides (no thread
 // wake-up in the path: what the transport itself costs) and with blocking receives beside it. One
 // way is half the round trip, measured on CLOCK_MONOTONIC from the stamp (after the payload was
@@ -22,7 +22,7 @@ namespace pp::bench {
 void run_pingpong(rt::Bus& bus, std::size_t round_trips, const BusOptions& options, const Progress& progress,
                   Section& s);
 
-// The peer's side (`picopilot bench-peer TRANSPORT MODE BYTES COUNT [ENDPOINTS...]`): echoes
+// The peer's side (`picopilot-bench peer TRANSPORT MODE BYTES COUNT [ENDPOINTS...]`): echoes
 // COUNT payloads, then exits 0; 3 exits without a payload for 3 s, 2 on bad arguments.
 int run_pingpong_peer(const std::vector<std::string>& args);
 

@@ -176,7 +176,7 @@ Section run_loop(const LoopOptions& o, const Progress& progress) {
   cs.summary = summarize_bins(cs.bins, ct_overflows, ct_min, ct_max, avg);
   s.info["cyclictest_overflows"] = ct_overflows;
   s.notes.push_back("cyclictest writes 0 to /dev/cpu_dma_latency while it runs; our executor holds it too "
-                    "(RtPolicy::cpu_dma_latency_us, 0 by default), and so does picopilot bench");
+                    "(RtPolicy::cpu_dma_latency_us, 0 by default), and so does picopilot-bench");
   if (ct_overflows != 0) {
     s.notes.push_back("cyclictest: " + std::to_string(ct_overflows) + " values above " +
                       std::to_string(c.histogram_max_us) + " us count as its max");

@@ -1,4 +1,4 @@
-// The four module benchmarks as one section of `picopilot bench`.
+// The four module benchmarks as one section of `picopilot-bench`.
 #include "bench/module_cycles.hpp"
 #include "bench/realtime.hpp"
 

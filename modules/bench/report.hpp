@@ -1,4 +1,4 @@
-// What `picopilot bench` and the perf/ executables print and write: a table per section, the
+// What `picopilot-bench` and the perf/ executables print and write: a table per section, the
 // JSON document, and one histogram plot (PNG, OpenCV) per section.
 #pragma once
 

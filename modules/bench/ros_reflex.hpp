@@ -1,4 +1,4 @@
-// The safety reflex over ROS for `picopilot bench e2e --base ros` (e2e_latency.hpp says what it
+// The safety reflex over ROS for `picopilot-bench e2e --base ros` (e2e_latency.hpp says what it
 // measures).
 #pragma once
 

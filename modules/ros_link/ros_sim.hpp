@@ -25,7 +25,7 @@ struct RosSimOptions {
   bool quiet = false;                      // no progress lines
   double progress_period_s = 5.0;
   double settle_s = 3.0;  // keeps running this long after the referee judged the mission done
-  // For picopilot bench e2e --base ros: writes, per scan, the time from its publication to the
+  // For picopilot-bench e2e --base ros: writes, per scan, the time from its publication to the
   // first base reference that arrived after it (microseconds, one per line) to this file.
   std::string latency_path;
 };

@@ -1,5 +1,5 @@
 // picopilot_bench_bus: one-way latency of a LaserScan over the iceoryx bus between two threads
-// (the measurement is bench::run_iceoryx in modules/bench, shared with `picopilot bench bus`,
+// (the measurement is bench::run_iceoryx in modules/bench, shared with `picopilot-bench bus`,
 // which also compares a Unix domain socket and a POSIX message queue). Reports
 // p50/p99/p99.9/max in microseconds (exact, from every sample) and writes JSON with --json.
 #include <cstdio>
@@ -25,7 +25,7 @@ void usage(FILE* out) {
                "Usage: picopilot_bench_bus [--samples N] [--rate HZ] [--copy] [--no-realtime]\n"
                "                           [--bus embedded|external] [--json FILE]\n"
                "One-way latency of a %zu-byte LaserScan over iceoryx between two threads.\n"
-               "(picopilot bench bus also runs a Unix domain socket and a POSIX message queue.)\n"
+               "(picopilot-bench bus also runs a Unix domain socket and a POSIX message queue.)\n"
                "  --samples N    messages to measure (default 5000)\n"
                "  --rate HZ      publishing rate (default 1000)\n"
                "  --copy         publish a copy instead of filling the loaned chunk in place\n"

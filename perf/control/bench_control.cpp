@@ -1,6 +1,6 @@
 // picopilot_bench_control: One local planner cycle in closed loop, and in a corridor 8 cm wider
 // than the body. Prints the table; the measurement is bench::run_control_cycle in modules/bench,
-// shared with `picopilot bench modules`. Reports, never fails.
+// shared with `picopilot-bench modules`. Reports, never fails.
 //   picopilot_bench_control [SAMPLES]
 #include <algorithm>
 #include <cstdio>

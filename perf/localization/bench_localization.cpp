@@ -1,6 +1,6 @@
 // picopilot_bench_localization: One localization update (1000-beam scan), converged and not, on a
 // test room and the hospital. Prints the table; the measurement is bench::run_localization_cycle in
-// modules/bench, shared with `picopilot bench modules`. Reports, never fails.
+// modules/bench, shared with `picopilot-bench modules`. Reports, never fails.
 //   picopilot_bench_localization [SAMPLES]
 #include <algorithm>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // picopilot_bench_planning: Cross-map global plans on the hospital map at 5 cm, costmap update and
 // marking. Prints the table; the measurement is bench::run_planning_cycle in modules/bench, shared
-// with `picopilot bench modules`. Reports, never fails.
+// with `picopilot-bench modules`. Reports, never fails.
 //   picopilot_bench_planning [SAMPLES]
 #include <algorithm>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // picopilot_bench_safety: The safety monitor's cycle with 1000-beam scans: step() and scan arrival
 // to gated command, four scenes. Prints the table; the measurement is bench::run_safety_cycle in
-// modules/bench, shared with `picopilot bench modules`. Reports, never fails.
+// modules/bench, shared with `picopilot-bench modules`. Reports, never fails.
 //   picopilot_bench_safety [SAMPLES]
 #include <algorithm>
 #include <cstdio>

@@ -1,9 +1,9 @@
-# Runs `picopilot bench bus loop --samples 200` and checks what it promises: exit status 0, the
+# Runs `picopilot-bench bus loop --samples 200` and checks what it promises: exit status 0, the
 # table with the ratios, a JSON document with the machine, every series' percentiles and the
 # ratios, and one PNG per section. Fails with the output when a promise is broken. --bus embedded:
 # the configuration (which this test is not about) is then not read.
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${PICOPILOT} bench bus loop --samples 200 --no-realtime --quiet --bus embedded
+execute_process(COMMAND ${PICOPILOT_BENCH} bus loop --samples 200 --no-realtime --quiet --bus embedded
                         --out ${OUT} --json ${OUT}/result.json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 280)
 set(all "stdout:\n${out}\nstderr:\n${err}")

@@ -22,7 +22,7 @@ picopilot_cli_test(help_subcommand 0 "Usage: picopilot demo.*--duration S.*--loc
                    ARGS help demo)
 picopilot_cli_test(demo_help 0 "Usage: picopilot demo.*--no-realtime" ARGS demo --help)
 picopilot_cli_test(unknown_option 2 "picopilot hospital: unknown option '--frobnicate'" ARGS --frobnicate)
-picopilot_cli_test(unknown_subcommand 2 "unknown subcommand 'fly' \\(subcommands: bench, bench-peer, controller, demo, drive, escape, gen, hospital, map, ros-sim, run, safety, sim\\)" ARGS fly)
+picopilot_cli_test(unknown_subcommand 2 "unknown subcommand 'fly' \\(subcommands: controller, demo, drive, escape, gen, hospital, map, ros-sim, run, safety, sim\\)" ARGS fly)
 picopilot_cli_test(missing_value 2 "option --duration needs a value" ARGS demo --duration)
 picopilot_cli_test(bad_bus 2 "--bus must be embedded or external, got 'shared'" ARGS --bus shared)
 picopilot_cli_test(bad_duration 2 "--duration must be a number in \\[0, 1e\\+07\\], got 'long'"

@@ -1,6 +1,7 @@
-// "picopilot bench [all|bus|loop|e2e|modules]": the latency benchmarks in one command. Prints a
-// table per section as it finishes, writes the JSON document and one histogram PNG per section.
-// The measuring code is the picopilot_bench library (modules/bench), shared with perf/.
+// picopilot-bench [all|bus|loop|e2e|modules]: the latency benchmarks, a program of their own so
+// the shipped picopilot carries none of their code. Prints a table per section as it finishes,
+// writes the JSON document and one histogram PNG per section. `picopilot-bench peer ...` is the
+// echoing process of the bus ping-pong, started by the benchmark itself.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,7 +26,7 @@ namespace pp::app {
 namespace {
 
 int usage(const std::string& message) {
-  std::fprintf(stderr, "picopilot bench: %s (see picopilot bench --help)\n", message.c_str());
+  std::fprintf(stderr, "picopilot-bench: %s (see picopilot-bench --help)\n", message.c_str());
   return kExitUsage;
 }
 
@@ -97,7 +98,7 @@ int run_bench(const Args& args) {
   }
 
   const nlohmann::json machine = bench::machine_info();
-  std::printf("picopilot bench: %s; %d CPUs, %s, %s, %s\n",
+  std::printf("picopilot-bench: %s; %d CPUs, %s, %s, %s\n",
               [&] {
                 std::string list;
                 for (const char* k : {"bus", "loop", "e2e", "modules"}) {
@@ -189,27 +190,27 @@ int run_bench(const Args& args) {
     if (png) {
       std::printf("plot: %s\n", png->c_str());
     } else {
-      std::fprintf(stderr, "picopilot bench: %s\n", png.error().c_str());
+      std::fprintf(stderr, "picopilot-bench: %s\n", png.error().c_str());
       status = kExitFailure;
     }
   }
   nlohmann::json doc = bench::to_json(sections, args.flag("--with-samples"));
-  doc["command"] = "picopilot bench";
+  doc["command"] = "picopilot-bench";
   std::error_code ec;
   const auto parent = std::filesystem::path(json_path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
   std::ofstream out(json_path);
   out << doc.dump(2) << "\n";
   if (!out) {
-    std::fprintf(stderr, "picopilot bench: cannot write %s\n", json_path.c_str());
+    std::fprintf(stderr, "picopilot-bench: cannot write %s\n", json_path.c_str());
     return kExitFailure;
   }
   std::printf("json: %s\n", json_path.c_str());
   return status;
 }
 
-const bool registered = register_command({
-    "bench",
+const Command kBench{
+    "picopilot-bench",
     "latency benchmarks: bus, 1 kHz loop, scan to command, module compute times",
     "Runs the named benchmarks (default all) and prints a table per benchmark: count, p50, p99,\n"
     "p99.9 and max. Writes the JSON document (--json, default DIR/bench.json) and one histogram\n"
@@ -220,7 +221,7 @@ const bool registered = register_command({
     "           UDS/iceoryx and mqueue/iceoryx (default 5000 samples each at 1000 Hz); then the\n"
     "           cases where they differ, each for the three: payloads of 1 kB, 4 kB, 64 kB, 1 MB\n"
     "           and 4 MB, one 1 MB publisher to 4 and to 8 subscribers, and a 4 kB ping-pong with\n"
-    "           another process (`picopilot bench-peer`), busy polling and blocking (about 2 min)\n"
+    "           another process (`picopilot-bench peer`), busy polling and blocking (about 2 min)\n"
     "  loop     wake-up latency of a 1 kHz task on the RealtimeExecutor, then of cyclictest\n"
     "           (rt-tests) at the same priority and interval, and the ratio of their p99s\n"
     "           (default 10000 cycles each, about 20 s)\n"
@@ -256,7 +257,14 @@ const bool registered = register_command({
     },
     "[all|bus|loop|e2e|modules]...",
     run_bench,
-});
+};
 
 }  // namespace
 }  // namespace pp::app
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "peer") {
+    return pp::bench::run_pingpong_peer(std::vector<std::string>(argv + 2, argv + argc));
+  }
+  return pp::app::run_single(pp::app::kBench, argc, argv);
+}
