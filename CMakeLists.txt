@@ -12,6 +12,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# A sanitizer build (scripts/check_sanitizers.sh): "address,undefined" or "thread". Line tables
+# only and -O1, so the build stays fast and the reports still name the line.
+set(PICOPILOT_SANITIZE "" CACHE STRING "sanitizers to build with (address,undefined or thread); empty: none")
+if(PICOPILOT_SANITIZE)
+  add_compile_options(-fsanitize=${PICOPILOT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -O1 -g1)
+  add_link_options(-fsanitize=${PICOPILOT_SANITIZE})
+endif()
 
 # Every dependency is a Debian package installed by scripts/setup.sh; nothing is downloaded here.
 find_package(Threads REQUIRED)

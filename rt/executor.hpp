@@ -75,6 +75,10 @@ class RealtimeExecutor final : public Executor {
   void thread_main(Worker& w) noexcept;
   bool sleep_to(Nanos t) noexcept;
   int create_thread(Worker& w, bool fifo);
+  // Creates every task's thread (SCHED_FIFO, else SCHED_OTHER); what was refused, for the warning.
+  std::string start_threads();
+  // Waits until every started thread is ready, then fixes the first release and lets them run.
+  void release_threads();
 
   RtPolicy policy_;
   Clock& clock_;

@@ -131,25 +131,19 @@ int RealtimeExecutor::create_thread(Worker& w, bool fifo) {
   return rc;
 }
 
-void RealtimeExecutor::run() {
-  if (stop_.load() || running_.exchange(true)) return;
-  std::string refused;  // what real-time feature was refused, for the one warning
-  if (policy_.realtime && policy_.lock_memory && !g_memory_locked.load()) {
-    const int rc = policy_.simulate_no_permission
-                       ? EPERM
-                       : (mlockall(MCL_CURRENT | MCL_FUTURE) == 0 ? 0 : errno);
-    if (rc == 0) {
-      g_memory_locked.store(true);
-      refused = prepare_heap();
-    } else {
-      refused = std::string("mlockall: ") + std::strerror(rc);
-    }
-  }
-  // Not a warning (that is for refused scheduling): the threads run as asked, only their wake-ups
-  // may be slower out of deep idle states.
-  const CpuDmaLatency dma(policy_.realtime && !policy_.simulate_no_permission ? policy_.cpu_dma_latency_us : -1);
-  dma_held_.store(dma.held());
-  if (!dma.error().empty()) log_info("real-time executor: %s; CPUs may use deep idle states", dma.error().c_str());
+namespace {
+// mlockall once per process, then the heap prepared; the cause if either was refused.
+std::string lock_memory(const RtPolicy& policy) {
+  if (!policy.realtime || !policy.lock_memory || g_memory_locked.load()) return {};
+  const int rc = policy.simulate_no_permission ? EPERM : (mlockall(MCL_CURRENT | MCL_FUTURE) == 0 ? 0 : errno);
+  if (rc != 0) return std::string("mlockall: ") + std::strerror(rc);
+  g_memory_locked.store(true);
+  return prepare_heap();
+}
+}  // namespace
+
+std::string RealtimeExecutor::start_threads() {
+  std::string refused;
   bool fifo = policy_.realtime;
   for (auto& w : workers_) {
     const TaskSpec& spec = w->task->spec();
@@ -162,12 +156,13 @@ void RealtimeExecutor::run() {
     if (fifo && rc == EPERM) {
       // Refused: every thread falls back to SCHED_OTHER, including those already started.
       fifo = false;
-      refused += std::string(refused.empty() ? "" : "; ") +
-                 "SCHED_FIFO: " + std::strerror(EPERM);
+      refused += std::string(refused.empty() ? "" : "; ") + "SCHED_FIFO: " + std::strerror(EPERM);
       for (auto& other : workers_) {
         if (!other->started) continue;
         sched_param param{};
-        pthread_setschedparam(other->thread, SCHED_OTHER, &param);
+        if (const int err = pthread_setschedparam(other->thread, SCHED_OTHER, &param); err != 0) {
+          refused += "; task '" + other->task->spec().name + "' kept SCHED_FIFO: " + std::strerror(err);
+        }
         other->task->stats().sched.store(SchedMode::degraded);
       }
     }
@@ -188,13 +183,11 @@ void RealtimeExecutor::run() {
     w->task->stats().sched.store(mode);
     w->started = true;
   }
-  if (!refused.empty()) {
-    degraded_.store(true);
-    warn("real-time scheduling not (fully) available (" + refused +
-         "); running with SCHED_OTHER, reported as degraded. Run as root or grant CAP_SYS_NICE "
-         "and CAP_IPC_LOCK (or raise the rtprio and memlock limits) for real-time threads.");
-  }
-  const std::size_t started = static_cast<std::size_t>(
+  return refused;
+}
+
+void RealtimeExecutor::release_threads() {
+  const auto started = static_cast<std::size_t>(
       std::count_if(workers_.begin(), workers_.end(), [](const auto& w) { return w->started; }));
   {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -203,6 +196,25 @@ void RealtimeExecutor::run() {
     released_ = true;
   }
   start_.notify_all();
+}
+
+void RealtimeExecutor::run() {
+  if (stop_.load() || running_.exchange(true)) return;
+  std::string refused = lock_memory(policy_);  // what real-time feature was refused, for the one warning
+  // Not a warning (that is for refused scheduling): the threads run as asked, only their wake-ups
+  // may be slower out of deep idle states.
+  const CpuDmaLatency dma(policy_.realtime && !policy_.simulate_no_permission ? policy_.cpu_dma_latency_us : -1);
+  dma_held_.store(dma.held());
+  if (!dma.error().empty()) log_info("real-time executor: %s; CPUs may use deep idle states", dma.error().c_str());
+  const std::string threads_refused = start_threads();
+  refused += std::string(refused.empty() || threads_refused.empty() ? "" : "; ") + threads_refused;
+  if (!refused.empty()) {
+    degraded_.store(true);
+    warn("real-time scheduling not (fully) available (" + refused +
+         "); running with SCHED_OTHER, reported as degraded. Run as root or grant CAP_SYS_NICE "
+         "and CAP_IPC_LOCK (or raise the rtprio and memlock limits) for real-time threads.");
+  }
+  release_threads();
   {
     std::unique_lock<std::mutex> lock(mutex_);
     stopped_.wait(lock, [&] { return stop_.load(); });

@@ -13,7 +13,9 @@ function(picopilot_add_test name)
   if(arg_ROUDI)
     catch_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES RESOURCE_LOCK roudi)
   else()
-    catch_discover_tests(${name} TEST_PREFIX "${name}.")
+    # Needs no RouDi: labelled "unit" and built by the unit_tests target (the sanitizer builds).
+    catch_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS unit)
+    set_property(GLOBAL APPEND PROPERTY picopilot_unit_tests ${name})
   endif()
 endfunction()
 
@@ -23,3 +25,6 @@ foreach(test_list ${test_lists})
   get_filename_component(test_dir ${test_list} DIRECTORY)
   add_subdirectory(${test_dir})
 endforeach()
+
+get_property(unit_tests GLOBAL PROPERTY picopilot_unit_tests)
+add_custom_target(unit_tests DEPENDS ${unit_tests})

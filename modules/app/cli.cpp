@@ -177,7 +177,7 @@ int run_cli(int argc, char** argv) {
 
   const Command* command = nullptr;
   std::size_t i = 0;
-  if (!words.empty() && words[0].rfind("-", 0) != 0) {
+  if (!words.empty() && words[0].rfind('-', 0) != 0) {
     command = find_command(words[0]);
     if (command == nullptr) {
       std::string known;
@@ -211,7 +211,7 @@ int parse_and_run(const Command& command, const std::vector<std::string>& words,
       print_command_help(command, usage_name);
       return kExitOk;
     }
-    if (w.rfind("-", 0) != 0) {
+    if (w.rfind('-', 0) != 0) {
       if (command.positionals.empty()) return usage_error(usage_name, "unexpected argument '" + w + "'");
       args.positionals_.push_back(w);
       continue;

@@ -338,7 +338,7 @@ std::string Node::choice_or(const std::string& key, const std::string& fallback,
 }
 
 std::string Node::choice(const std::string& key, const std::vector<std::string>& allowed) {
-  const std::string fallback = allowed.empty() ? std::string() : allowed.front();
+  std::string fallback = allowed.empty() ? std::string() : allowed.front();
   const auto value = lookup(*state_, path_, key, true, one_of(allowed));
   if (!value) return fallback;
   if (!value->IsScalar() || !contains(allowed, value->Scalar())) {

@@ -41,7 +41,7 @@ GlobalCheck::GlobalCheck(const LikelihoodField& field, const LocalizationParams&
   gy_.assign(beams, 0.0f);
   sbx_.assign(beams, 0.0);
   sby_.assign(beams, 0.0);
-  pool_.assign(static_cast<size_t>(kPoolFactor * params_.global_check_candidates), {});
+  pool_.assign(static_cast<size_t>(kPoolFactor) * static_cast<size_t>(params_.global_check_candidates), {});
   pool_now_.assign(pool_.size(), {});
   done_.assign(pool_.size(), {});
 }

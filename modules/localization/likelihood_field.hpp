@@ -56,7 +56,8 @@ class LikelihoodField {
   // Free cells (reachable from the start area, clear of static walls); cell indices.
   const std::vector<int32_t>& free_cells() const noexcept { return free_cells_; }
   Vec2 cell_corner(int32_t cell) const noexcept {
-    return {origin_x_ + (cell % cols_) * resolution_, origin_y_ + (cell / cols_) * resolution_};
+    const int32_t col = cell % cols_, row = cell / cols_;
+    return {origin_x_ + col * resolution_, origin_y_ + row * resolution_};
   }
   // True when the point lies in a free cell.
   bool is_free(double x, double y) const noexcept {

@@ -57,7 +57,7 @@ void LineExtractor::extract(const ScanPoints& pts, Lines& out) noexcept {
     line.b = project_onto_line(line.r, line.alpha, pts.items[cand.last].p);
     line.first = cand.first;
     line.last = cand.last;
-    line.points = static_cast<uint32_t>(cand.moments.n + 0.5);
+    line.points = static_cast<uint32_t>(std::lround(cand.moments.n));
     line.rms = cand.fit.rms;
     if (line.length() < params_.min_length) continue;
     if (out.count == Lines::kCapacity) {

@@ -209,7 +209,9 @@ TEST_CASE("realtime executor: a CPU that does not exist gives a warning, not a f
 }
 
 TEST_CASE("realtime executor: request_stop before run returns at once", "[realtime_executor]") {
-  RealtimeExecutor ex(RtPolicy{false, false, false, {}});
+  RtPolicy policy;
+  policy.realtime = false;
+  RealtimeExecutor ex(policy);
   FunctionTask a({"never", ms(1), ms(1), 10}, [](Nanos) {});
   ex.add(a);
   ex.request_stop();

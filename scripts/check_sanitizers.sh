@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The unit tests (every test that needs no RouDi: ctest label "unit") built with AddressSanitizer
+# and UndefinedBehaviorSanitizer, and the runtime's own tests (threads, executors, logging) with
+# ThreadSanitizer. Any report fails the run. Part of scripts/test.sh; build-asan/ and build-tsan/
+# sit beside build/.
+# Usage: scripts/check_sanitizers.sh [asan|tsan]...   (default: both)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="$(nproc)"
+wanted=("$@")
+[ ${#wanted[@]} -gt 0 ] || wanted=(asan tsan)
+
+for which in "${wanted[@]}"; do
+  case "$which" in
+    asan)
+      echo "== sanitizers: address,undefined: the unit tests"
+      cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DPICOPILOT_SANITIZE=address,undefined >/dev/null
+      cmake --build build-asan -j"$jobs" --target unit_tests
+      ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        ctest --test-dir build-asan -L unit -j"$jobs" --output-on-failure --timeout 600
+      ;;
+    tsan)
+      echo "== sanitizers: thread: the runtime's tests"
+      cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DPICOPILOT_SANITIZE=thread >/dev/null
+      cmake --build build-tsan -j"$jobs" --target rt_core_test
+      TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+        ctest --test-dir build-tsan -R '^rt_core_test\.' -j"$jobs" --output-on-failure --timeout 600
+      ;;
+    *) echo "check_sanitizers: unknown build '$which' (asan or tsan)" >&2; exit 2 ;;
+  esac
+done
