@@ -1,18 +1,18 @@
 # End-to-end runs of shipped scenarios in lockstep (one embedded RouDi per binary).
-picopilot_add_test(system_tests
+picopilot_add_test(system_test
   SOURCES system_fixture.cpp drive_test.cpp escape_test.cpp escape_cluttered_test.cpp hospital_test.cpp determinism_test.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/shipped_scenario.cpp
   LIBS picopilot_system picopilot_scenario picopilot_map picopilot_app_config
   ROUDI)
 
 # Kidnapping recovery (issue 5), its own binary so it can run alone (also a RouDi test).
-picopilot_add_test(system_kidnap_tests
+picopilot_add_test(system_kidnap_test
   SOURCES system_fixture.cpp kidnap_test.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/shipped_scenario.cpp
   LIBS picopilot_system picopilot_scenario picopilot_map
   ROUDI)
 
 # No allocation in the pipeline's real-time loops (its own binary: it replaces operator new), in
 # real time on the hospital demo for 12 s.
-picopilot_add_test(system_alloc_tests
+picopilot_add_test(system_alloc_test
   SOURCES pipeline_no_allocation_test.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/shipped_scenario.cpp
   LIBS picopilot_system picopilot_scenario picopilot_map
   ROUDI)
