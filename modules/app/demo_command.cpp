@@ -18,6 +18,8 @@ namespace pp::app {
 
 namespace {
 
+// Long on purpose: the demo's start-up, one check and one early exit per step, in the order a user
+// meets their errors.
 int run_demo(const Args& args) {
   const std::string path = args.value_or("--config", default_config_path());
   auto config = load_app_config(path);

@@ -17,6 +17,8 @@
 namespace pp::app {
 namespace {
 
+// Long on purpose: the command's start-up, one check and one early exit per step, in the order a
+// user meets their errors.
 int run_ros_sim(const Args& args) {
   auto scenario = scenario_positional(args);
   if (!scenario) return kExitUsage;

@@ -79,7 +79,8 @@ struct FanResult {
 // receive(r, header, false), which blocks up to about 100 ms and is true when a whole payload of r
 // arrived. Busy: one thread polls every subscriber in turn with receive(r, header, true), which
 // never blocks (no wake-up in the path: what the transport itself costs; one poller, since eight
-// spinning threads on a 2-CPU machine would measure the scheduler).
+// spinning threads on a 2-CPU machine would measure the scheduler). Long on purpose, as every
+// benchmark runner here: set up, measure and tear down in the order they run.
 template <typename Send, typename Receive>
 FanResult run_fan(const BusOptions& o, const BusCase& c, std::size_t samples, bool busy, Send&& send,
                   Receive&& receive) {

@@ -193,6 +193,9 @@ void RecoverySupervisor::advance_level(const RecoveryInput& in, RecoveryOutput& 
   enter(next, in, out);
 }
 
+// Long on purpose: the escalation ladder's decisions for one cycle, read top to bottom in the order
+// they take effect (a new goal resets, progress is measured, a blocked planner escalates, the level's
+// command, the idle guard last); each branch is short.
 RecoveryOutput RecoverySupervisor::step(const RecoveryInput& in) noexcept {
   RecoveryOutput out;
   const double now = in.now_s;

@@ -32,6 +32,8 @@ bool meet(const Segment& s, Vec2 p, Vec2 q) {
 
 }  // namespace
 
+// Long on purpose: one rasterization over the same cell arrays (the links walls cut, connected
+// components, which are free, single-line walls drawn thick); it runs once per conversion.
 OccupancyGrid grid_of(const Map& m, double res) {
   OccupancyGrid g;
   g.resolution = res;

@@ -133,6 +133,8 @@ void ObstacleTracker::classify(Track& t, double dt) const noexcept {
   if (t.dynamic && t.slow_s >= params_.static_after_s) t.dynamic = false;
 }
 
+// Long on purpose: one scan's tracking in order (points the map explains dropped, cluster, predict,
+// associate, update, spawn, publish) over the same preallocated arrays; each step is a short loop.
 void ObstacleTracker::update(int64_t t_ns, const sensing::ScanPoints& pts, const Pose2& robot_pose_map,
                              msgs::Obstacles& out) noexcept {
   stats_ = {};
