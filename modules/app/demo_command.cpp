@@ -18,8 +18,8 @@ namespace pp::app {
 
 namespace {
 
-// Long on purpose: the demo's start-up, one check and one early exit per step, in the order a user
-// meets their errors.
+// Long on purpose: the demo in the order it runs (configuration, bus, its tasks, the run in lockstep
+// or real time, the health table), each start-up failure leaving early with its own message.
 int run_demo(const Args& args) {
   const std::string path = args.value_or("--config", default_config_path());
   auto config = load_app_config(path);
