@@ -16,8 +16,11 @@ for which in "${wanted[@]}"; do
       echo "== sanitizers: address,undefined: the unit tests"
       cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DPICOPILOT_SANITIZE=address,undefined >/dev/null
       cmake --build build-asan -j"$jobs" --target unit_tests
+      # The property test's first 250 seeds only: the other 750 run the same code (as they do in
+      # the plain build), and under ASan they would add 6 minutes of CPU.
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        ctest --test-dir build-asan -L unit -j"$jobs" --output-on-failure --timeout 600
+        ctest --test-dir build-asan -L unit -E 'safety_property_test\..*seeds (251|501|751)-' -j"$jobs" \
+        --output-on-failure --timeout 600
       ;;
     tsan)
       echo "== sanitizers: thread: the runtime's tests"
