@@ -4,6 +4,7 @@
 // p50/p99/p99.9/max in microseconds (exact, from every sample) and writes JSON with --json.
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -70,14 +71,7 @@ bool parse(int argc, char** argv, Options& o) {
   return true;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Options o;
-  if (!parse(argc, argv, o)) {
-    usage(stderr);
-    return 2;
-  }
+int run(const Options& o) {
   auto bus = rt::Bus::start(o.mode, "picopilot_bench_bus");
   if (!bus) {
     std::fprintf(stderr, "picopilot_bench_bus: %s\n", bus.error().c_str());
@@ -115,4 +109,20 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (!parse(argc, argv, o)) {
+    usage(stderr);
+    return 2;
+  }
+  try {
+    return run(o);
+  } catch (const std::exception& e) {  // the JSON document's (start-up and reporting only)
+    std::fprintf(stderr, "picopilot_bench_bus: %s\n", e.what());
+    return 1;
+  }
 }

@@ -4,6 +4,7 @@
 //   picopilot_bench_sim [MAP.json] [seconds]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -111,7 +112,7 @@ int main(int argc, char** argv) {
       w.odometry(next_scan, odom);
       odom_us.samples.push_back(us_since(t0));
       ++scans;
-      next_scan = static_cast<int64_t>(static_cast<double>(scans) * (1e9 / 30.0) + 0.5);
+      next_scan = std::llround(static_cast<double>(scans) * (1e9 / 30.0));
     }
     t0 = Clock::now();
     volatile double c = w.clearance();
