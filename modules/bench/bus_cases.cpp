@@ -255,6 +255,16 @@ TransportResult run_iceoryx_case(const BusCase& c, std::size_t samples, bool bus
   return out;
 }
 
+// Busy receive into a payload that may come in pieces: adds the n bytes just read (n <= 0: none)
+// to `partial`; true, with the header, once all `bytes` are in (and `partial` starts over).
+bool gathered(ssize_t n, std::size_t& partial, std::size_t bytes, const uint8_t* payload, PayloadHeader& h) noexcept {
+  if (n > 0) partial += static_cast<std::size_t>(n);
+  if (partial < bytes) return false;
+  partial = 0;
+  h = header_of(payload);
+  return true;
+}
+
 bool send_all(int fd, const uint8_t* data, std::size_t bytes) noexcept {
   std::size_t done = 0;
   while (done < bytes) {
@@ -295,11 +305,7 @@ TransportResult run_uds_case(const BusCase& c, std::size_t samples, bool busy, c
   auto receive = [&](int r, PayloadHeader& h, bool busy) {
     if (busy) {
       const ssize_t n = ::recv(rx[r], incoming[r].data() + partial[r], c.bytes - partial[r], MSG_DONTWAIT);
-      if (n > 0) partial[r] += static_cast<std::size_t>(n);
-      if (partial[r] < c.bytes) return false;
-      partial[r] = 0;
-      h = header_of(incoming[r].data());
-      return true;
+      return gathered(n, partial[r], c.bytes, incoming[r].data(), h);
     }
     std::size_t got = 0;
     while (got < c.bytes) {
@@ -363,11 +369,7 @@ TransportResult run_mqueue_case(const BusCase& c, std::size_t samples, bool busy
   auto receive = [&](int r, PayloadHeader& h, bool busy) {
     if (busy) {
       const ssize_t n = mq_receive(readers[r], reinterpret_cast<char*>(incoming[r].data() + partial[r]), piece, nullptr);
-      if (n > 0) partial[r] += static_cast<std::size_t>(n);
-      if (partial[r] < c.bytes) return false;
-      partial[r] = 0;
-      h = header_of(incoming[r].data());
-      return true;
+      return gathered(n, partial[r], c.bytes, incoming[r].data(), h);
     }
     std::size_t got = 0;
     while (got < c.bytes) {

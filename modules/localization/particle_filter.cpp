@@ -101,10 +101,11 @@ Pose2 ParticleFilter::sample_start(Rng& rng) const noexcept {
   return sample_free(rng);
 }
 
-void ParticleFilter::init_start_area(Rng& rng) noexcept {
+template <typename Sample>
+void ParticleFilter::spread(Sample&& sample) noexcept {
   n_ = params_.max_particles;
   for (int i = 0; i < n_; ++i) {
-    const Pose2 p = sample_start(rng);
+    const Pose2 p = sample();
     set(i, p.x, p.y, p.theta);
     w_[i] = 1.0 / n_;
     logw_[i] = -std::log(static_cast<double>(n_));
@@ -112,15 +113,12 @@ void ParticleFilter::init_start_area(Rng& rng) noexcept {
   compute_stats();
 }
 
+void ParticleFilter::init_start_area(Rng& rng) noexcept {
+  spread([&] { return sample_start(rng); });
+}
+
 void ParticleFilter::init_free_space(Rng& rng) noexcept {
-  n_ = params_.max_particles;
-  for (int i = 0; i < n_; ++i) {
-    const Pose2 p = sample_free(rng);
-    set(i, p.x, p.y, p.theta);
-    w_[i] = 1.0 / n_;
-    logw_[i] = -std::log(static_cast<double>(n_));
-  }
-  compute_stats();
+  spread([&] { return sample_free(rng); });
 }
 
 void ParticleFilter::init_around(const Pose2& pose, double sigma_xy, double sigma_theta, int count, Rng& rng) noexcept {

@@ -66,6 +66,9 @@ class ParticleFilter {
  private:
   Pose2 sample_free(Rng& rng) const noexcept;
   Pose2 sample_start(Rng& rng) const noexcept;
+  // max_particles poses from sample(), equally weighted.
+  template <typename Sample>
+  void spread(Sample&& sample) noexcept;
   void set_sigma(double sigma) noexcept;
   void set(int i, double x, double y, double theta) noexcept;
   bool insert_bin(double x, double y, double theta) noexcept;
