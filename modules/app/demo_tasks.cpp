@@ -33,11 +33,7 @@ void DemoScanSource::step(rt::Nanos now) noexcept {
   const double heading = kDemoTurnRate * rt::to_seconds(now);
   pub_.publish_in_place([&](msgs::LaserScan& s) {
     s.header.stamp_ns = now;
-    s.angle_min = robot::kLaserAngleMin;
-    s.angle_increment = robot::kLaserAngleIncrement;
-    s.range_min = static_cast<float>(robot::kLaserRangeMin);
-    s.range_max = static_cast<float>(robot::kLaserRangeMax);
-    s.count = robot::kLaserBeams;
+    msgs::set_pico_geometry(s);
     for (uint32_t i = 0; i < s.count; ++i) {
       s.ranges[i] = static_cast<float>(ray_to_wall(heading + s.angle_min + i * s.angle_increment));
     }

@@ -95,11 +95,7 @@ Section run_control_cycle(const ModuleOptions& o) {
       in.goal = goal;
       in.point_count = world.scan(pose, pts, 1024);
       // The same returns as a scan message, for the memory.
-      scan.angle_min = robot::kLaserAngleMin;
-      scan.angle_increment = robot::kLaserAngleIncrement;
-      scan.range_min = 0.01f;
-      scan.range_max = 10.0f;
-      scan.count = robot::kLaserBeams;
+      msgs::set_pico_geometry(scan);
       for (int i = 0; i < robot::kLaserBeams; ++i) scan.ranges[i] = 0.0f;
       for (uint32_t k = 0; k < in.point_count; ++k) {
         const int i =

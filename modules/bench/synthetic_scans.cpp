@@ -16,11 +16,7 @@ std::vector<msgs::LaserScan> cast_scans(const std::vector<Segment>& walls, int n
   std::vector<msgs::LaserScan> scans(static_cast<std::size_t>(std::max(n, 1)));
   uint32_t rng = 1;
   for (auto& s : scans) {
-    s.angle_min = robot::kLaserAngleMin;
-    s.angle_increment = robot::kLaserAngleIncrement;
-    s.range_min = static_cast<float>(robot::kLaserRangeMin);
-    s.range_max = static_cast<float>(robot::kLaserRangeMax);
-    s.count = robot::kLaserBeams;
+    msgs::set_pico_geometry(s);
     for (uint32_t i = 0; i < s.count; ++i) {
       const double a = s.angle_min + i * s.angle_increment;
       const Vec2 d{std::cos(a), std::sin(a)};

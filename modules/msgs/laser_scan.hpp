@@ -3,6 +3,7 @@
 // A range below range_min or above range_max (or NaN/inf) means "no return", never "obstacle at 0".
 #pragma once
 
+#include "core/robot.hpp"
 #include "msgs/header.hpp"
 
 namespace pp::msgs {
@@ -17,5 +18,14 @@ struct LaserScan {
   uint32_t count = 0;
   float ranges[kMaxBeams] = {};
 };
+
+// PICO's laser (core/robot.hpp): beam count, angles and range limits; the ranges stay as they are.
+inline void set_pico_geometry(LaserScan& s) noexcept {
+  s.angle_min = robot::kLaserAngleMin;
+  s.angle_increment = robot::kLaserAngleIncrement;
+  s.range_min = static_cast<float>(robot::kLaserRangeMin);
+  s.range_max = static_cast<float>(robot::kLaserRangeMax);
+  s.count = robot::kLaserBeams;
+}
 
 }  // namespace pp::msgs

@@ -65,11 +65,7 @@ void add_box(World& w, double x0, double y0, double x1, double y1) {
 }
 
 void cast_scan(const World& world, const Pose2& pose, double noise, localization::Rng& rng, msgs::LaserScan& scan) {
-  scan.angle_min = robot::kLaserAngleMin;
-  scan.angle_increment = robot::kLaserAngleIncrement;
-  scan.range_min = static_cast<float>(robot::kLaserRangeMin);
-  scan.range_max = static_cast<float>(robot::kLaserRangeMax);
-  scan.count = robot::kLaserBeams;
+  msgs::set_pico_geometry(scan);
   ++scan.header.seq;
   for (int i = 0; i < robot::kLaserBeams; ++i) {
     const double a = pose.theta + robot::kLaserAngleMin + i * robot::kLaserAngleIncrement;

@@ -48,11 +48,7 @@ Room make_room(double w, double h, Side side, double offset, double width, doubl
 
 msgs::LaserScan cast_scan(const Walls& walls, const Pose2& pose, double noise_m, uint64_t seed) {
   msgs::LaserScan scan;
-  scan.angle_min = robot::kLaserAngleMin;
-  scan.angle_increment = robot::kLaserAngleIncrement;
-  scan.range_min = static_cast<float>(robot::kLaserRangeMin);
-  scan.range_max = static_cast<float>(robot::kLaserRangeMax);
-  scan.count = robot::kLaserBeams;
+  msgs::set_pico_geometry(scan);
   uint64_t state = seed * 6364136223846793005ULL + 1442695040888963407ULL;
   for (uint32_t i = 0; i < scan.count; ++i) {
     const double a = pose.theta + scan.angle_min + i * scan.angle_increment;

@@ -39,11 +39,7 @@ void add_box(std::vector<Segment>& walls, Vec2 c, double half) {
 // A scan message from the kinematic world's ideal laser (no return = 0, as the original simulator).
 void make_scan(testing::KinematicWorld& world, const Pose2& pose, msgs::LaserScan& scan) {
   static Vec2 pts[2048];
-  scan.angle_min = robot::kLaserAngleMin;
-  scan.angle_increment = robot::kLaserAngleIncrement;
-  scan.range_min = static_cast<float>(robot::kLaserRangeMin);
-  scan.range_max = static_cast<float>(robot::kLaserRangeMax);
-  scan.count = robot::kLaserBeams;
+  msgs::set_pico_geometry(scan);
   for (int i = 0; i < robot::kLaserBeams; ++i) scan.ranges[i] = 0.0f;
   // The world returns points in beam order, skipping no-returns: recover each point's beam.
   const uint32_t n = world.scan(pose, pts, 1024);

@@ -16,11 +16,7 @@ namespace {
 
 msgs::LaserScan full_scan(float range) {
   msgs::LaserScan s;
-  s.angle_min = robot::kLaserAngleMin;
-  s.angle_increment = robot::kLaserAngleIncrement;
-  s.range_min = static_cast<float>(robot::kLaserRangeMin);
-  s.range_max = static_cast<float>(robot::kLaserRangeMax);
-  s.count = robot::kLaserBeams;
+  msgs::set_pico_geometry(s);
   for (uint32_t i = 0; i < s.count; ++i) s.ranges[i] = range;
   return s;
 }

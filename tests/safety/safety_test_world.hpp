@@ -103,11 +103,7 @@ struct World {
     scan = msgs::LaserScan{};
     scan.header.stamp_ns = now;
     scan.header.seq = ++seq;
-    scan.angle_min = robot::kLaserAngleMin;
-    scan.angle_increment = robot::kLaserAngleIncrement;
-    scan.range_min = static_cast<float>(robot::kLaserRangeMin);
-    scan.range_max = static_cast<float>(robot::kLaserRangeMax);
-    scan.count = robot::kLaserBeams;
+    msgs::set_pico_geometry(scan);
     const int nan_beams = static_cast<int>(nan_fraction * scan.count);
     for (uint32_t i = 0; i < scan.count; ++i) {
       const double a = pose.theta + scan.angle_min + i * scan.angle_increment;

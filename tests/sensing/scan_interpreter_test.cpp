@@ -15,11 +15,7 @@ namespace {
 std::unique_ptr<msgs::LaserScan> uniform_scan(float range, int64_t stamp_ns) {
   auto s = std::make_unique<msgs::LaserScan>();
   s->header.stamp_ns = stamp_ns;
-  s->angle_min = robot::kLaserAngleMin;
-  s->angle_increment = robot::kLaserAngleIncrement;
-  s->range_min = static_cast<float>(robot::kLaserRangeMin);
-  s->range_max = static_cast<float>(robot::kLaserRangeMax);
-  s->count = robot::kLaserBeams;
+  msgs::set_pico_geometry(*s);
   for (uint32_t i = 0; i < s->count; ++i) s->ranges[i] = range + 0.001f * static_cast<float>(i % 7);
   return s;
 }

@@ -64,11 +64,7 @@ inline msgs::LaserScan make_scan(const std::vector<Segment>& world, const Pose2&
   msgs::LaserScan scan;
   scan.header.stamp_ns = stamp_ns;
   scan.header.seq = seq;
-  scan.angle_min = robot::kLaserAngleMin;
-  scan.angle_increment = robot::kLaserAngleIncrement;
-  scan.range_min = static_cast<float>(robot::kLaserRangeMin);
-  scan.range_max = static_cast<float>(robot::kLaserRangeMax);
-  scan.count = robot::kLaserBeams;
+  msgs::set_pico_geometry(scan);
   for (uint32_t i = 0; i < scan.count; ++i) {
     const double a = robot.theta + scan.angle_min + i * scan.angle_increment;
     const double t = cast_ray(position(robot), {std::cos(a), std::sin(a)}, world);
