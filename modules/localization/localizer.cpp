@@ -180,7 +180,14 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
       w_slow_ += params_.alpha_slow * (w_avg - w_slow_);
       w_fast_ += params_.alpha_fast * (w_avg - w_fast_);
     }
-    const double inject = std::clamp(1.0 - w_fast_ / w_slow_, 0.0, params_.max_injection);
+    // Random particles (augmented MCL's recovery) only while no track is held. A tracked filter
+    // that takes them in is one injected particle away from a wrong mode: on an alias that
+    // explains a scan half hidden by a passer-by better than the truth does (the hospital's
+    // half-turn twin, beams through walls and all), it outweighs every particle of the true cloud
+    // on one scan, and the mode and spread go with it. Replacing a track is the global check's
+    // job, with a margin, a run of scans and no beam through a wall; a lost track gets the
+    // global search.
+    const double inject = tracking_ ? 0.0 : std::clamp(1.0 - w_fast_ / w_slow_, 0.0, params_.max_injection);
     if (filter_.resample_if_needed(inject, rng_)) {
       ++stats_.resamplings;
       stats_.last_injection = inject;

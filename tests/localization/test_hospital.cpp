@@ -5,6 +5,7 @@
 // run on the real simulator is the final check; this one pins the localizer alone.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -160,4 +161,65 @@ TEST_CASE("hospital: the far face of a thick wall is not in the field") {
   // The outer rectangle's four sides at least are dropped; every inner face is kept.
   CHECK(field.visible_static_segments() <= map::static_segments(m).size() - 4);
   CHECK(field.visible_static_segments() > map::static_segments(m).size() / 2);
+}
+
+TEST_CASE("hospital: a converged track takes in no random particles while a person stands in view") {
+  // hospital_grid_full seed 9: a moving object 0.35 m from the robot hid a quarter of the scan,
+  // the recovery averages called for random particles, one landed on the hospital's half-turn
+  // alias (which explained the occluded scan better than the truth, on the JSON map's field as
+  // on the grid's, while sending 62 % of its beams through walls), and the filter's mode and
+  // spread went with it: the track was dropped on that one scan and the robot was lost for
+  // 5.8 s. Replacing a track is the global check's job (a clear margin, 10 scans, no beam
+  // through a wall); a tracked filter takes no random particles. Before that, 9 (JSON) and 11
+  // (grid) of this drive's tracked resamplings injected some.
+  const std::string src = PICOPILOT_SOURCE_DIR;
+  for (const std::string& which : {std::string("json"), std::string("grid")}) {
+    const auto loaded = which == "json" ? map::load_map(src + "/maps/hospital.json")
+                                        : map::load_map(src + "/maps/hospital_grid.yaml", src + "/maps/hospital_grid.side.yaml");
+    REQUIRE(loaded.ok());
+    const map::Map& m = *loaded;
+    localization::LocalizationParams p;
+    localization::Localizer loc(m, p);
+    const World base = world_from_map(m, kDoorsClosed);
+    Drive drive(base, {3.4, -2.6, 2.0}, 0.02, -0.02, 0.015, 43);
+    uint64_t resamplings = 0;
+    int tracked_resamplings = 0, injected = 0;
+    bool was_converged = false;
+    Vec2 person{};
+    const Run r = drive_route(loc, drive, 150, 30 * 240, [&](int k, Drive& d) {
+      // A 0.3 m "person" (a box the map does not know) steps out 0.7 m ahead and 0.35 m to the
+      // side of the robot and stands there for 1.5 s, every 3 s, so the scan's agreement keeps
+      // dropping and coming back.
+      d.world().solid = base.solid;
+      if (k > 150 && k % 90 < 45) {
+        if (k % 90 == 0) {
+          const Pose2 t = d.truth();
+          const double c = std::cos(t.theta), s = std::sin(t.theta);
+          const double side = (k / 90) % 2 == 0 ? 0.35 : -0.35;
+          person = {t.x + 0.7 * c - side * s, t.y + 0.7 * s + side * c};
+        }
+        add_box(d.world(), person.x - 0.15, person.y - 0.15, person.x + 0.15, person.y + 0.15);
+      }
+      // The previous step's resampling, judged by whether the filter was tracking before it.
+      if (loc.stats().resamplings != resamplings && was_converged) {
+        ++tracked_resamplings;
+        if (loc.stats().last_injection > 0.0) ++injected;
+      }
+      resamplings = loc.stats().resamplings;
+      was_converged = loc.estimate().converged;
+    });
+    const Errors e = errors(r.samples, static_cast<size_t>(std::max(0, r.converged_at)));
+    std::printf("[hospital %s, person in view] converged at %d, %d resamplings while tracking, %d with injection, "
+                "rmse_xy=%.4f m max_xy=%.4f m, lost events %llu\n",
+                which.c_str(), r.converged_at, tracked_resamplings, injected, e.rmse_xy, e.max_xy,
+                static_cast<unsigned long long>(loc.stats().lost_events));
+    INFO(which);
+    REQUIRE(r.route_done == kRoute.size());
+    REQUIRE(r.converged_at >= 0);
+    CHECK(tracked_resamplings > 10);
+    CHECK(injected == 0);
+    CHECK(dishonest(r.samples) == 0);
+    CHECK(e.rmse_xy <= 0.03);
+    CHECK(e.max_xy <= 0.10);
+  }
 }

@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 
+#include "app/app_config.hpp"
 #include "referee/referee.hpp"
 #include "system_fixture.hpp"
 
@@ -20,38 +21,43 @@ std::vector<int> shuffled(std::vector<int> v, uint64_t seed) {
   return v;
 }
 
-// Runs `file` for seeds 1..seeds, each with the cabinets `cabinets` in an order shuffled by the
-// seed (none: the scenario's own order), and checks every bar the challenge and issue 5 set.
-void check_hospital(const std::string& file, uint64_t seeds, const std::vector<int>& cabinets = {}) {
-  for (uint64_t seed = 1; seed <= seeds; ++seed) {
-    std::vector<int> order = cabinets.empty() ? std::vector<int>{} : shuffled(cabinets, seed);
-    const referee::Report r = test::run_file(file, std::nullopt, {}, [&](scenario::Scenario& s) {
-      s.seed = seed;
-      if (order.empty()) order = s.cabinets;
-      s.cabinets = order;
-    });
-    std::ostringstream what;
-    what << file << ", seed " << seed << ", order";
-    for (int c : order) what << " " << c;
-    for (const std::string& f : r.failures) what << "\n  " << f;
-    INFO(what.str());
-    CHECK(r.success);
-    CHECK(r.collisions == 0);
-    CHECK(r.min_clearance_m >= 0.05);
-    CHECK(r.cabinets_visited == order);
-    for (const referee::Visit& v : r.visits) {
-      CHECK(v.in_square);
-      CHECK(std::fabs(v.heading_err_rad) <= referee::kFacingToleranceRad);
-    }
-    CHECK(r.longest_idle_s <= 25.0);
-    CHECK(r.mission_done_t <= 600.0);
-    // Localization against the truth, with the simulator's wheel drift on (issue 5's bar).
-    CHECK(r.localization.converged);
-    CHECK(r.localization.convergence_time_s <= 5.0);
-    CHECK(r.localization.rmse_m <= 0.03);
-    CHECK(r.localization.max_err_m <= 0.10);
-    CHECK(r.localization.rmse_heading_rad <= kPi / 180.0);
+// One seed of `file` with the cabinets in `order` (empty: the scenario's own order), checked
+// against every bar the challenge and issue 5 set.
+void check_hospital_seed(const std::string& file, uint64_t seed, std::vector<int> order,
+                         const system::Parameters& parameters = {}) {
+  const referee::Report r = test::run_file(file, std::nullopt, parameters, [&](scenario::Scenario& s) {
+    s.seed = seed;
+    if (order.empty()) order = s.cabinets;
+    s.cabinets = order;
+  });
+  std::ostringstream what;
+  what << file << ", seed " << seed << ", order";
+  for (int c : order) what << " " << c;
+  for (const std::string& f : r.failures) what << "\n  " << f;
+  INFO(what.str());
+  CHECK(r.success);
+  CHECK(r.collisions == 0);
+  CHECK(r.min_clearance_m >= 0.05);
+  CHECK(r.cabinets_visited == order);
+  for (const referee::Visit& v : r.visits) {
+    CHECK(v.in_square);
+    CHECK(std::fabs(v.heading_err_rad) <= referee::kFacingToleranceRad);
   }
+  CHECK(r.longest_idle_s <= 25.0);
+  CHECK(r.mission_done_t <= 600.0);
+  // Localization against the truth, with the simulator's wheel drift on (issue 5's bar).
+  CHECK(r.localization.converged);
+  CHECK(r.localization.convergence_time_s <= 5.0);
+  CHECK(r.localization.rmse_m <= 0.03);
+  CHECK(r.localization.max_err_m <= 0.10);
+  CHECK(r.localization.rmse_heading_rad <= kPi / 180.0);
+}
+
+// Runs `file` for seeds 1..seeds, each with the cabinets `cabinets` in an order shuffled by the
+// seed (none: the scenario's own order).
+void check_hospital(const std::string& file, uint64_t seeds, const std::vector<int>& cabinets = {}) {
+  for (uint64_t seed = 1; seed <= seeds; ++seed)
+    check_hospital_seed(file, seed, cabinets.empty() ? std::vector<int>{} : shuffled(cabinets, seed));
 }
 
 }  // namespace
@@ -73,4 +79,15 @@ TEST_CASE("hospital demo on the grid map: seeds 1 to 5") { check_hospital("hospi
 // besides, all 5 cabinets in a shuffled order.
 TEST_CASE("hospital mission on the hand-drawn clinic grid map: 10 seeds") {
   check_hospital("clinic_grid.yaml", 10, {0, 1, 2, 3, 4});
+}
+
+// `picopilot run maps/scenarios/hospital_grid_full.yaml --lockstep --seed 9`: the scenario's own
+// order (4 0 6 2 5 1 3) with the shipped configuration. Leaving cabinet 6 the robot passed
+// 0.35 m from a moving object, random particles injected into the tracked filter took it to the
+// hospital's half-turn alias and the track was dropped (lost 5.8 s, rmse 0.80 m, heading rmse
+// 24 deg); the tracked filter takes no random particles since.
+TEST_CASE("hospital on the grid map in the scenario's own order: seed 9") {
+  const auto config = app::load_app_config(PICOPILOT_SOURCE_DIR "/config/picopilot.yaml");
+  REQUIRE(config.ok());
+  check_hospital_seed("hospital_grid_full.yaml", 9, {}, app::system_parameters(*config));
 }
