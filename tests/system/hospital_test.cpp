@@ -85,9 +85,12 @@ TEST_CASE("hospital mission on the hand-drawn clinic grid map: 10 seeds") {
 // order (4 0 6 2 5 1 3) with the shipped configuration. Leaving cabinet 6 the robot passed
 // 0.35 m from a moving object, random particles injected into the tracked filter took it to the
 // hospital's half-turn alias and the track was dropped (lost 5.8 s, rmse 0.80 m, heading rmse
-// 24 deg); the tracked filter takes no random particles since.
-TEST_CASE("hospital on the grid map in the scenario's own order: seed 9") {
+// 24 deg); the tracked filter takes no random particles since. The JSON hospital's seed 4 lost
+// its track the same way (3.6 s, rmse 0.64 m, heading rmse 15.6 deg).
+TEST_CASE("hospital in the scenario's own order: grid seed 9 and JSON seed 4") {
   const auto config = app::load_app_config(PICOPILOT_SOURCE_DIR "/config/picopilot.yaml");
   REQUIRE(config.ok());
-  check_hospital_seed("hospital_grid_full.yaml", 9, {}, app::system_parameters(*config));
+  const system::Parameters parameters = app::system_parameters(*config);
+  check_hospital_seed("hospital_grid_full.yaml", 9, {}, parameters);
+  check_hospital_seed("hospital_full.yaml", 4, {}, parameters);
 }
