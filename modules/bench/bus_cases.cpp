@@ -34,6 +34,17 @@ timespec realtime_in(long nanoseconds) {
   return t;
 }
 
+bool send_all(int fd, const uint8_t* data, std::size_t bytes) noexcept {
+  std::size_t done = 0;
+  while (done < bytes) {
+    const ssize_t n = ::send(fd, data + done, bytes - done, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
 namespace {
 
 constexpr std::size_t kWarmup = 8;
@@ -262,17 +273,6 @@ bool gathered(ssize_t n, std::size_t& partial, std::size_t bytes, const uint8_t*
   if (partial < bytes) return false;
   partial = 0;
   h = header_of(payload);
-  return true;
-}
-
-bool send_all(int fd, const uint8_t* data, std::size_t bytes) noexcept {
-  std::size_t done = 0;
-  while (done < bytes) {
-    const ssize_t n = ::send(fd, data + done, bytes - done, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<std::size_t>(n);
-  }
   return true;
 }
 

@@ -14,6 +14,7 @@
 #include <time.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -49,5 +50,8 @@ long mqueue_limit(const char* name);
 
 // CLOCK_REALTIME now + nanoseconds: mq_timedreceive's absolute timeout.
 timespec realtime_in(long nanoseconds);
+
+// Writes all `bytes` to the stream socket `fd` (retrying on EINTR); false if it closed or failed.
+bool send_all(int fd, const uint8_t* data, std::size_t bytes) noexcept;
 
 }  // namespace pp::bench

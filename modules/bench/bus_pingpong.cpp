@@ -80,17 +80,6 @@ bool recv_whole(int fd, uint8_t* buf, std::size_t bytes, Mode mode) noexcept {
   });
 }
 
-bool send_whole(int fd, const uint8_t* buf, std::size_t bytes) noexcept {
-  std::size_t done = 0;
-  while (done < bytes) {
-    const ssize_t n = ::send(fd, buf + done, bytes - done, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 // A whole payload from a queue (messages of `piece` bytes): busy (O_NONBLOCK) or blocking (100 ms).
 bool mq_whole(mqd_t q, uint8_t* buf, std::size_t bytes, std::size_t piece, Mode mode) noexcept {
   std::size_t got = 0;
@@ -270,7 +259,7 @@ Measured pingpong_uds(Mode mode, std::size_t n, const BusOptions& o) {
     std::memset(out.data(), 0x5a, kBytes);
     stamp(out.data(), seq);
     sent = rt::monotonic_now();
-    return send_whole(sv[0], out.data(), kBytes) && recv_whole(sv[0], in.data(), kBytes, mode);
+    return send_all(sv[0], out.data(), kBytes) && recv_whole(sv[0], in.data(), kBytes, mode);
   });
   close(sv[0]);
   m.peer_status = reap(peer);
@@ -356,7 +345,7 @@ int peer_uds(Mode mode, std::size_t bytes, std::size_t count, int fd) {
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   std::vector<uint8_t> buf(bytes);
   for (std::size_t i = 0; i < count; ++i) {
-    if (!recv_whole(fd, buf.data(), bytes, mode) || !send_whole(fd, buf.data(), bytes)) return 3;
+    if (!recv_whole(fd, buf.data(), bytes, mode) || !send_all(fd, buf.data(), bytes)) return 3;
   }
   close(fd);
   return 0;
