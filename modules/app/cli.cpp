@@ -90,6 +90,13 @@ int usage_error(const std::string& usage_name, const std::string& message) {
 
 std::string subcommand_usage(const Command& c) { return "picopilot " + c.name; }
 
+// `--version` as the first word: prints the version line (and the caller exits 0).
+bool printed_version(const std::vector<std::string>& words) {
+  if (words.empty() || words[0] != "--version") return false;
+  std::printf("%s\n", rt::version_line().c_str());
+  return true;
+}
+
 const OptionSpec* find_option(const Command& c, const std::string& name) {
   for (const OptionSpec& o : c.options) {
     if (o.name == name) return &o;
@@ -155,11 +162,8 @@ const std::vector<OptionSpec>& common_options() {
 }
 
 int run_cli(int argc, char** argv) {
-  std::vector<std::string> words(argv + 1, argv + argc);
-  if (!words.empty() && (words[0] == "--version")) {
-    std::printf("%s\n", rt::version_line().c_str());
-    return kExitOk;
-  }
+  const std::vector<std::string> words(argv + 1, argv + argc);
+  if (printed_version(words)) return kExitOk;
   if (!words.empty() && words[0] == "help") {
     if (words.size() == 1) {
       print_general_help();
@@ -194,10 +198,7 @@ int run_cli(int argc, char** argv) {
 
 int run_single(const Command& command, int argc, char** argv) {
   const std::vector<std::string> words(argv + 1, argv + argc);
-  if (!words.empty() && words[0] == "--version") {
-    std::printf("%s\n", rt::version_line().c_str());
-    return kExitOk;
-  }
+  if (printed_version(words)) return kExitOk;
   return parse_and_run(command, words, 0, command.name);
 }
 
