@@ -138,6 +138,7 @@ void read_section(config::Node& n, LocalizationParams& p) {
     app::fail_order(n, "lost_count", "not be below", "suspect_count", p.suspect_count);
   n.integer("min_valid_beams", p.min_valid_beams, 3, 1000);
   n.integer("stuck_count", p.stuck_count, 1, 10000);
+  n.number("stuck_search_radius", p.stuck_search_radius, 0.0, 2.0);
   n.number("far_range", p.far_range, 0.1, 10.0);
   n.number("far_fraction_converged", p.far_fraction_converged, 0.0, 1.0);
   n.boolean("global_check", p.global_check);

@@ -281,12 +281,43 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
     stuck_scans_ = rejected ? stuck_scans_ + 1 : 0;
     if (stuck_scans_ >= params_.stuck_count) {
       ++stats_.stuck_restarts;
+      // Along a corridor the beam-end model hardly tells poses a few decimetres apart, and a cloud
+      // can settle on one whose beams pass through the walls' openings: the see-through gate
+      // rejects it. The truth is usually next to it, and a global spread would rather find
+      // one of the map's aliases; so look round the cloud first.
+      if (const auto near = search_near(at_scan, rn, n)) {
+        ++stats_.stuck_found_near;
+        restart_around(near->pose, odom_scan, scan_to_now, near->agreement);
+        return;
+      }
       start_global_search(true);
       return;
     }
   }
   if (params_.global_check && ever_converged_ && check_globally(odom_scan, at_scan, through, scan_to_now, n)) return;
   publish_from_filter();
+}
+
+std::optional<RefineResult> Localizer::search_near(const Pose2& at, int rn, int n) noexcept {
+  const double radius = params_.stuck_search_radius;
+  if (radius <= 0.0) return std::nullopt;
+  // Two rings of eight starts, at half and at the full radius: a start within about 0.1 m of the
+  // truth refines onto it (the hospital's start area), so the rings reach a pose up to the
+  // default 0.3 m away.
+  constexpr int kDirections = 8;
+  std::optional<RefineResult> best;
+  for (const double ring : {0.5 * radius, radius}) {
+    for (int k = 0; k < kDirections; ++k) {
+      const double a = 2.0 * kPi * k / kDirections;
+      const Pose2 start{at.x + ring * std::cos(a), at.y + ring * std::sin(a), at.theta};
+      const RefineResult r = refiner_.refine(start, rx_, ry_, rn);
+      if (!r.ok || r.agreement < params_.agreement_converged) continue;
+      if (best && r.agreement <= best->agreement) continue;
+      if (see_through(r.pose, n) > params_.see_through_converged) continue;
+      best = r;
+    }
+  }
+  return best;
 }
 
 void Localizer::begin_new_track(const Pose2& odom_at_init) noexcept {
@@ -415,6 +446,12 @@ double Localizer::see_through(const Pose2& pose, int n) const noexcept {
     const Vec2 wall_centre = field_.cell_corner(wall) + Vec2{0.5 * field_.resolution(), 0.5 * field_.resolution()};
     const bool beside_end = norm(wall_centre - end) <= 2.0 * field_.resolution();
     if (explained && (beside_end || field_.nearest_segment(cell) == field_.nearest_segment(wall))) continue;
+    // A beam through an open doorway passes a jamb's end within a cell and touches its raster:
+    // it went through the wall only if the beam's neighbours a cell and a half to either side
+    // do as well (a jamb's end lets one of them by; a wall in the way stops both).
+    const Vec2 dir = (end - origin) * (1.0 / std::max(1e-9, norm(end - origin)));
+    const Vec2 side = Vec2{-dir.y, dir.x} * (1.5 * field_.resolution());
+    if (!field_.crosses_wall(origin + side, end + side) || !field_.crosses_wall(origin - side, end - side)) continue;
     ++crossing;
   }
   return checked > 0 ? static_cast<double>(crossing) / checked : 0.0;

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "core/geometry.hpp"
 #include "localization/global_check.hpp"
@@ -53,7 +54,8 @@ struct LocalizerStats {
   uint64_t refinements_ok = 0;
   uint64_t lost_events = 0;        // converged track lost (agreement collapsed)
   uint64_t global_relocalizations = 0;
-  uint64_t stuck_restarts = 0;     // tight cloud the scan kept rejecting: global restart
+  uint64_t stuck_restarts = 0;     // tight cloud the scan kept rejecting: restarted (near it, else globally)
+  uint64_t stuck_found_near = 0;   // of those, a pose round the cloud passed the gate: restarted there
   uint64_t global_sweeps = 0;      // global check sweeps completed
   uint64_t global_challenges = 0;  // a distinct pose beat the track by the margin (first scan of a run of wins)
   uint64_t global_switches = 0;    // ... on global_check_confirm scans in a row: the filter restarted there
@@ -86,6 +88,10 @@ class Localizer {
   Pose2 odom_at(int64_t stamp_ns) const noexcept;
   void publish_from_filter() noexcept;
   double see_through(const Pose2& pose, int n) const noexcept;
+  // A stuck cloud's neighbourhood: the refined pose, started from a ring of offsets round `at`
+  // (stuck_search_radius), that best agrees with the scan and passes the convergence gate's
+  // agreement and see-through; nullopt when none does. rn refinement beams, n valid beams.
+  std::optional<RefineResult> search_near(const Pose2& at, int rn, int n) noexcept;
   // One scan of the global check; true when it replaced the track (the filter restarted around
   // the winner, pose_ set from it).
   // through: the track's see-through fraction.

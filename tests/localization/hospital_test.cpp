@@ -223,3 +223,90 @@ TEST_CASE("hospital: a converged track takes in no random particles while a pers
     CHECK(e.max_xy <= 0.10);
   }
 }
+
+namespace {
+
+map::Map hospital_map(const std::string& which) {
+  const std::string src = PICOPILOT_SOURCE_DIR;
+  auto loaded = which == "json" ? map::load_map(src + "/maps/hospital.json")
+                                : map::load_map(src + "/maps/hospital_grid.yaml", src + "/maps/hospital_grid.side.yaml");
+  REQUIRE(loaded.ok());
+  return *loaded;
+}
+
+// The hospital demo's doors: L2's (1) closed, the others open.
+std::vector<bool> demo_doors(const map::Map& m) {
+  std::vector<bool> closed(m.doors.size(), false);
+  closed[1] = true;
+  return closed;
+}
+
+}  // namespace
+
+TEST_CASE("hospital: beams through an open doorway past a jamb's end are not through a wall") {
+  // At (3.39, -2.73) facing 1.70 rad in the start area, four beams of the hundred checked pass
+  // the ends of door jambs (doors 0, 5 and 7) within a field cell and touched the jambs' raster:
+  // the true pose scored 4 % see-through, over the 3 % a converging pose may have, and never
+  // converged (12 of 12 seeds restarted globally, on both maps).
+  for (const std::string which : {"json", "grid"}) {
+    const map::Map m = hospital_map(which);
+    for (uint64_t seed = 1; seed <= 6; ++seed) {
+      localization::LocalizationParams p;
+      p.seed = seed;
+      localization::Localizer loc(m, p);
+      Drive drive(world_from_map(m, demo_doors(m)), {3.39, -2.73, 1.70}, 0.0, 0.0, 0.0, seed);
+      Sample last;
+      double worst_through = 0.0;
+      for (int k = 0; k < 60; ++k) {
+        last = drive.step(loc, Twist{});
+        if (last.estimate.converged) worst_through = std::max(worst_through, loc.stats().last_see_through);
+      }
+      INFO(which << " seed " << seed);
+      CHECK(last.estimate.converged);
+      CHECK(last.error_xy < 0.02);
+      CHECK(loc.stats().stuck_restarts == 0);
+      CHECK(worst_through <= p.see_through_converged);
+    }
+  }
+}
+
+TEST_CASE("hospital: a cloud stuck beside the truth looks round itself before a global restart") {
+  // hospital_grid_demo seed 10: the start-area cloud settled 0.2 m up the hallway from the truth,
+  // where the scan agrees with the map as well along the hallway's walls but sends a fifth of its
+  // beams through the side openings. The see-through gate kept it from converging; the global
+  // restart then settled on the hallway's far end, which fits a scan of a near wall, and the robot
+  // was lost for 8.7 s. Here the start area is a 2 cm square at that neighbour of the truth.
+  for (const std::string which : {"json", "grid"}) {
+    map::Map m = hospital_map(which);
+    const Pose2 truth{3.39, -2.60, 1.55};
+    const double x0 = truth.x - 0.01, x1 = truth.x + 0.01, y0 = truth.y + 0.19, y1 = truth.y + 0.21;
+    m.start_area = map::Polygon{{{{x0, y0}, {x1, y0}}, {{x1, y0}, {x1, y1}}, {{x1, y1}, {x0, y1}}, {{x0, y1}, {x0, y0}}}};
+    for (const double radius : {0.0, 0.3}) {
+      localization::LocalizationParams p;
+      p.stuck_search_radius = radius;
+      localization::Localizer loc(m, p);
+      Drive drive(world_from_map(m, demo_doors(m)), truth, 0.0, 0.0, 0.0, 7);
+      Sample last;
+      int converged_at = -1;
+      for (int k = 0; k < 90 && converged_at < 0; ++k) {
+        last = drive.step(loc, Twist{});
+        if (last.estimate.converged) converged_at = k;
+      }
+      std::printf("[hospital %s, stuck cloud, search radius %.1f] stuck %llu, found near %llu, global %llu, "
+                  "converged at scan %d, error %.3f m\n",
+                  which.c_str(), radius, static_cast<unsigned long long>(loc.stats().stuck_restarts),
+                  static_cast<unsigned long long>(loc.stats().stuck_found_near),
+                  static_cast<unsigned long long>(loc.stats().global_relocalizations), converged_at, last.error_xy);
+      INFO(which << " radius " << radius);
+      CHECK(loc.stats().stuck_restarts == 1);
+      if (radius == 0.0) {
+        CHECK(loc.stats().global_relocalizations == 1);  // the case arises: without the search, a global restart
+      } else {
+        CHECK(loc.stats().stuck_found_near == 1);
+        CHECK(loc.stats().global_relocalizations == 0);
+        CHECK(converged_at >= 0);
+        CHECK(last.error_xy < 0.02);
+      }
+    }
+  }
+}
