@@ -1,6 +1,8 @@
 // "picopilot map convert IN OUT" and "picopilot map show MAP OUT.png": a course JSON map turned into
 // map_server files, and either kind of map drawn, so that a user can check a map before driving on it.
 #include <cstdio>
+#include <filesystem>
+#include <string>
 
 #include "app/cli.hpp"
 #include "map/grid_map.hpp"
@@ -48,9 +50,20 @@ int convert(const Args& args) {
   return kExitOk;
 }
 
+// A grid map's side file when --side names none: the one `map convert` writes beside it
+// (MAP's stem + ".side.yaml"), if it is there; empty otherwise.
+std::string side_file_beside(const std::string& map_path) {
+  const std::string suffix = ".yaml";
+  if (map_path.size() <= suffix.size() || map_path.compare(map_path.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return {};
+  const std::string side = map_path.substr(0, map_path.size() - suffix.size()) + ".side.yaml";
+  return std::filesystem::exists(side) ? side : std::string{};
+}
+
 int show(const Args& args) {
   const std::string in = args.positionals()[1], out = args.positionals()[2];
-  auto m = map::load_map(in, args.value_or("--side", ""));
+  const std::string side = args.value("--side").value_or(side_file_beside(in));
+  auto m = map::load_map(in, side);
   if (!m) {
     std::fprintf(stderr, "picopilot map show: %s\n", m.error().c_str());
     return kExitUsage;
@@ -67,6 +80,7 @@ int show(const Args& args) {
     std::fprintf(stderr, "picopilot map show: %s\n", png.error().c_str());
     return kExitFailure;
   }
+  if (m->grid) std::printf("side file: %s\n", side.empty() ? "none (no cabinets, doors or start area)" : side.c_str());
   std::printf("%s\n", png->c_str());
   return kExitOk;
 }
@@ -86,10 +100,10 @@ const bool registered = register_command({
     "trinary: the space reachable from the start area free, the outside unknown, walls and cabinets\n"
     "occupied) and OUT.side.yaml (cabinets, doors, start area), then loads them back.\n"
     "picopilot map show MAP OUT.png [--side F] draws a JSON map, or a map_server YAML with its side\n"
-    "file, as the run pictures do.",
+    "file (default: MAP's stem + .side.yaml beside it, when there is one), as the run pictures do.",
     {
         {"--resolution", "R", "convert: metres per cell (default 0.025)", {}},
-        {"--side", "F", "show: the side file of a grid map (cabinets, doors, start area)", {}},
+        {"--side", "F", "show: the side file of a grid map (cabinets, doors, start area; default: MAP's stem + .side.yaml if present)", {}},
     },
     "convert IN OUT | show MAP OUT.png",
     run_map,

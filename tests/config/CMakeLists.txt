@@ -61,6 +61,9 @@ picopilot_cli_test(map_convert_coarse 0 "hospital.json: 73 x 110 cells of 0.1 m,
                    ARGS map convert maps/hospital.json ${CMAKE_CURRENT_BINARY_DIR}/hospital_coarse.yaml --resolution 0.1)
 picopilot_cli_test(map_show_grid 0 "hospital_grid.png" ARGS map show maps/hospital_grid.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/hospital_grid.png --side maps/hospital_grid.side.yaml)
+# Without --side, the side file `map convert` writes beside the map is the one drawn.
+picopilot_cli_test(map_show_grid_side_beside 0 "side file: maps/hospital_grid.side.yaml"
+                   ARGS map show maps/hospital_grid.yaml ${CMAKE_CURRENT_BINARY_DIR}/hospital_grid_beside.png)
 picopilot_cli_test(map_show_json 0 "hospital.png" ARGS map show maps/hospital.json ${CMAKE_CURRENT_BINARY_DIR}/hospital.png)
 picopilot_cli_test(map_show_bad_side 2 "picopilot map show: nope.side.yaml: cannot open the side file"
                    ARGS map show maps/hospital_grid.yaml ${CMAKE_CURRENT_BINARY_DIR}/x.png --side nope.side.yaml)
