@@ -19,16 +19,16 @@ robot:
 # One entry per task: period_ms and deadline_ms (deadline <= period), SCHED_FIFO priority 1..99
 # (higher runs first), cpu -1 (any) or 0..CPUs-1, optional stack_kb (default 256).
 threads:
-  demo_scan:    {period_ms: 33.333, deadline_ms: 10, priority: 80, cpu: -1}   # 30 Hz laser scans
+  demo_scan:    {period_ms: 33.333333, deadline_ms: 10, priority: 80, cpu: -1}   # 30 Hz laser scans
   demo_fast:    {period_ms: 10, deadline_ms: 5, priority: 85, cpu: -1}        # 100 Hz odometry
   demo_consume: {period_ms: 100, deadline_ms: 20, priority: 70, cpu: -1}      # on every sample
   # The controller. The safety monitor has the highest priority; data flows down the list.
   safety:       {period_ms: 10, deadline_ms: 5, priority: 90, cpu: -1}        # 100 Hz + every scan/request
   sim_base:     {period_ms: 10, deadline_ms: 10, priority: 85, cpu: -1}       # simulated base, 100 Hz
-  sim_sensors:  {period_ms: 33.333, deadline_ms: 20, priority: 84, cpu: -1}   # simulated laser + odometry, 30 Hz
-  sensing:      {period_ms: 33.333, deadline_ms: 10, priority: 80, cpu: -1}   # + every raw scan/odometry
-  localization: {period_ms: 33.333, deadline_ms: 30, priority: 70, cpu: -1}   # + every validated sample
-  obstacles:    {period_ms: 33.333, deadline_ms: 30, priority: 65, cpu: -1}   # + every validated scan
+  sim_sensors:  {period_ms: 33.333333, deadline_ms: 20, priority: 84, cpu: -1}   # simulated laser + odometry, 30 Hz
+  sensing:      {period_ms: 33.333333, deadline_ms: 10, priority: 80, cpu: -1}   # + every raw scan/odometry
+  localization: {period_ms: 33.333333, deadline_ms: 30, priority: 70, cpu: -1}   # + every validated sample
+  obstacles:    {period_ms: 33.333333, deadline_ms: 30, priority: 65, cpu: -1}   # + every validated scan
   control:      {period_ms: 40, deadline_ms: 10, priority: 60, cpu: -1}       # every obstacle list (once a scan); period: fallback
   planning:     {period_ms: 200, deadline_ms: 100, priority: 50, cpu: -1}     # global planner, 5 Hz
   mission:      {period_ms: 100, deadline_ms: 50, priority: 40, cpu: -1}      # hospital decisions, 10 Hz

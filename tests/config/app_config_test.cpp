@@ -28,7 +28,7 @@ TEST_CASE("app config: config/picopilot.yaml loads and covers every task", "[con
     CHECK(spec.priority <= 99);
   }
   const rt::TaskSpec scan = app::task_spec(*config, "demo_scan");
-  CHECK(scan.period == rt::from_millis(33.333));
+  CHECK(scan.period == rt::kNanosPerSecond / 30);  // 33.333333 ms in the file
   CHECK(scan.deadline == rt::from_millis(10));
   CHECK(scan.priority == 80);
   CHECK(scan.cpu == -1);

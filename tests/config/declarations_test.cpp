@@ -165,10 +165,8 @@ TEST_CASE("declarations: the shipped file's values are the compiled defaults", "
   const Loaded l = load();
   for (const Declaration& d : l.declared) {
     INFO(d.key << ": compiled " << d.compiled << ", file " << d.value);
-    if (d.key.rfind("threads.", 0) == 0 && d.key.find("_ms") != std::string::npos) {
-      CHECK(d.compiled == Approx(d.value).margin(1e-3));  // 33.333 ms in the file, 1/30 s in the code
-      continue;
-    }
+    // Exactly: the 30 Hz tasks' 33.333333 ms are the code's 1/30 s to the nanosecond, so a run
+    // from the shipped file and a test's run from the compiled defaults are the same run.
     CHECK(same(d.compiled, d.value));
   }
 }
