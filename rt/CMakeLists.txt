@@ -5,6 +5,7 @@ configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(picopilot_rt
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
   bus.cpp
+  inproc_bus.cpp
   clock.cpp
   cpu_dma_latency.cpp
   health.cpp
@@ -15,6 +16,7 @@ add_library(picopilot_rt
   realtime_executor.cpp
   service_notify.cpp
   task.cpp
+  waitset.cpp
 )
 target_include_directories(picopilot_rt PUBLIC ${PICOPILOT_SOURCE_DIR})
 target_link_libraries(picopilot_rt

@@ -1,5 +1,5 @@
 // Starting and stopping the bus: the embedded RouDi (iceoryx single-process pattern) with our small
-// mempools, or a runtime attached to an external iox-roudi; and the checks that turn iceoryx's
+// mempools, a runtime attached to an external iox-roudi, or the in-process topics; and the checks that turn iceoryx's
 // fatal "RouDi still running" paths into plain errors before iceoryx can meet them.
 #include "rt/bus.hpp"
 
@@ -32,6 +32,7 @@ namespace pp::rt {
 
 namespace {
 std::atomic<bool> g_bus_exists{false};
+std::atomic<int> g_bus_mode{-1};  // the BusMode of the Bus that exists, -1: none
 std::atomic<bool> g_external_used{false};
 
 // iceoryx prints its start-up chatter ("Reserving N bytes ...", "RouDi is ready") on the standard
@@ -149,7 +150,18 @@ std::string process_name(long pid) {
 }  // namespace
 
 const char* to_string(BusMode mode) noexcept {
-  return mode == BusMode::embedded ? "embedded" : "external";
+  switch (mode) {
+    case BusMode::embedded: return "embedded";
+    case BusMode::external: return "external";
+    case BusMode::in_process: return "in_process";
+  }
+  return "?";
+}
+
+std::optional<BusMode> process_bus_mode() noexcept {
+  const int mode = g_bus_mode.load();
+  if (mode < 0) return std::nullopt;
+  return static_cast<BusMode>(mode);
 }
 
 std::optional<BusMode> parse_bus_mode(const std::string& text) noexcept {
@@ -240,6 +252,8 @@ Bus::Bus(BusMode mode, std::string app_name) : mode_(mode), app_name_(std::move(
 
 Bus::~Bus() {
   embedded_.reset();
+  local_.reset();
+  g_bus_mode.store(-1);
   g_bus_exists.store(false);
 }
 
@@ -248,6 +262,16 @@ pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app
   if (!valid_app_name(app_name)) {
     return pp::Error{"bus: invalid application name '" + app_name +
                      "' (1 to 64 characters of a-z, A-Z, 0-9, '_', '-')"};
+  }
+  if (mode == BusMode::in_process) {
+    // Nothing outside this process: no RouDi, no lock files, no shared memory to check.
+    if (g_bus_exists.exchange(true)) {
+      return pp::Error{"bus: a Bus already exists in this process (one per process)"};
+    }
+    std::unique_ptr<Bus> bus(new Bus(mode, app_name));
+    bus->local_ = std::make_unique<inproc::Registry>();
+    g_bus_mode.store(static_cast<int>(mode));
+    return pp::Result<std::unique_ptr<Bus>>(std::move(bus));
   }
   const std::string roudi_lock = roudi_lock_path();
   const auto roudi_holder = lock_holder(roudi_lock);
@@ -298,10 +322,12 @@ pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app
     }
   }
   logs.SetDefaultLogLevel(iox::log::LogLevel::kWarn, iox::log::LogLevelOutput::kHideLogLevel);
+  g_bus_mode.store(static_cast<int>(mode));
   return pp::Result<std::unique_ptr<Bus>>(std::move(bus));
 }
 
 void Bus::settle() noexcept {
+  if (local_) return;  // in-process ports leave their topic when destroyed
   if (embedded_) {
     embedded_->roudi->discover_now();
   } else {

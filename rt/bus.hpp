@@ -1,6 +1,8 @@
 // The data bus: typed, zero-copy publish/subscribe over iceoryx 2.0 (loan, publish, take).
-// One Bus per process: embedded (RouDi runs inside this process, the iceoryx single-process pattern)
-// or external (connects to an iox-roudi started with config/roudi.toml). Latest-value topics keep
+// One Bus per process: embedded (RouDi runs inside this process, the iceoryx single-process pattern),
+// external (connects to an iox-roudi started with config/roudi.toml) or in_process (no RouDi, no
+// shared memory: topics in this process only, rt/inproc_bus.hpp; for lockstep runs and tests that
+// need no other process, so they need no machine-wide lock either). Latest-value topics keep
 // the newest sample (publisher history 1); queued topics deliver every sample in order.
 // Real-time paths: publish, publish_in_place, update, drain, latest, age never allocate or block.
 // Every sample names its publisher (Origin): a subscriber can take samples from one publisher only
@@ -9,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <new>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -19,15 +22,19 @@
 #include "iceoryx_posh/mepoo/chunk_header.hpp"
 #include "iceoryx_posh/popo/publisher.hpp"
 #include "iceoryx_posh/popo/untyped_subscriber.hpp"
-#include "iceoryx_posh/popo/wait_set.hpp"
 #include "msgs/topics.hpp"
 #include "rt/clock.hpp"
+#include "rt/inproc_bus.hpp"
+#include "rt/waitset.hpp"
 
 namespace pp::rt {
 
-enum class BusMode { embedded, external };
+enum class BusMode { embedded, external, in_process };
 const char* to_string(BusMode mode) noexcept;
+// "embedded" or "external" (the --bus option and the configuration; in_process is chosen by code).
 std::optional<BusMode> parse_bus_mode(const std::string& text) noexcept;
+// The mode of this process's Bus while one exists (what a WaitSet is made for).
+std::optional<BusMode> process_bus_mode() noexcept;
 
 // One iceoryx mempool: chunks of `payload_bytes` (the message, without iceoryx's chunk header).
 struct MemPool {
@@ -47,7 +54,8 @@ std::string roudi_lock_path();
 class Bus {
  public:
   // Starts the bus. Errors (never a crash or a hang): another RouDi already runs (embedded), no
-  // RouDi runs (external), another process already uses app_name, a Bus already exists here.
+  // RouDi runs (external), another process already uses app_name (iceoryx modes), a Bus already
+  // exists here.
   // extra_pools: embedded only, more mempools beside bus_mempools() for this process's RouDi
   // (the bus benchmark's megabyte payloads; every other run passes none, so the shared memory stays
   // small). Larger than every pool of bus_mempools(), in increasing size.
@@ -68,9 +76,12 @@ class Bus {
 
   // Chunks in use now, summed over this bus's mempools (publishers' histories, subscriber queues,
   // held samples, loans): with no port alive it is back to its value before the first one, so a
-  // soak can see leaked chunks. Embedded mode only (nullopt when RouDi runs in another process).
-  // Start-up and test code: not for real-time paths.
+  // soak can see leaked chunks. Embedded mode only (nullopt when RouDi runs in another process,
+  // or on an in-process bus). Start-up and test code: not for real-time paths.
   std::optional<uint64_t> used_chunks() const;
+
+  // The in-process topics (in_process mode; nullptr otherwise).
+  inproc::Registry* in_process() noexcept { return local_.get(); }
 
  private:
   struct Embedded;
@@ -79,9 +90,8 @@ class Bus {
   BusMode mode_;
   std::string app_name_;
   std::unique_ptr<Embedded> embedded_;
+  std::unique_ptr<inproc::Registry> local_;
 };
-
-using WaitSet = iox::popo::WaitSet<>;
 
 // Who published a sample: the publishing port's id, unique on the bus (iceoryx's UniquePortId,
 // which RouDi hands out and writes into every chunk header).
@@ -96,12 +106,16 @@ class Publisher {
   static_assert(std::is_trivially_copyable_v<T>, "bus messages must be trivially copyable");
 
  public:
-  Publisher(Bus& bus, msgs::Topic<T> topic)
-      : bus_(bus),
-        topic_(topic.name),
-        pub_(std::make_unique<iox::popo::Publisher<T>>(service_for(topic.name), options())) {}
+  Publisher(Bus& bus, msgs::Topic<T> topic) : bus_(bus), topic_(topic.name) {
+    if (inproc::Registry* local = bus.in_process()) {
+      local_ = std::make_unique<inproc::PublisherPort>(*local, topic.name, sizeof(T));
+    } else {
+      pub_ = std::make_unique<iox::popo::Publisher<T>>(service_for(topic.name), options());
+    }
+  }
   ~Publisher() {
     pub_.reset();
+    local_.reset();
     if (bus_.mode() == BusMode::embedded) bus_.settle();
   }
   Publisher(const Publisher&) = delete;
@@ -111,6 +125,10 @@ class Publisher {
   // False if no chunk was free (the message is lost; subscribers see the sequence gap).
   bool publish(T& msg) noexcept {
     msg.header.seq = ++seq_;
+    if (local_) {
+      local_->publish(&msg);
+      return true;
+    }
     auto loaned = pub_->loan();
     if (loaned.has_error()) {
       ++failures_;
@@ -126,6 +144,13 @@ class Publisher {
   template <typename F>
   bool publish_in_place(F&& fill) noexcept {
     const uint64_t seq = ++seq_;
+    if (local_) {
+      T* sample = new (local_->loan()) T();  // the port's own buffer, as iceoryx's loan makes a T
+      fill(*sample);
+      sample->header.seq = seq;
+      local_->publish(sample);
+      return true;
+    }
     auto loaned = pub_->loan();
     if (loaned.has_error()) {
       ++failures_;
@@ -139,10 +164,12 @@ class Publisher {
   }
 
   // What subscribers see as this publisher's Origin.
-  Origin origin() const noexcept { return static_cast<Origin>(pub_->getUid()); }
+  Origin origin() const noexcept {
+    return local_ ? local_->origin() : static_cast<Origin>(pub_->getUid());
+  }
   uint64_t sequence() const noexcept { return seq_; }  // last sequence number handed out
   uint64_t failures() const noexcept { return failures_; }
-  bool has_subscribers() noexcept { return pub_->hasSubscribers(); }
+  bool has_subscribers() noexcept { return local_ ? local_->has_subscribers() : pub_->hasSubscribers(); }
   const char* topic() const noexcept { return topic_; }
 
  private:
@@ -155,7 +182,8 @@ class Publisher {
 
   Bus& bus_;
   const char* topic_;
-  std::unique_ptr<iox::popo::Publisher<T>> pub_;
+  std::unique_ptr<iox::popo::Publisher<T>> pub_;     // iceoryx modes
+  std::unique_ptr<inproc::PublisherPort> local_;  // in_process
   uint64_t seq_ = 0;
   uint64_t failures_ = 0;
 };
@@ -217,13 +245,18 @@ class Subscriber final : public SubscriberBase {
  public:
   // depth: how many samples may wait (iceoryx drops the oldest beyond it; missed() shows it).
   Subscriber(Bus& bus, msgs::Topic<T> topic, QueueKind kind = QueueKind::latest, uint32_t depth = 1)
-      : SubscriberBase(topic.name),
-        bus_(bus),
-        sub_(std::make_unique<iox::popo::UntypedSubscriber>(service_for(topic.name),
-                                                            options(kind, depth))) {}
+      : SubscriberBase(topic.name), bus_(bus) {
+    if (inproc::Registry* local = bus.in_process()) {
+      local_ = std::make_unique<inproc::SubscriberPort>(*local, topic.name, sizeof(T), depth,
+                                                        kind == QueueKind::latest);
+    } else {
+      sub_ = std::make_unique<iox::popo::UntypedSubscriber>(service_for(topic.name), options(kind, depth));
+    }
+  }
   ~Subscriber() override {
-    if (latest_ != nullptr) sub_->release(latest_);
+    if (latest_ != nullptr && sub_) sub_->release(latest_);
     sub_.reset();
+    local_.reset();
     if (bus_.mode() == BusMode::embedded) bus_.settle();
   }
 
@@ -254,8 +287,9 @@ class Subscriber final : public SubscriberBase {
   template <typename F>
   std::size_t drain_from(F&& on_sample) noexcept {
     std::size_t n = 0;
-    while (const T* m = take()) {
-      on_sample(*m, origin_of(m));
+    Origin from = kAnyOrigin;
+    while (const T* m = take(from)) {
+      on_sample(*m, from);
       keep(m);
       ++n;
     }
@@ -269,12 +303,15 @@ class Subscriber final : public SubscriberBase {
     return latest_ != nullptr ? now - latest_->header.stamp_ns : kNever;
   }
 
-  bool has_data() const noexcept override { return sub_->hasData(); }
+  bool has_data() const noexcept override { return local_ ? local_->has_data() : sub_->hasData(); }
   bool subscribed() const noexcept override {
+    if (local_) return local_->subscribed();
     return sub_->getSubscriptionState() == iox::SubscribeState::SUBSCRIBED;
   }
   bool attach(WaitSet& ws) noexcept override {
-    return !ws.attachEvent(*sub_, iox::popo::SubscriberEvent::DATA_RECEIVED).has_error();
+    if (local_) return ws.in_process() != nullptr && local_->attach(*ws.in_process());
+    return ws.iceoryx() != nullptr &&
+           !ws.iceoryx()->attachEvent(*sub_, iox::popo::SubscriberEvent::DATA_RECEIVED).has_error();
   }
 
  private:
@@ -289,29 +326,43 @@ class Subscriber final : public SubscriberBase {
   static Origin origin_of(const void* payload) noexcept {
     return static_cast<Origin>(iox::mepoo::ChunkHeader::fromUserPayload(payload)->originId());
   }
-  // The next accepted sample (refused ones are released on the way), or nullptr.
-  const T* take() noexcept {
+  // The next accepted sample and who published it (refused ones are released on the way), or
+  // nullptr. In-process, the sample is a copy in the port's hold buffer that latest_ is not in.
+  const T* take(Origin& from) noexcept {
     while (true) {
-      auto taken = sub_->take();
-      if (taken.has_error()) return nullptr;
-      if (!accepts(origin_of(taken.value()))) {
-        sub_->release(taken.value());
+      const void* payload = nullptr;
+      if (local_) {
+        payload = local_->take(latest_, from);
+        if (payload == nullptr) return nullptr;
+      } else {
+        auto taken = sub_->take();
+        if (taken.has_error()) return nullptr;
+        payload = taken.value();
+        from = origin_of(payload);
+      }
+      if (!accepts(from)) {
+        if (sub_) sub_->release(payload);
         continue;
       }
-      const T* m = static_cast<const T*>(taken.value());
+      const T* m = static_cast<const T*>(payload);
       note_sequence(m->header.seq);
       return m;
     }
   }
+  const T* take() noexcept {
+    Origin from = kAnyOrigin;
+    return take(from);
+  }
   void keep(const T* m) noexcept {
-    if (latest_ != nullptr) sub_->release(latest_);
+    if (latest_ != nullptr && sub_) sub_->release(latest_);
     latest_ = m;
   }
 
   // Untyped, so the held chunk is a plain pointer released by hand (the payload is a T: the
   // topic's type is fixed by msgs::Topic<T>).
   Bus& bus_;
-  std::unique_ptr<iox::popo::UntypedSubscriber> sub_;
+  std::unique_ptr<iox::popo::UntypedSubscriber> sub_;  // iceoryx modes
+  std::unique_ptr<inproc::SubscriberPort> local_;      // in_process
   const T* latest_ = nullptr;
 };
 

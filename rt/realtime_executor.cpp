@@ -1,7 +1,7 @@
 // One POSIX thread per task. Periodic tasks sleep to absolute release times; triggered tasks wait
-// on an iceoryx WaitSet with the time to their next release as timeout. Real-time scheduling is
-// requested and, where refused or failing, replaced by SCHED_OTHER with a single warning that
-// names every cause (degraded mode). Memory is prepared as a real-time process does at start-up
+// on their WaitSet (rt/waitset.hpp) with the time to their next release as timeout. Real-time
+// scheduling is requested and, where refused or failing, replaced by SCHED_OTHER with a single
+// warning that names every cause (degraded mode). Memory is prepared as a real-time process does at start-up
 // (as cactus-rt does): locked (mlockall), never given back to the system by malloc (no trimming,
 // no mmap'd chunks, so a free and a later malloc in a loop never page-fault), with a heap reserve
 // faulted in once. The first release is fixed once every thread has set itself up.
@@ -232,7 +232,7 @@ void RealtimeExecutor::request_stop() noexcept {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (auto& w : workers_) {
-      if (WaitSet* ws = w->waitset.load()) ws->markForDestruction();
+      if (WaitSet* ws = w->waitset.load()) ws->mark_for_destruction();
     }
   }
   stopped_.notify_all();
@@ -265,7 +265,7 @@ void RealtimeExecutor::thread_main(Worker& w) noexcept {
     }
     std::lock_guard<std::mutex> lock(mutex_);
     w.waitset.store(waitset.get());
-    if (stop_.load()) waitset->markForDestruction();
+    if (stop_.load()) waitset->mark_for_destruction();
   }
   CycleTimer timer(spec.period, spec.deadline, spec.period_is_fallback);
   {
@@ -284,7 +284,7 @@ void RealtimeExecutor::thread_main(Worker& w) noexcept {
       // WaitSet, so only a task that ignores its trigger's data waits here (until the release).
       if (now < release) {
         const Nanos timeout = clock_.simulated() ? kSimPoll : std::min(release - now, kStopSlice);
-        waitset->timedWait(iox::units::Duration::fromNanoseconds(timeout));
+        waitset->timed_wait(timeout);
         if (!timer.due(clock_.now()) && !task.triggered()) continue;
       }
     } else if (!sleep_to(release)) {

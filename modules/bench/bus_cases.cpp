@@ -246,11 +246,11 @@ TransportResult run_iceoryx_case(const BusCase& c, std::size_t samples, bool bus
     }
     if (!waitsets[r]) {
       waitsets[r] = std::make_unique<rt::WaitSet>();
-      (void)waitsets[r]->attachEvent(*subs[r], iox::popo::SubscriberEvent::DATA_RECEIVED);
+      (void)waitsets[r]->iceoryx()->attachEvent(*subs[r], iox::popo::SubscriberEvent::DATA_RECEIVED);
     }
     auto taken = subs[r]->take();
     if (taken.has_error()) {
-      waitsets[r]->timedWait(iox::units::Duration::fromMilliseconds(100));
+      waitsets[r]->timed_wait(100 * rt::kNanosPerMilli);
       taken = subs[r]->take();
       if (taken.has_error()) return false;
     }

@@ -135,7 +135,7 @@ TransportRun run_iceoryx(rt::Bus& bus, const BusOptions& o, const Progress& prog
   };
   auto poll = [&](auto&& on) -> std::size_t {
     if (!attached) attached = sub.attach(ws);
-    ws.timedWait(iox::units::Duration::fromMilliseconds(100));
+    ws.timed_wait(100 * rt::kNanosPerMilli);
     return sub.drain([&](const msgs::LaserScan& s) {
       on(s.header.stamp_ns, s.header.seq, rt::monotonic_now());
     });

@@ -116,7 +116,7 @@ const void* take_sample(iox::popo::UntypedSubscriber& sub, rt::WaitSet* ws, Mode
       got = t.value();
       return true;
     }
-    if (mode == Mode::blocking) ws->timedWait(iox::units::Duration::fromMilliseconds(100));
+    if (mode == Mode::blocking) ws->timed_wait(100 * rt::kNanosPerMilli);
     return false;
   });
   return got;
@@ -212,7 +212,7 @@ Measured pingpong_iceoryx(rt::Bus& bus, Mode mode, std::size_t n, const BusOptio
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the peer enters its loop
   rt::WaitSet ws;
-  (void)ws.attachEvent(pong, iox::popo::SubscriberEvent::DATA_RECEIVED);
+  (void)ws.iceoryx()->attachEvent(pong, iox::popo::SubscriberEvent::DATA_RECEIVED);
   const std::vector<uint8_t>& src = [] {
     static std::vector<uint8_t> v(kBytes, 0x5a);
     return v;
@@ -230,7 +230,7 @@ Measured pingpong_iceoryx(rt::Bus& bus, Mode mode, std::size_t n, const BusOptio
     pong.release(back);
     return true;
   });
-  ws.detachEvent(pong, iox::popo::SubscriberEvent::DATA_RECEIVED);
+  ws.iceoryx()->detachEvent(pong, iox::popo::SubscriberEvent::DATA_RECEIVED);
   m.peer_status = reap(peer);
   bus.settle();
   return m;
@@ -321,7 +321,7 @@ int peer_iceoryx(Mode mode, std::size_t bytes, std::size_t count) {
   iox::popo::UntypedPublisher& pong = end.out;
   iox::popo::UntypedSubscriber& ping = end.in;
   rt::WaitSet ws;
-  (void)ws.attachEvent(ping, iox::popo::SubscriberEvent::DATA_RECEIVED);
+  (void)ws.iceoryx()->attachEvent(ping, iox::popo::SubscriberEvent::DATA_RECEIVED);
   int status = 0;
   for (std::size_t i = 0; i < count; ++i) {
     const void* in = take_sample(ping, &ws, mode);
@@ -336,7 +336,7 @@ int peer_iceoryx(Mode mode, std::size_t bytes, std::size_t count) {
     }
     ping.release(in);
   }
-  ws.detachEvent(ping, iox::popo::SubscriberEvent::DATA_RECEIVED);
+  ws.iceoryx()->detachEvent(ping, iox::popo::SubscriberEvent::DATA_RECEIVED);
   return status;
 }
 

@@ -58,7 +58,7 @@ class Observer {
       (watched.sub.attach(ws), ...);
       ready_ = true;
       while (!stop_.load()) {
-        ws.timedWait(iox::units::Duration::fromMilliseconds(50));
+        ws.timed_wait(50 * rt::kNanosPerMilli);
         (watched.drain(), ...);
       }
       (watched.drain(), ...);

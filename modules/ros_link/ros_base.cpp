@@ -252,7 +252,7 @@ void RosBase::Impl::send_loop() {
   rt::Nanos last_own_zero = 0;
   uint64_t epoch = master_epoch();
   while (!stop.load()) {
-    ws.timedWait(iox::units::Duration::fromMilliseconds(20));
+    ws.timed_wait(20 * rt::kNanosPerMilli);
     if (master_epoch() != epoch) {  // a restarted master: register the references again
       epoch = master_epoch();
       advertise();
