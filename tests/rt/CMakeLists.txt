@@ -1,4 +1,6 @@
-# Runtime tests. rt_core_test needs no RouDi; the bus tests start one and hold the "roudi" lock.
+# Runtime tests. rt_core_test needs no RouDi; the iceoryx bus tests start one and hold the "roudi"
+# lock; rt_inproc_bus_test runs the same behavioural bus and executor tests on the in-process bus
+# (no RouDi, no lock) and the in-process backend's own.
 picopilot_add_test(rt_core_test
   SOURCES histogram_test.cpp cycle_timer_test.cpp sim_clock_test.cpp lockstep_test.cpp
           realtime_executor_test.cpp log_test.cpp mempool_test.cpp service_notify_test.cpp
@@ -8,6 +10,11 @@ picopilot_add_test(rt_core_test
 picopilot_add_test(rt_bus_test
   SOURCES bus_test.cpp bus_executor_test.cpp
   LIBS picopilot_rt ROUDI)
+picopilot_add_test(rt_inproc_bus_test
+  SOURCES bus_test.cpp bus_executor_test.cpp inproc_bus_test.cpp
+          ${PICOPILOT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+  LIBS picopilot_rt)
+target_compile_definitions(rt_inproc_bus_test PRIVATE PICOPILOT_TEST_IN_PROCESS)
 picopilot_add_test(rt_bus_process_test
   SOURCES bus_process_test.cpp
   LIBS picopilot_rt ROUDI)

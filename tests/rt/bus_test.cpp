@@ -1,5 +1,6 @@
 // The bus: round trip of every topic's message type, latest vs queued, sequence gaps, stale data,
-// zero-copy publishing, and the second-RouDi error.
+// zero-copy publishing, and the second-RouDi error. Built twice: on the embedded iceoryx bus
+// (rt_bus_test) and on the in-process bus (rt_inproc_bus_test, PICOPILOT_TEST_IN_PROCESS).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -440,6 +441,7 @@ TEST_CASE("bus: a publisher restart (sequence back to 1) is not a gap", "[bus]")
   CHECK(sub.missed() == 0);
 }
 
+#ifndef PICOPILOT_TEST_IN_PROCESS
 TEST_CASE("bus: a second RouDi is refused with a clear error", "[bus]") {
   test_bus();  // our RouDi runs
   const auto holder = rt::lock_holder(rt::roudi_lock_path());
@@ -463,13 +465,17 @@ TEST_CASE("bus: a second RouDi is refused with a clear error", "[bus]") {
   REQUIRE_FALSE(bad.ok());
   CHECK_THAT(bad.error(), Catch::StartsWith("bus: invalid application name 'no/slashes'"));
 }
+#endif
 
 TEST_CASE("bus: mode names", "[bus]") {
   CHECK(rt::parse_bus_mode("embedded") == rt::BusMode::embedded);
   CHECK(rt::parse_bus_mode("external") == rt::BusMode::external);
   CHECK_FALSE(rt::parse_bus_mode("shared"));
   CHECK(std::string(rt::to_string(rt::BusMode::external)) == "external");
-  CHECK(test_bus().mode() == rt::BusMode::embedded);
+  CHECK(std::string(rt::to_string(rt::BusMode::in_process)) == "in_process");
+  CHECK_FALSE(rt::parse_bus_mode("in_process"));  // chosen by code, never by --bus
+  CHECK(test_bus().mode() == kTestBusMode);
+  CHECK(rt::process_bus_mode() == kTestBusMode);
 }
 
 TEST_CASE("bus: a destroyed publisher's history never reaches a later subscriber", "[bus]") {
