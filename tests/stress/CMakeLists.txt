@@ -5,3 +5,5 @@ picopilot_add_test(stress_test
   SOURCES stress_support.cpp load_test.cpp soak_test.cpp ${PICOPILOT_SOURCE_DIR}/tests/support/shipped_scenario.cpp
   LIBS picopilot_system picopilot_scenario picopilot_map
   ROUDI)
+# The soak counts iceoryx chunks: these stay on the embedded RouDi (tests/support/shipped_scenario.cpp).
+target_compile_definitions(stress_test PRIVATE PICOPILOT_TEST_BUS_EMBEDDED)

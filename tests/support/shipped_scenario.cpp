@@ -6,7 +6,11 @@
 namespace pp::test {
 
 rt::Bus& bus() {
+#ifdef PICOPILOT_TEST_BUS_EMBEDDED
   static auto bus = rt::Bus::start(rt::BusMode::embedded, "picopilot_tests");
+#else
+  static auto bus = rt::Bus::start(rt::BusMode::in_process, "picopilot_tests");
+#endif
   INFO(bus.error());
   REQUIRE(bus.ok());
   return **bus;

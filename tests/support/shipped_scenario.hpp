@@ -1,6 +1,7 @@
-// What the end-to-end test binaries (system, fault, stress) share: the one embedded bus of the
-// test process and loading a shipped scenario with its map, failing the test with the loader's
-// message when either does not load.
+// What the end-to-end test binaries (system, fault, stress) share: the one bus of the test process
+// (in-process; embedded where built with PICOPILOT_TEST_BUS_EMBEDDED, the stress tests) and loading
+// a shipped scenario with its map, failing the test with the loader's message when either does not
+// load.
 #pragma once
 
 #include <functional>
@@ -12,8 +13,7 @@
 
 namespace pp::test {
 
-// The embedded RouDi of this test process, started on first use (iceoryx has one runtime per
-// process).
+// The bus of this test process, started on first use (one Bus per process).
 rt::Bus& bus();
 
 struct Loaded {
