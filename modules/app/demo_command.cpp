@@ -32,8 +32,10 @@ int run_demo(const Args& args) {
     std::fprintf(stderr, "picopilot demo: %s (see picopilot demo --help)\n", duration.error().c_str());
     return kExitUsage;
   }
-  const auto mode = rt::parse_bus_mode(args.value_or("--bus", config->bus.mode));
   const bool lockstep = args.flag("--lockstep");
+  // In lockstep the demo talks to no other process: the in-process bus (see run_common.cpp).
+  const auto mode = lockstep && !args.value("--bus") ? rt::BusMode::in_process
+                                                     : rt::parse_bus_mode(args.value_or("--bus", config->bus.mode));
 
   install_stop_handlers();
   rt::Logger::global().start();

@@ -213,6 +213,12 @@ int run_and_judge(const Args& args, const scenario::Scenario& scenario,
     }
     mode = rt::BusMode::external;
   }
+  // A whole run in lockstep talks to no other process: the in-process bus needs no RouDi, no
+  // shared memory and no machine-wide lock. An explicit --bus still puts it on iceoryx (to watch
+  // its topics from another process).
+  if (!split && options.clocking == system::Clocking::lockstep && !args.value("--bus")) {
+    mode = rt::BusMode::in_process;
+  }
 
   install_stop_handlers();
   std::thread stop_watch([] {

@@ -1,5 +1,6 @@
 # Configuration reader tests, the shipped configuration, and the picopilot command line (help
-# texts, errors and exit codes, short demo runs; the runs start RouDi and hold the "roudi" lock).
+# texts, errors and exit codes, short demo runs; the real-time runs start RouDi and hold the "roudi"
+# lock, the lockstep one runs on the in-process bus).
 picopilot_add_test(config_test SOURCES config_test.cpp LIBS picopilot_config)
 picopilot_add_test(config_app_test SOURCES app_config_test.cpp LIBS picopilot_app_config)
 picopilot_add_test(config_shipped_test SOURCES shipped_config_test.cpp LIBS picopilot_app_config yaml-cpp)
@@ -34,7 +35,7 @@ picopilot_cli_test(missing_config 2 "nope.yaml: cannot read the file" ARGS --con
 string(REPLACE "+" "\\+" version_regex "${PICOPILOT_VERSION}")
 picopilot_cli_test(version 0 "picopilot ${version_regex} \\(git [0-9a-z.+-]+\\)" ARGS --version)
 picopilot_cli_test(demo_lockstep 0 "t=1.0s.*t=2.0s.*demo_scan +80 lockstep +61 +0 +0.*scans 61 published, 61 received, 0 missed"
-                   ARGS demo --lockstep --duration 2 ROUDI)
+                   ARGS demo --lockstep --duration 2)
 picopilot_cli_test(demo_realtime 0 "health \\(.*demo_scan.*demo_fast.*demo_consume.*health.*0 missed"
                    ARGS demo --duration 1 ROUDI)
 picopilot_cli_test(external_without_roudi 1 "no iceoryx RouDi is running on this machine"
