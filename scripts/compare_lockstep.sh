@@ -2,8 +2,8 @@
 # Runs the shipped scenarios in lockstep with two picopilot builds and says, per scenario, whether
 # their reports are byte-identical (wall_time_s aside): the check that a refactoring changed no
 # behaviour. Usage: scripts/compare_lockstep.sh OLD_PICOPILOT [NEW_PICOPILOT (default build/picopilot)]
-# Every run starts an embedded RouDi: on a shared machine, run it under
-# `flock /tmp/picopilot-roudi.lock`.
+# A build from before the in-process bus (issue 20) starts an embedded RouDi for every run: on a
+# shared machine, run it under `flock /tmp/picopilot-roudi.lock`.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 old=${1:?usage: scripts/compare_lockstep.sh OLD_PICOPILOT [NEW_PICOPILOT]}
