@@ -4,7 +4,8 @@
 // shared memory: topics in this process only, rt/inproc_bus.hpp; for lockstep runs and tests that
 // need no other process, so they need no machine-wide lock either). Latest-value topics keep
 // the newest sample (publisher history 1); queued topics deliver every sample in order.
-// Real-time paths: publish, publish_in_place, update, drain, latest, age never allocate or block.
+// Real-time paths: publish, publish_in_place, update, drain, latest, age never allocate or block
+// (in-process: they copy the sample under its topic's priority-inheriting lock, held for the copy).
 // Every sample names its publisher (Origin): a subscriber can take samples from one publisher only
 // and refuse the rest, so a stray program on the bus cannot feed the safety monitor or the base.
 #pragma once
@@ -140,7 +141,8 @@ class Publisher {
     return true;
   }
 
-  // Zero copy: loans a chunk holding a default T, calls fill(T&) on it, stamps seq and publishes.
+  // Zero copy: loans a chunk holding a default T, calls fill(T&) on it, stamps seq and publishes
+  // (in-process, the port's buffer, then copied to each subscriber as publish does).
   template <typename F>
   bool publish_in_place(F&& fill) noexcept {
     const uint64_t seq = ++seq_;
