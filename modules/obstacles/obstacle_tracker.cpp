@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/robot.hpp"
+
 namespace pp::obstacles {
 
 namespace {
@@ -133,6 +135,16 @@ void ObstacleTracker::classify(Track& t, double dt) const noexcept {
   if (t.dynamic && t.slow_s >= params_.static_after_s) t.dynamic = false;
 }
 
+bool ObstacleTracker::on_dynamic_track(Vec2 q, int64_t t_ns) const noexcept {
+  for (const Track& t : tracks_) {
+    if (!t.live || !t.dynamic) continue;
+    const double dt = static_cast<double>(t_ns - t.filter_ns) * 1e-9;
+    const Vec2 c{t.fx.p + dt * t.fx.v, t.fy.p + dt * t.fy.v};
+    if (norm(q - c) <= 0.5 * std::hypot(t.size_x, t.size_y) + params_.track_claim) return true;
+  }
+  return false;
+}
+
 // Long on purpose: one scan's tracking in order (points the map explains dropped, cluster, predict,
 // associate, update, spawn, publish) over the same preallocated arrays; each step is a short loop.
 void ObstacleTracker::update(int64_t t_ns, const sensing::ScanPoints& pts, const Pose2& robot_pose_map,
@@ -156,7 +168,8 @@ void ObstacleTracker::update(int64_t t_ns, const sensing::ScanPoints& pts, const
       ++stats_.outside;
       continue;
     }
-    const bool on_door = doors_.observe(q, d);
+    // Walls beyond a doorway say it is open (observe counts them too); a person in it says nothing.
+    const bool on_door = !(d > tol && on_dynamic_track(q, t_ns)) && doors_.observe(q, d);
     if (d <= tol || on_door) {
       ++stats_.explained;
       continue;
@@ -172,9 +185,15 @@ void ObstacleTracker::update(int64_t t_ns, const sensing::ScanPoints& pts, const
   const double accel_var = params_.accel_noise * params_.accel_noise;
   for (Track& t : tracks_) {
     if (!t.live) continue;
-    if (static_cast<double>(t_ns - t.last_seen_ns) * 1e-9 > params_.drop_after_s) {
-      t.live = false;
-      continue;
+    const double unseen = static_cast<double>(t_ns - t.last_seen_ns) * 1e-9;
+    if (unseen > params_.drop_after_s) {
+      // Out of the laser's view is no evidence of absence: a dynamic track there is kept longer.
+      const Vec2 rel = rotate(Vec2{t.fx.p, t.fy.p} - sensor, -robot_pose_map.theta);
+      const bool out_of_view = std::fabs(std::atan2(rel.y, rel.x)) > robot::kLaserAngleMax;
+      if (!(t.dynamic && out_of_view && unseen <= params_.blind_keep_s)) {
+        t.live = false;
+        continue;
+      }
     }
     const double dt = static_cast<double>(t_ns - t.filter_ns) * 1e-9;
     if (dt > 0.0) {

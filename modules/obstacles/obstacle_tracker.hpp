@@ -44,6 +44,13 @@ struct TrackerParams {
   double static_after_s = 1.0;
   // Lifetime.
   double drop_after_s = 1.0;     // unseen this long: the track is dropped
+  // ... unless it is dynamic and its predicted centre is where the laser cannot look (behind the
+  // robot, beyond the beams' +-2 rad): a person the robot passed or turned away from is kept,
+  // predicted at its last velocity, this long, so the robot keeps out of its way.
+  double blind_keep_s = 3.0;
+  // A point within this distance beyond a dynamic track's predicted half-diagonal belongs to that
+  // track, even on a door's outline: a person walking through a doorway does not close the door.
+  double track_claim = 0.10;     // m
   uint32_t publish_after_hits = 2;  // measurements before a track is published
   DoorParams doors;              // doors.tolerance is set to map_tolerance
 };
@@ -106,6 +113,8 @@ class ObstacleTracker {
   void start_track(const Cluster& c, int64_t t_ns, Vec2 sensor) noexcept;
   void correct_track(Track& t, const Cluster& c, int64_t t_ns, Vec2 sensor) noexcept;
   void classify(Track& t, double dt) const noexcept;
+  // True when q lies on a live dynamic track predicted to t_ns (within track_claim).
+  bool on_dynamic_track(Vec2 q, int64_t t_ns) const noexcept;
 
   TrackerParams params_;
   DistanceGrid grid_;

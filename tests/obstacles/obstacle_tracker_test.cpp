@@ -282,3 +282,62 @@ TEST_CASE("a new track is published from its second measurement", "[tracker]") {
   CHECK(h.out->items[0].width == Approx(0.4).margin(0.03));
   CHECK(h.out->items[0].distance == Approx(1.8).margin(0.02));
 }
+
+TEST_CASE("a person who walked past out of the laser's view is kept, predicted, for blind_keep_s", "[tracker]") {
+  // The robot faces +x; a person walks -x at 0.5 m/s 0.8 m to its left and passes beyond the
+  // beams' +-2 rad (behind-left of the robot), where the laser cannot see it.
+  const map::Map m = two_rooms();
+  Harness h(m);  // drop after 1 s, kept 3 s out of view
+  const Pose2 robot{3.0, 2.0, 0.0};
+  const Vec2 v{-0.5, 0.0};
+  double last_seen = -1.0;
+  Vec2 last_position;
+  int i = 0;
+  for (; i * kDt < 8.0; ++i) {
+    const double t = i * kDt;
+    const Vec2 person = Vec2{5.5, 2.8} + t * v;
+    const msgs::Obstacles& out = h.step(world_of(m, false, test::box(person, 0.3, 0.3)), robot, t);
+    if (h.tracker->stats().associated > 0) {
+      last_seen = t;
+      last_position = person;
+    }
+    if (last_seen < 0.0 || t - last_seen < 0.2) continue;
+    const double unseen = t - last_seen;
+    INFO("unseen for " << unseen << " s, last seen at x " << last_position.x);
+    if (unseen <= 2.9) {
+      // Out of view: still there, dynamic, moving on along its way at its last velocity. (Across
+      // its way the estimate drifts: as the object left the view its visible part shrank.)
+      REQUIRE(out.count == 1);
+      CHECK(out.items[0].dynamic);
+      CHECK(out.items[0].vx == Approx(v.x).margin(0.1));
+      CHECK(out.items[0].x == Approx(last_position.x + unseen * v.x).margin(0.3));
+    } else if (unseen >= 3.1) {
+      CHECK(out.count == 0);
+    }
+  }
+  REQUIRE(last_seen > 0.0);
+  // It left the view on the robot's left, beyond the +-2 rad beams (centre x < 3 + 0.8 / tan(2.0) = 2.63).
+  CHECK(last_position.x < 2.8);
+  CHECK(last_position.x > 2.2);
+}
+
+TEST_CASE("a person walking through the open doorway does not close the door and stays one track", "[doors]") {
+  const map::Map m = two_rooms();
+  Harness h(m);
+  const Pose2 robot{3.0, 1.2, 0.0};  // below the doorway's axis: it sees the person from the side
+  bool ever_closed = false;
+  int tracked_in_doorway = 0, doorway_steps = 0;
+  for (int i = 0; i * kDt < 6.0; ++i) {
+    const double t = i * kDt;
+    const Vec2 person{4.5 + 0.5 * t, 2.0};
+    const msgs::Obstacles& out = h.step(world_of(m, false, test::box(person, 0.3, 0.3)), robot, t);
+    ever_closed = ever_closed || h.tracker->door_closed(0);
+    if (std::fabs(person.x - 6.0) < 0.15) {
+      ++doorway_steps;
+      if (out.count == 1 && out.items[0].dynamic) ++tracked_in_doorway;
+    }
+  }
+  CHECK_FALSE(ever_closed);
+  REQUIRE(doorway_steps > 5);
+  CHECK(tracked_in_doorway == doorway_steps);
+}
