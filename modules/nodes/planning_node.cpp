@@ -43,8 +43,10 @@ void PlanningNode::step(rt::Nanos now) noexcept {
     last_plan_s_ = -1e9;
   }
   if (!pose->converged) return;
-  if (scan_.update()) costmap_->mark_scan(robot, *scan_.latest(), t);
-  if (obstacles_.update()) costmap_->mark_obstacles(*obstacles_.latest(), t);
+  // The tracks first: the scan's endpoints on people are left out of the layer by them.
+  const bool new_obstacles = obstacles_.update();
+  if (scan_.update()) costmap_->mark_scan(robot, *scan_.latest(), t, obstacles_.latest());
+  if (new_obstacles) costmap_->mark_obstacles(*obstacles_.latest(), t);
 
   bool alternative = false;
   if (nav_.update()) {

@@ -190,8 +190,19 @@ void Costmap::count_passes(Vec2 from, Vec2 to, int hit_door) noexcept {
   }
 }
 
-void Costmap::mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, double now_s) noexcept {
+void Costmap::mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, double now_s,
+                        const msgs::Obstacles* moving) noexcept {
   refresh_static();
+  const uint32_t n_moving = moving && !config_.mark_dynamic ? std::min<uint32_t>(moving->count, msgs::Obstacles::kMaxObstacles) : 0u;
+  const auto on_moving = [&](Vec2 p) noexcept {
+    for (uint32_t k = 0; k < n_moving; ++k) {
+      const msgs::Obstacle& o = moving->items[k];
+      if (!o.dynamic || !std::isfinite(o.x) || !std::isfinite(o.y)) continue;
+      const double reach = 0.5 * std::hypot(o.length, o.width) + config_.dynamic_margin;
+      if (norm(p - Vec2{o.x, o.y}) <= reach) return true;
+    }
+    return false;
+  };
   for (Door& d : doors_) {
     d.hits = 0;
     d.passes = 0;
@@ -219,7 +230,8 @@ void Costmap::mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, do
     const double clear_to = std::min<double>(range - margin, config_.clear_range);
     if (clear_to > 0.0) clear_ray(origin, origin + clear_to * dir, end_index);
     // Returns the map explains (walls, door jambs) are neither obstacles nor evidence of a closed door.
-    const bool explained = end_index < 0 || static_dist_[end_index] <= config_.static_explained_radius;
+    const bool explained = end_index < 0 || static_dist_[end_index] <= config_.static_explained_radius ||
+                           (n_moving > 0 && on_moving(end));
     const int hit_door = (!explained && range <= config_.mark_range) ? door_id_[end_index] : -1;
     if (doors) {
       if (hit_door >= 0) ++doors_[hit_door].hits;

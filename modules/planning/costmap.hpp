@@ -41,6 +41,10 @@ struct CostmapConfig {
   double obstacle_decay_s = 30.0;
   double tracked_decay_s = 2.0;    // marks from msgs::Obstacles (re-sent every cycle)
   bool mark_dynamic = false;       // put dynamic tracked obstacles in the layer (the local planner avoids them anyway)
+  // Without mark_dynamic, laser endpoints this far beyond a dynamic object's half-diagonal are that
+  // object too: neither marked nor evidence of a closed door (a person walking through a doorway
+  // would otherwise close it and leave a 30 s trail across the hallway that blocks every route).
+  double dynamic_margin = 0.15;
   double mark_range = 4.0;         // laser endpoints farther than this are not marked
   double clear_range = 6.0;        // ray-trace clearing reaches at most this far
   bool clear_on_no_return = true;  // a beam with no return clears up to clear_range
@@ -80,7 +84,9 @@ class Costmap {
   int door_at(int row, int col) const noexcept;
 
   // Obstacle layer. The laser is at the base centre; laser_pose is that pose in the map frame.
-  void mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, double now_s) noexcept;
+  // moving: the tracked obstacles (map frame) whose dynamic ones are left out (see dynamic_margin).
+  void mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, double now_s,
+                 const msgs::Obstacles* moving = nullptr) noexcept;
   void mark_obstacles(const msgs::Obstacles& obstacles, double now_s) noexcept;
   // A virtual obstacle (e.g. a blocked corridor segment) kept until until_s.
   void mark_disc(Vec2 centre, double radius, double until_s) noexcept;

@@ -250,3 +250,34 @@ TEST_CASE("door inference: beams grazing along a closed door's face do not open 
   cm.mark_scan(below, s, 1.0);
   CHECK_FALSE(cm.door_closed(d));
 }
+
+TEST_CASE("laser endpoints on a person (a dynamic track) are neither marked nor close a door", "[planning][costmap]") {
+  Costmap cm(grid(60, 80));
+  const std::vector<Segment> outline{{{2.02, 0.5}, {2.22, 0.5}}, {{2.22, 0.5}, {2.22, 1.4}},
+                                     {{2.22, 1.4}, {2.02, 1.4}}, {{2.02, 1.4}, {2.02, 0.5}}};
+  const int d = cm.add_door(outline);
+  cm.update(0.0);
+  msgs::LaserScan s = uniform_scan(0.0f, 0);
+  s.angle_min = -0.3;
+  s.angle_increment = 0.6 / 29.0;
+  s.count = 30;
+  const Pose2 laser{1.0, 0.95, 0.0};
+  // A person standing in the doorway: the beams end on its near side, as on a closed door's face.
+  for (uint32_t i = 0; i < s.count; ++i) s.ranges[i] = static_cast<float>(1.03 / std::cos(s.angle_min + i * s.angle_increment));
+  msgs::Obstacles people;
+  people.count = 1;
+  people.items[0].x = 2.2;
+  people.items[0].y = 0.95;
+  people.items[0].length = people.items[0].width = 0.4;
+  people.items[0].vy = 0.5;
+  people.items[0].dynamic = true;
+  cm.mark_scan(laser, s, 0.0, &people);
+  cm.update(0.0);
+  CHECK_FALSE(cm.door_closed(d));
+  CHECK(cm.cost_at({2.03, 0.95}) != kOccupied);
+  // The same returns without the track (or from a static one): a closed door, and marked.
+  people.items[0].dynamic = false;
+  cm.mark_scan(laser, s, 0.1, &people);
+  cm.update(0.1);
+  CHECK(cm.door_closed(d));
+}
