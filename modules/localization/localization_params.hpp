@@ -99,6 +99,9 @@ struct LocalizationParams {
   int global_check_confirm = 10;         // consecutive scans it must do so
 
   Pose2 laser_offset{};  // laser pose in the robot frame (PICO: at the base centre)
+  // Beams ending this far beyond a tracked dynamic object's half-diagonal are that object, not the
+  // map: the localization node masks them (dynamic_mask.hpp).
+  double mask_margin = 0.10;  // m
   uint64_t seed = 1;
 };
 

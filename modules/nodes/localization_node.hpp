@@ -20,8 +20,12 @@ class LocalizationNode final : public rt::Task {
  private:
   rt::Subscriber<msgs::Odometry> odom_;
   rt::Subscriber<msgs::LaserScan> scan_;
+  rt::Subscriber<msgs::Obstacles> obstacles_;
   rt::Publisher<msgs::PoseEstimate> pose_pub_;
+  double mask_margin_;
+  Pose2 laser_offset_;
   std::unique_ptr<localization::Localizer> localizer_;  // large: on the heap, built at start-up
+  std::unique_ptr<msgs::LaserScan> masked_;             // the scan with the people's beams masked
 };
 
 }  // namespace pp::nodes
