@@ -141,6 +141,7 @@ localization:             # particle filter and scan-to-map refinement (modules/
   global_check_agreement: 0.85  # fraction of agreeing beams a challenger needs at least, [0.5, 1]
   global_check_margin: 0.15     # by which it must beat the track's agreement, [0, 0.99]
   global_check_confirm: 10      # consecutive scans, [1, 1000]
+  mask_margin: 0.10             # m beyond a tracked person's half-diagonal: beams ending there are the person, not the map, [0, 1]
 
 escape:                   # escape room (modules/mission)
   strategy: gap           # gap: find the exit as a gap in the wall; wall-follow: the seed's wall follower
@@ -238,6 +239,8 @@ obstacles:                # what the laser sees that the map does not explain (m
   static_speed: 0.1       # m/s: slower than this for static_after_s: static; below dynamic_speed, [0, 2]
   static_after_s: 1.0     # s, [0, 10]
   drop_after_s: 1.0       # s unseen: the track is dropped, [0.05, 10]
+  blind_keep_s: 3.0       # s unseen a dynamic track out of the laser's view (behind) is kept, predicted, [0, 30]
+  track_claim: 0.10       # m beyond a dynamic track's half-diagonal: points there are that track's, not a door's, [0, 1]
   publish_after_hits: 2   # measurements before a track is published, [1, 100]
   doors:                  # door states from the laser; a point within map_tolerance of a door is on it
     min_hits: 5           # points on the door in one scan: closed, [1, 1000]
@@ -254,6 +257,7 @@ planning:                 # costmap and global planner (modules/planning)
     obstacle_decay_s: 30.0        # s a laser mark out of view is remembered, [0.1, 3600]
     tracked_decay_s: 2.0          # s a mark from the obstacle tracker is remembered, [0.05, 60]
     mark_dynamic: false           # true: dynamic objects enter the costmap too (the local planner avoids them anyway)
+    dynamic_margin: 0.15          # m beyond a dynamic object's half-diagonal: laser endpoints there are that object (not marked, no door evidence), [0, 1]
     mark_range: 4.0               # m: laser endpoints farther than this are not marked, [0.1, 10]
     clear_range: 6.0              # m ray-trace clearing reaches at most, [0.1, 10]
     clear_on_no_return: true      # a beam with no return clears up to clear_range
@@ -281,7 +285,9 @@ control:                  # local planner and recovery ladder (modules/control)
     preferred_clearance: 0.20   # m kept from obstacles when there is room, [0, 1]
     dynamic_slow_radius: 0.95   # m footprint to a dynamic object: speed capped to dynamic_speed_cap, [0.8, 5]
     dynamic_speed_cap: 0.3      # m/s, [0, 0.3]
-    dynamic_keep: 0.8           # m preferred from a dynamic object, [0, 5]
+    dynamic_keep: 0.25          # m preferred between the body and a person's predicted edge (a 1.5 m hallway leaves about 0.3), [0, 5]
+    dynamic_horizon_s: 4.0      # s people are predicted ahead at their tracked velocity, [0.1, 10]
+    dynamic_react_s: 0.5        # s a sample's change of velocity is carried on when judging where it leads, [0, 5]
     lookahead: 0.6              # m along the path for the pursuit point and heading, [0.1, 3]
     path_width: 0.3             # m that normalises the distance-to-path cost, [0.05, 2]
     heading_blend: 1.0          # m before the goal where the wanted heading becomes the goal's, [0, 5]
@@ -305,7 +311,7 @@ control:                  # local planner and recovery ladder (modules/control)
       path: 0.5                 # distance from the path, [0, 100]
       heading: 0.3              # heading error, [0, 100]
       clearance: 0.3            # closeness to obstacles within preferred_clearance, [0, 100]
-      dynamic: 1.5              # closeness to dynamic objects within dynamic_keep, [0, 100]
+      dynamic: 4.0              # predicted closeness to dynamic objects within dynamic_keep, [0, 100]
       speed: 0.1                # slowness, [0, 100]
       collision: 2.0            # time to collision within the horizon, [0, 100]
   recovery:               # stuck detection and the ladder: clear, rotate, back off, alternative route, wait

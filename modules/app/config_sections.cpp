@@ -145,6 +145,7 @@ void read_section(config::Node& n, LocalizationParams& p) {
   n.number("global_check_agreement", p.global_check_agreement, 0.5, 1.0);
   n.number("global_check_margin", p.global_check_margin, 0.0, 0.99);
   n.integer("global_check_confirm", p.global_check_confirm, 1, 1000);
+  n.number("mask_margin", p.mask_margin, 0.0, 1.0);
 }
 
 }  // namespace pp::localization
@@ -324,6 +325,8 @@ void read_section(config::Node& n, TrackerParams& p) {
     app::fail_order(n, "static_speed", "be below", "dynamic_speed", p.dynamic_speed);
   n.number("static_after_s", p.static_after_s, 0.0, 10.0);
   n.number("drop_after_s", p.drop_after_s, 0.05, 10.0);
+  n.number("blind_keep_s", p.blind_keep_s, 0.0, 30.0);
+  n.number("track_claim", p.track_claim, 0.0, 1.0);
   n.integer("publish_after_hits", p.publish_after_hits, 1, 100);
   n.section("doors", p.doors);
 }
@@ -343,6 +346,7 @@ void read_section(config::Node& n, CostmapConfig& p) {
   n.number("obstacle_decay_s", p.obstacle_decay_s, 0.1, 3600.0);
   n.number("tracked_decay_s", p.tracked_decay_s, 0.05, 60.0);
   n.boolean("mark_dynamic", p.mark_dynamic);
+  n.number("dynamic_margin", p.dynamic_margin, 0.0, 1.0);
   n.number("mark_range", p.mark_range, 0.1, 10.0);
   n.number("clear_range", p.clear_range, 0.1, 10.0);
   n.boolean("clear_on_no_return", p.clear_on_no_return);
@@ -378,6 +382,8 @@ void read_section(config::Node& n, LocalPlannerConfig& p) {
   n.number("dynamic_slow_radius", p.dynamic_slow_radius, robot::kDynamicRadius, 5.0);
   n.number("dynamic_speed_cap", p.dynamic_speed_cap, 0.0, robot::kMaxSpeedNearDynamic);
   n.number("dynamic_keep", p.dynamic_keep, 0.0, 5.0);
+  n.number("dynamic_horizon_s", p.dynamic_horizon_s, 0.1, 10.0);
+  n.number("dynamic_react_s", p.dynamic_react_s, 0.0, 5.0);
   n.number("lookahead", p.lookahead, 0.1, 3.0);
   n.number("path_width", p.path_width, 0.05, 2.0);
   n.number("heading_blend", p.heading_blend, 0.0, 5.0);

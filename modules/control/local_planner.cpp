@@ -128,20 +128,24 @@ bool LocalPlanner::blind(const Twist& v, const Pose2& pose) const noexcept {
   return true;  // no trail yet (just started): behind is unknown
 }
 
-double LocalPlanner::dynamic_cost(const Twist& v, double t) const noexcept {
+double LocalPlanner::dynamic_cost(const Twist& u, double t_move) const noexcept {
+  if (n_dynamic_ == 0 || !(config_.dynamic_keep > 0.0)) return 0.0;
+  constexpr int kSteps = 15;
+  const double horizon = std::max(config_.dynamic_horizon_s, 1e-3);
   double worst = 0.0;
-  const double rc = config_.footprint.circumradius();
-  for (uint32_t i = 0; i < n_dynamic_; ++i) {
-    const Dynamic& d = dynamic_[i];
-    for (int j = 1; j <= 4; ++j) {
-      const double tau = t * j / 4.0;
-      const Pose2 p = integrate_twist(v, tau);
-      const Vec2 o = d.p + tau * d.v;
-      const double gap = norm(o - position(p)) - d.r - rc;
-      worst = std::max(worst, (config_.dynamic_keep - gap) / config_.dynamic_keep);
+  for (int j = 0; j <= kSteps; ++j) {
+    const double tau = horizon * j / kSteps;
+    const Pose2 p = integrate_twist(u, std::min(tau, t_move));
+    const Pose2 inv = inverse(p);
+    // A contact soon leaves less time to react than one at the horizon's end.
+    const double urgency = 1.0 - 0.5 * tau / horizon;
+    for (uint32_t i = 0; i < n_dynamic_; ++i) {
+      const Dynamic& d = dynamic_[i];
+      const double gap = distance_to_footprint(config_.footprint, transform(inv, d.p + tau * d.v)) - d.r_keep;
+      worst = std::max(worst, urgency * (config_.dynamic_keep - gap) / config_.dynamic_keep);
     }
   }
-  return std::clamp(worst, 0.0, 1.0);
+  return worst;
 }
 
 double LocalPlanner::wanted_heading(double s, double goal_theta, double goal_gap) const noexcept {
@@ -222,6 +226,8 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
       d.p = transform(inv, {o.x, o.y});
       d.v = std::isfinite(o.vx) && std::isfinite(o.vy) ? rotate({o.vx, o.vy}, -in.pose.theta) : Vec2{};
       d.r = std::max(0.05, 0.5 * std::hypot(o.length, o.width));
+      // People are discs: the track's box (their diameter a side) over-states them by 41 %.
+      d.r_keep = std::max(0.05, 0.5 * std::max(o.length, o.width));
       if (norm(d.p) > 4.0) continue;
       nearest = std::min(nearest, distance_to_footprint(config_.footprint, d.p) - d.r);
       dynamic_[n_dynamic_++] = d;
@@ -393,8 +399,18 @@ void LocalPlanner::follow_step(const LocalInput& in, double dt, LocalOutput& out
                                         (config_.preferred_clearance - config_.stop_clearance), 0.0, 1.0);
     const double collision = sw.t_collide < t_score ? 1.0 - sw.t_collide / t_score : 0.0;
     const double slow = cap > 0.0 ? (cap - speed(v)) / cap : 0.0;
+    // Where this sample leads when its change of velocity is carried on: a step aside is judged as
+    // the step, not as the first 2 cm of it.
+    double dyn = 0.0;
+    if (n_dynamic_ > 0) {
+      const double k = config_.dynamic_react_s / dt;
+      const Twist intent = limit_twist({vel.vx + k * (v.vx - vel.vx), vel.vy + k * (v.vy - vel.vy), vel.w + k * (v.w - vel.w)},
+                                       vel, config_.dynamic_react_s, lim, cap);
+      const Sweep si = sweep(intent, config_.horizon_s, 0.0, dt);
+      dyn = dynamic_cost(intent, std::min(si.t_collide, config_.horizon_s));
+    }
     const double j = -config_.w_progress * progress + config_.w_path * path_d + config_.w_heading * heading +
-                     config_.w_clearance * clear + config_.w_dynamic * dynamic_cost(v, t_end) +
+                     config_.w_clearance * clear + config_.w_dynamic * dyn +
                      config_.w_speed * slow + config_.w_collision * collision;
     if (j < best_cost) {
       best_cost = j;

@@ -37,7 +37,13 @@ struct LocalPlannerConfig {
   // footprint (0.8 m rule + margin for reaction).
   double dynamic_slow_radius = 0.95;
   double dynamic_speed_cap = robot::kMaxSpeedNearDynamic;
-  double dynamic_keep = robot::kDynamicRadius;  // preferred footprint-to-object distance
+  double dynamic_keep = 0.25;      // m: preferred footprint-to-object distance, predicted
+  // Moving objects are predicted at their tracked velocity this far ahead. People do not avoid the
+  // robot, so standing still in their way is a collision too: each sample is judged by where it
+  // leads, its change of velocity carried on for dynamic_react_s (within the limits) and held
+  // until the sweep's horizon or its first static contact, then standing there.
+  double dynamic_horizon_s = 4.0;
+  double dynamic_react_s = 0.5;
   double lookahead = 0.6;          // m along the path for the pursuit sample and heading
   double path_width = 0.3;         // normalises the distance-to-path cost
   double heading_blend = 1.0;      // m before the goal: the wanted heading becomes the goal's
@@ -67,7 +73,7 @@ struct LocalPlannerConfig {
   double w_path = 0.5;
   double w_heading = 0.3;
   double w_clearance = 0.3;
-  double w_dynamic = 1.5;
+  double w_dynamic = 4.0;
   double w_speed = 0.1;
   double w_collision = 2.0;
 };
@@ -128,7 +134,8 @@ class LocalPlanner {
   struct Dynamic {
     Vec2 p;   // robot frame
     Vec2 v;
-    double r;
+    double r;       // half-diagonal of the track's box: the bound for the speed cap
+    double r_keep;  // half its longer side: what the predicted gaps are measured from
   };
   Sweep sweep(const Twist& v, double horizon, double need, double dt) const noexcept;
   double need_time(const Twist& v, double dt) const noexcept;
@@ -137,7 +144,10 @@ class LocalPlanner {
   // True when v translates into the blind sector in a way the trail does not vouch for.
   bool blind(const Twist& v, const Pose2& pose) const noexcept;
   void remember(Vec2 position) noexcept;
-  double dynamic_cost(const Twist& v, double t) const noexcept;
+  // How close the motion `u` (held for at most `t_move`, then standing) brings the body to the
+  // predicted dynamic objects over dynamic_horizon_s: 0 when they stay dynamic_keep away, growing
+  // without bound with the predicted overlap, sooner counting more.
+  double dynamic_cost(const Twist& u, double t_move) const noexcept;
   double wanted_heading(double s, double goal_theta, double goal_gap) const noexcept;
   double wrapped_pursuit_heading(double goal_theta, double goal_gap) const noexcept;
   void final_step(const LocalInput& in, double dt, LocalOutput& out) noexcept;

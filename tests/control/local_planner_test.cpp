@@ -1,5 +1,6 @@
 // Local planner: motion limits hold over random inputs, it stops before a wall it was told to drive
-// through, follows a straight path, reaches an exact goal pose, and slows near dynamic objects.
+// through, follows a straight path, reaches an exact goal pose, slows near dynamic objects, and gets
+// out of the way of a person walking at it head-on or overtaking it in a corridor.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -328,4 +329,101 @@ TEST_CASE("a dynamic object within 0.8 m caps the speed at 0.3 m/s", "[control][
   CHECK(max_far > 0.45);
   // It keeps its distance: the body stays clear of the person's edge by more than the bare minimum.
   CHECK(min_gap > 0.2);
+}
+
+namespace {
+
+// A person (a disc, as the simulator's people) walking a straight line through a 1.5 m corridor
+// along the robot's path, never avoiding the robot; the planner gets its laser returns and its track.
+struct CorridorPerson {
+  Vec2 start;
+  Vec2 velocity;
+  double radius = 0.2;
+};
+
+struct PersonRun {
+  double min_gap = 1e9;  // footprint to the person's edge (m)
+  double min_wall = 1e9;
+  double end_x = 0.0;
+  double max_lateral = 0.0;
+};
+
+PersonRun corridor_with_person(const LocalPlannerConfig& config, const CorridorPerson& person, double t_max) {
+  const std::vector<Segment> walls = {{{-3.0, -0.75}, {12.0, -0.75}}, {{-3.0, 0.75}, {12.0, 0.75}}};
+  KinematicWorld world;
+  LocalPlanner lp(config);
+  lp.set_path(straight_path({0.0, 0.0}, {10.0, 0.0}, 0.0));
+  msgs::Obstacles obs;
+  obs.count = 1;
+  obs.items[0].length = obs.items[0].width = 2.0 * person.radius;
+  obs.items[0].vx = person.velocity.x;
+  obs.items[0].vy = person.velocity.y;
+  obs.items[0].dynamic = true;
+  Pose2 pose{0.0, 0.0, 0.0};
+  Twist vel;
+  static Vec2 pts[1024];
+  PersonRun r;
+  const double dt = 0.05;
+  for (double t = 0.0; t < t_max; t += dt) {
+    const Vec2 p = person.start + t * person.velocity;
+    // The laser sees the person as a 12-sided polygon round its disc.
+    world.walls = walls;
+    for (int k = 0; k < 12; ++k) {
+      const double a0 = k * kPi / 6.0, a1 = (k + 1) * kPi / 6.0;
+      world.walls.push_back({p + person.radius * Vec2{std::cos(a0), std::sin(a0)},
+                             p + person.radius * Vec2{std::cos(a1), std::sin(a1)}});
+    }
+    obs.items[0].x = p.x;
+    obs.items[0].y = p.y;
+    LocalInput in;
+    in.pose = pose;
+    in.velocity = vel;
+    in.goal = {10.0, 0.0, 0.0};
+    in.point_count = world.scan(pose, pts, 1024);
+    in.points = pts;
+    in.obstacles = &obs;
+    in.dt = dt;
+    vel = lp.step(in).cmd;
+    pose = advance(pose, vel, dt);
+    const Vec2 p_next = person.start + (t + dt) * person.velocity;
+    r.min_gap = std::min(r.min_gap, distance_to_footprint(config.footprint, transform(inverse(pose), p_next)) - person.radius);
+    world.walls = walls;
+    r.min_wall = std::min(r.min_wall, world.clearance(pose));
+    r.max_lateral = std::max(r.max_lateral, std::fabs(pose.y));
+  }
+  r.end_x = pose.x;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("a person walking head-on down a 1.5 m corridor: the robot steps aside, no contact", "[control][dynamic]") {
+  // Walking 0.5 m/s straight down the robot's path from 5 m ahead; the robot has to leave the line.
+  const CorridorPerson person{{5.0, 0.0}, {-0.5, 0.0}};
+  const PersonRun r = corridor_with_person(LocalPlannerConfig{}, person, 24.0);
+  INFO("min gap " << r.min_gap << " m, wall clearance " << r.min_wall << " m, lateral " << r.max_lateral
+                  << " m, end x " << r.end_x);
+  CHECK(r.min_gap > 0.05);
+  CHECK(r.min_wall >= 0.05);
+  CHECK(r.max_lateral > 0.2);  // it stepped aside ...
+  CHECK(r.end_x > 8.0);        // ... and went on
+  // Without the prediction the same run ends in contact: the situation is a real test.
+  LocalPlannerConfig blind_to_motion;
+  blind_to_motion.w_dynamic = 0.0;
+  CHECK(corridor_with_person(blind_to_motion, person, 24.0).min_gap < 0.05);
+}
+
+TEST_CASE("a person overtaking from behind faster than the robot may drive: it makes room", "[control][dynamic]") {
+  // 0.5 m/s from 1.2 m behind on the path line; near it the robot is capped at 0.3 m/s and the
+  // laser does not see behind: the track (kept by the tracker's watch) is all it has.
+  const CorridorPerson person{{-1.2, 0.0}, {0.5, 0.0}};
+  const PersonRun r = corridor_with_person(LocalPlannerConfig{}, person, 24.0);
+  INFO("min gap " << r.min_gap << " m, wall clearance " << r.min_wall << " m, lateral " << r.max_lateral
+                  << " m, end x " << r.end_x);
+  CHECK(r.min_gap > 0.05);
+  CHECK(r.min_wall >= 0.05);
+  CHECK(r.end_x > 8.0);
+  LocalPlannerConfig blind_to_motion;
+  blind_to_motion.w_dynamic = 0.0;
+  CHECK(corridor_with_person(blind_to_motion, person, 24.0).min_gap < 0.05);
 }
