@@ -2,8 +2,9 @@
 // acceleration limits are sampled, each held constant along an exact arc and swept against the laser
 // points with the rectangular footprint, and the admissible ones (able to stop before coming within
 // stop_clearance) are scored on progress along the path, distance to it, heading alignment,
-// clearance, distance to dynamic objects and speed. Near the goal a holonomic pose controller takes
-// over and drives to the exact (x, y, theta). Limits: |(vx, vy)| <= 0.5, |w| <= 1.2, acceleration,
+// clearance, the predicted distance to moving objects (people do not avoid the robot: standing in
+// their way scores as badly as driving into them, so it steps aside) and speed. Near the goal a
+// holonomic pose controller takes over and drives to the exact (x, y, theta). Limits: |(vx, vy)| <= 0.5, |w| <= 1.2, acceleration,
 // and at most 0.3 m/s while a dynamic object is near. Call reset() for a new goal, set_path() for
 // every new plan. No allocation after construction.
 #pragma once

@@ -1,8 +1,10 @@
 // The hospital challenge end to end in lockstep: all 7 cabinets in a shuffled order around 3 boxes,
 // 2 moving objects and a door that closes mid-run, for 20 seeds, judged by the referee, which
-// also measures the localization error against the truth.
+// also measures the localization error against the truth; and the same hospital with a crowded hallway.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdio>
 #include <random>
 #include <sstream>
 
@@ -104,4 +106,47 @@ TEST_CASE("hospital in the scenario's own order: grid seed 9 and JSON seed 4") {
   const system::Parameters parameters = app::system_parameters(*config);
   check_hospital_seed("hospital_grid_full.yaml", 9, {}, parameters);
   check_hospital_seed("hospital_full.yaml", 4, {}, parameters);
+}
+
+// Issue 13's crowded hallway: 3 people who do not avoid the robot walk the hallway both ways (one
+// also into L3 and out), two doors shut in front of the robot, and a laser dropout, wheel slip and
+// an odometry jump hit the run. The bar is over all 20 runs together: every mission complete, the
+// robot never drives into anything, at most one person walks into it, never idle over 25 s.
+TEST_CASE("hospital_crowd: 20 seeds, 3 people in the hallway, doors shutting, faults") {
+  int completed = 0, robot_contacts = 0, struck_contacts = 0;
+  double worst_clearance = 1e9, longest_mission = 0.0, longest_idle = 0.0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const std::vector<int> order = shuffled({0, 1, 2, 3, 4, 5, 6}, seed);
+    const referee::Report r = test::run_file("hospital_crowd.yaml", std::nullopt, {}, [&](scenario::Scenario& s) {
+      s.seed = seed;
+      s.cabinets = order;
+    });
+    // Complete: every cabinet visited in order in time (the referee's success also needs 0 contacts,
+    // and one struck contact is allowed over the 20 runs).
+    const bool complete = r.cabinets_visited == order && r.mission_done_t <= r.time_limit_s;
+    std::ostringstream what;
+    what << "seed " << seed << ": " << (complete ? "complete" : "INCOMPLETE") << ", robot " << r.collisions_robot
+         << ", struck " << r.collisions_struck << ", min clearance " << r.min_clearance_m << " m, mission "
+         << r.mission_done_t << " s, longest idle " << r.longest_idle_s << " s";
+    for (const referee::Contact& c : r.contacts)
+      what << "\n  contact t " << c.t << " " << c.object << " " << c.kind << " at " << c.robot_speed_mps << " m/s";
+    for (const std::string& f : r.failures) what << "\n  " << f;
+    std::printf("hospital_crowd %s\n", what.str().c_str());
+    INFO(what.str());
+    CHECK(complete);
+    CHECK(r.collisions_robot == 0);
+    CHECK(r.longest_idle_s <= 25.0);
+    completed += complete ? 1 : 0;
+    robot_contacts += r.collisions_robot;
+    struck_contacts += r.collisions_struck;
+    worst_clearance = std::min(worst_clearance, r.min_clearance_m);
+    if (complete) longest_mission = std::max(longest_mission, r.mission_done_t);
+    longest_idle = std::max(longest_idle, r.longest_idle_s);
+  }
+  std::printf("hospital_crowd over 20 seeds: %d/20 complete, robot contacts %d, struck contacts %d, min clearance %.3f m, "
+              "longest mission %.1f s, longest idle %.1f s\n",
+              completed, robot_contacts, struck_contacts, worst_clearance, longest_mission, longest_idle);
+  CHECK(completed == 20);
+  CHECK(robot_contacts == 0);
+  CHECK(struck_contacts <= 1);
 }
