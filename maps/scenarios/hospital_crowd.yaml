@@ -1,9 +1,9 @@
-# The hospital with a crowded hallway (issue 13): hospital_full's 7 cabinets, boxes, moving objects
-# and shutting doors, plus 3 people who walk the hallway in both directions and do not avoid the
-# robot (as in the course's simulator), one of them also into room L3 (cabinet 4) and out again
-# through the doorway the robot uses, and faults during the run: a laser dropout, wheel slip and an
-# odometry jump. The robot has to get out of the people's way. The end-to-end test runs it with 20
-# seeds and shuffled orders.
+# The hospital with a crowded hallway (issue 13): hospital_full's 7 cabinets, boxes, its trolley in
+# R2 and its door shutting, L2's door shutting too, and 3 people who walk the hallway in both
+# directions and do not avoid the robot (as in the course's simulator), one of them also into room
+# L3 (cabinet 4) and out again through the doorway the robot uses; faults during the run: a laser
+# dropout, wheel slip and an odometry jump. The robot has to get out of the people's way. The
+# end-to-end test runs it with 20 seeds and shuffled orders.
 map: ../hospital.json
 mission: hospital
 cabinets: [4, 0, 6, 2, 5, 1, 3]

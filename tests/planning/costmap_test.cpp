@@ -42,6 +42,29 @@ msgs::LaserScan single_beam(float range) {
   return s;
 }
 
+// A door across a corridor at x in [2.02, 2.22], y in [0.5, 1.4] (off the cell boundaries), looked
+// at from kDoorLaser by a 30-beam fan.
+int add_corridor_door(Costmap& cm) {
+  const std::vector<Segment> outline{{{2.02, 0.5}, {2.22, 0.5}}, {{2.22, 0.5}, {2.22, 1.4}},
+                                     {{2.22, 1.4}, {2.02, 1.4}}, {{2.02, 1.4}, {2.02, 0.5}}};
+  const int d = cm.add_door(outline);
+  cm.update(0.0);
+  return d;
+}
+
+const Pose2 kDoorLaser{1.0, 0.95, 0.0};
+
+// The fan from kDoorLaser with every beam ending at x.
+msgs::LaserScan fan_to(double x) {
+  msgs::LaserScan s = uniform_scan(0.0f, 0);
+  s.angle_min = -0.3;
+  s.angle_increment = 0.6 / 29.0;
+  s.count = 30;
+  for (uint32_t i = 0; i < s.count; ++i)
+    s.ranges[i] = static_cast<float>((x - kDoorLaser.x) / std::cos(s.angle_min + i * s.angle_increment));
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("inflation: lethal inside the lethal radius, quadratic falloff to the preferred radius",
@@ -181,23 +204,12 @@ TEST_CASE("tracked obstacles: static ones marked as boxes, dynamic ones left to 
 TEST_CASE("door state inferred from the laser: beams ending in it close it, beams through open it",
           "[planning][costmap]") {
   Costmap cm(grid(60, 80));
-  // Door across a corridor at x in [2.02, 2.22], y in [0.5, 1.4] (off the cell boundaries).
-  const std::vector<Segment> outline{{{2.02, 0.5}, {2.22, 0.5}}, {{2.22, 0.5}, {2.22, 1.4}},
-                                     {{2.22, 1.4}, {2.02, 1.4}}, {{2.02, 1.4}, {2.02, 0.5}}};
-  const int d = cm.add_door(outline);
-  cm.update(0.0);
-  msgs::LaserScan s = uniform_scan(0.0f, 0);
-  s.angle_min = -0.3;
-  s.angle_increment = 0.6 / 29.0;
-  s.count = 30;
-  const Pose2 laser{1.0, 0.95, 0.0};
+  const int d = add_corridor_door(cm);
   // Closed: every beam ends just behind the door's near face (x = 2.03).
-  for (uint32_t i = 0; i < s.count; ++i) s.ranges[i] = static_cast<float>(1.03 / std::cos(s.angle_min + i * s.angle_increment));
-  cm.mark_scan(laser, s, 0.0);
+  cm.mark_scan(kDoorLaser, fan_to(2.03), 0.0);
   CHECK(cm.door_closed(d));
   // Open again: beams pass through to a wall at x = 4.
-  for (uint32_t i = 0; i < s.count; ++i) s.ranges[i] = static_cast<float>(3.0 / std::cos(s.angle_min + i * s.angle_increment));
-  cm.mark_scan(laser, s, 1.0);
+  cm.mark_scan(kDoorLaser, fan_to(4.0), 1.0);
   CHECK_FALSE(cm.door_closed(d));
 }
 
@@ -253,17 +265,9 @@ TEST_CASE("door inference: beams grazing along a closed door's face do not open 
 
 TEST_CASE("laser endpoints on a person (a dynamic track) are neither marked nor close a door", "[planning][costmap]") {
   Costmap cm(grid(60, 80));
-  const std::vector<Segment> outline{{{2.02, 0.5}, {2.22, 0.5}}, {{2.22, 0.5}, {2.22, 1.4}},
-                                     {{2.22, 1.4}, {2.02, 1.4}}, {{2.02, 1.4}, {2.02, 0.5}}};
-  const int d = cm.add_door(outline);
-  cm.update(0.0);
-  msgs::LaserScan s = uniform_scan(0.0f, 0);
-  s.angle_min = -0.3;
-  s.angle_increment = 0.6 / 29.0;
-  s.count = 30;
-  const Pose2 laser{1.0, 0.95, 0.0};
+  const int d = add_corridor_door(cm);
   // A person standing in the doorway: the beams end on its near side, as on a closed door's face.
-  for (uint32_t i = 0; i < s.count; ++i) s.ranges[i] = static_cast<float>(1.03 / std::cos(s.angle_min + i * s.angle_increment));
+  const msgs::LaserScan s = fan_to(2.03);
   msgs::Obstacles people;
   people.count = 1;
   people.items[0].x = 2.2;
@@ -271,13 +275,13 @@ TEST_CASE("laser endpoints on a person (a dynamic track) are neither marked nor 
   people.items[0].length = people.items[0].width = 0.4;
   people.items[0].vy = 0.5;
   people.items[0].dynamic = true;
-  cm.mark_scan(laser, s, 0.0, &people);
+  cm.mark_scan(kDoorLaser, s, 0.0, &people);
   cm.update(0.0);
   CHECK_FALSE(cm.door_closed(d));
   CHECK(cm.cost_at({2.03, 0.95}) != kOccupied);
   // The same returns without the track (or from a static one): a closed door, and marked.
   people.items[0].dynamic = false;
-  cm.mark_scan(laser, s, 0.1, &people);
+  cm.mark_scan(kDoorLaser, s, 0.1, &people);
   cm.update(0.1);
   CHECK(cm.door_closed(d));
 }
