@@ -285,7 +285,7 @@ control:                  # local planner and recovery ladder (modules/control)
     preferred_clearance: 0.20   # m kept from obstacles when there is room, [0, 1]
     dynamic_slow_radius: 0.95   # m footprint to a dynamic object: speed capped to dynamic_speed_cap, [0.8, 5]
     dynamic_speed_cap: 0.3      # m/s, [0, 0.3]
-    dynamic_keep: 0.25          # m preferred between the body and a person's predicted edge (a 1.5 m hallway leaves about 0.3), [0, 5]
+    dynamic_keep: 0.25          # m preferred between the body and a moving object's predicted box (a 1.5 m hallway leaves about 0.3), [0, 5]
     dynamic_horizon_s: 4.0      # s people are predicted ahead at their tracked velocity, [0.1, 10]
     dynamic_react_s: 0.5        # s a sample's change of velocity is carried on when judging where it leads, [0, 5]
     lookahead: 0.6              # m along the path for the pursuit point and heading, [0.1, 3]

@@ -128,6 +128,27 @@ bool LocalPlanner::blind(const Twist& v, const Pose2& pose) const noexcept {
   return true;  // no trail yet (just started): behind is unknown
 }
 
+namespace {
+
+// The gap from the footprint to a tracked object's box whose centre is at c (robot frame; the box's
+// sides lie along the map's axes, which are turned by map_theta from the robot's): the distance
+// from the footprint to the centre less the box's reach towards the footprint (its support along
+// that direction). Never more than the true gap (the footprint lies on its side of the plane
+// through its nearest point), equal to it for a box face to face with the body (a trolley beside
+// it), and for a person (a disc, tracked as a square of its diameter) coming along the map's axes,
+// as in a hallway; on a diagonal it under-states a disc's gap by at most 41 % of its radius.
+// Negative when they overlap.
+double box_gap(const Footprint& f, Vec2 c, double map_theta, double hx, double hy) noexcept {
+  const Vec2 q{std::clamp(c.x, f.x_min, f.x_max), std::clamp(c.y, f.y_min, f.y_max)};
+  const Vec2 e = c - q;
+  const double d = norm(e);
+  if (d < 1e-9) return -std::hypot(hx, hy);  // the centre within the body
+  const Vec2 u = rotate((1.0 / d) * e, map_theta);
+  return d - (hx * std::fabs(u.x) + hy * std::fabs(u.y));
+}
+
+}  // namespace
+
 double LocalPlanner::dynamic_cost(const Twist& u, double t_move) const noexcept {
   if (n_dynamic_ == 0 || !(config_.dynamic_keep > 0.0)) return 0.0;
   constexpr int kSteps = 15;
@@ -141,7 +162,7 @@ double LocalPlanner::dynamic_cost(const Twist& u, double t_move) const noexcept 
     const double urgency = 1.0 - 0.5 * tau / horizon;
     for (uint32_t i = 0; i < n_dynamic_; ++i) {
       const Dynamic& d = dynamic_[i];
-      const double gap = distance_to_footprint(config_.footprint, transform(inv, d.p + tau * d.v)) - d.r_keep;
+      const double gap = box_gap(config_.footprint, transform(inv, d.p + tau * d.v), dynamic_theta_ + p.theta, d.hx, d.hy);
       worst = std::max(worst, urgency * (config_.dynamic_keep - gap) / config_.dynamic_keep);
     }
   }
@@ -215,6 +236,7 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
 
   // Dynamic objects, in the robot frame.
   n_dynamic_ = 0;
+  dynamic_theta_ = pose_ok ? in.pose.theta : 0.0;
   double nearest = kInf;
   if (in.obstacles && pose_ok) {
     const uint32_t n = std::min<uint32_t>(in.obstacles->count, msgs::Obstacles::kMaxObstacles);
@@ -226,8 +248,8 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
       d.p = transform(inv, {o.x, o.y});
       d.v = std::isfinite(o.vx) && std::isfinite(o.vy) ? rotate({o.vx, o.vy}, -in.pose.theta) : Vec2{};
       d.r = std::max(0.05, 0.5 * std::hypot(o.length, o.width));
-      // People are discs: the track's box (their diameter a side) over-states them by 41 %.
-      d.r_keep = std::max(0.05, 0.5 * std::max(o.length, o.width));
+      d.hx = std::max(0.025, 0.5 * o.length);
+      d.hy = std::max(0.025, 0.5 * o.width);
       if (norm(d.p) > 4.0) continue;
       nearest = std::min(nearest, distance_to_footprint(config_.footprint, d.p) - d.r);
       dynamic_[n_dynamic_++] = d;

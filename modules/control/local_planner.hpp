@@ -38,7 +38,7 @@ struct LocalPlannerConfig {
   // footprint (0.8 m rule + margin for reaction).
   double dynamic_slow_radius = 0.95;
   double dynamic_speed_cap = robot::kMaxSpeedNearDynamic;
-  double dynamic_keep = 0.25;      // m: preferred footprint-to-object distance, predicted
+  double dynamic_keep = 0.25;      // m: preferred footprint-to-box distance, predicted (the track's box itself)
   // Moving objects are predicted at their tracked velocity this far ahead. People do not avoid the
   // robot, so standing still in their way is a collision too: each sample is judged by where it
   // leads, its change of velocity carried on for dynamic_react_s (within the limits) and held
@@ -136,7 +136,7 @@ class LocalPlanner {
     Vec2 p;   // robot frame
     Vec2 v;
     double r;       // half-diagonal of the track's box: the bound for the speed cap
-    double r_keep;  // half its longer side: what the predicted gaps are measured from
+    double hx, hy;  // half the box's sides along the map's x and y (tracks are map-aligned boxes)
   };
   Sweep sweep(const Twist& v, double horizon, double need, double dt) const noexcept;
   double need_time(const Twist& v, double dt) const noexcept;
@@ -180,6 +180,7 @@ class LocalPlanner {
   uint32_t trail_count_ = 0;
   uint32_t trail_head_ = 0;
   uint32_t n_dynamic_ = 0;
+  double dynamic_theta_ = 0.0;  // the robot's heading (map frame) when dynamic_ was filled
   Dynamic dynamic_[msgs::Obstacles::kMaxObstacles];
 };
 
