@@ -10,6 +10,9 @@ namespace pp::obstacles {
 
 namespace {
 
+// Beams from either end of the scan within which a cluster counts as cut by the view's edge.
+constexpr uint32_t kViewEdgeBeams = 2;
+
 DoorParams door_params(const TrackerParams& p) {
   DoorParams d = p.doors;
   d.tolerance = p.map_tolerance;
@@ -135,6 +138,11 @@ void ObstacleTracker::classify(Track& t, double dt) const noexcept {
   if (t.dynamic && t.slow_s >= params_.static_after_s) t.dynamic = false;
 }
 
+bool ObstacleTracker::cut_by_view(const Cluster& c, uint32_t beams) const noexcept {
+  if (c.count == 0 || beams == 0) return false;
+  return point_beams_[c.first] <= kViewEdgeBeams || point_beams_[c.first + c.count - 1] + kViewEdgeBeams + 1 >= beams;
+}
+
 bool ObstacleTracker::on_dynamic_track(Vec2 q, int64_t t_ns) const noexcept {
   for (const Track& t : tracks_) {
     if (!t.live || !t.dynamic) continue;
@@ -174,6 +182,7 @@ void ObstacleTracker::update(int64_t t_ns, const sensing::ScanPoints& pts, const
       ++stats_.explained;
       continue;
     }
+    point_beams_[n] = pts.items[i].beam;
     points_[n++] = q;
   }
   doors_.finish();
@@ -226,7 +235,17 @@ void ObstacleTracker::update(int64_t t_ns, const sensing::ScanPoints& pts, const
   }
   for (uint32_t c = 0; c < clusters_.count; ++c) {
     if (cluster_track_[c] >= 0) {
-      correct_track(tracks_[cluster_track_[c]], clusters_.items[c], t_ns, sensor);
+      Track& t = tracks_[cluster_track_[c]];
+      // Cut by the view's edge, the object is still there but its visible part does not measure it:
+      // the track is seen (kept) and goes on as predicted, its velocity and size those of the full
+      // views (correcting it from the shrinking part made a box leaving the view "move" at up to
+      // 0.5 m/s, dynamic, and the blind-side keep carried that phantom on for 3 s).
+      if (cut_by_view(clusters_.items[c], pts.beams)) {
+        t.last_seen_ns = t_ns;
+        ++stats_.cut;
+      } else {
+        correct_track(t, clusters_.items[c], t_ns, sensor);
+      }
       ++stats_.associated;
     } else {
       start_track(clusters_.items[c], t_ns, sensor);

@@ -61,6 +61,7 @@ struct TrackerStats {
   uint32_t explained = 0;    // on walls, cabinets or doors
   uint32_t clusters = 0;     // of unexplained points, with at least min_cluster_points
   uint32_t associated = 0;   // clusters matched to an existing track
+  uint32_t cut = 0;          // of those, cut by the edge of the view (the track only predicted)
   uint32_t new_tracks = 0;
   uint32_t lost_clusters = 0;  // clusters that found no track slot or exceeded cluster capacity
   uint32_t tracks = 0;       // live tracks after the update
@@ -113,6 +114,9 @@ class ObstacleTracker {
   void start_track(const Cluster& c, int64_t t_ns, Vec2 sensor) noexcept;
   void correct_track(Track& t, const Cluster& c, int64_t t_ns, Vec2 sensor) noexcept;
   void classify(Track& t, double dt) const noexcept;
+  // A cluster reaching the first or last beam is cut by the edge of the laser's view: its visible
+  // part is not the object's extent, and its centre moves as the object leaves (or enters) the view.
+  bool cut_by_view(const Cluster& c, uint32_t beams) const noexcept;
   // True when q lies on a live dynamic track predicted to t_ns (within track_claim).
   bool on_dynamic_track(Vec2 q, int64_t t_ns) const noexcept;
 
@@ -124,6 +128,7 @@ class ObstacleTracker {
   uint64_t seq_ = 0;
   Track tracks_[kMaxTracks];
   Vec2 points_[sensing::ScanPoints::kCapacity];  // unexplained points, map frame, scan order
+  uint32_t point_beams_[sensing::ScanPoints::kCapacity];  // the beam of each of points_
   Clusters clusters_;
   int cluster_track_[Clusters::kCapacity];
   bool track_taken_[kMaxTracks];

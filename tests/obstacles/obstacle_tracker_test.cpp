@@ -341,3 +341,34 @@ TEST_CASE("a person walking through the open doorway does not close the door and
   REQUIRE(doorway_steps > 5);
   CHECK(tracked_in_doorway == doorway_steps);
 }
+
+TEST_CASE("a box leaving the laser's view as the robot turns stays static and is not kept behind", "[tracker]") {
+  // The robot turns in place; a box 1.4 m away passes out of the view across the -2 rad beam. Its
+  // visible part shrinks there, and a centre measured from that part moves with it: the track is
+  // only predicted while the edge of the view cuts it.
+  const map::Map m = two_rooms();
+  Harness h(m);
+  const Vec2 box_at{4.0, 1.0};
+  const std::vector<Segment> world = world_of(m, false, test::box(box_at, 0.4, 0.3));
+  double fastest = 0.0, last_seen = -1.0;
+  int cut = 0;
+  for (int i = 0; i * kDt < 5.0; ++i) {
+    const double t = i * kDt;
+    const Pose2 robot{3.0, 2.0, 0.6 * std::min(t, 3.5)};  // turning counter-clockwise, then still
+    const msgs::Obstacles& out = h.step(world, robot, t);
+    cut += static_cast<int>(h.tracker->stats().cut);
+    if (h.tracker->stats().associated > 0) last_seen = t;
+    for (uint32_t k = 0; k < out.count; ++k) {
+      INFO("t " << t << " s: track at (" << out.items[k].x << ", " << out.items[k].y << "), v ("
+                << out.items[k].vx << ", " << out.items[k].vy << ")");
+      CHECK_FALSE(out.items[k].dynamic);
+      fastest = std::max(fastest, std::hypot(out.items[k].vx, out.items[k].vy));
+      CHECK(norm(Vec2{out.items[k].x, out.items[k].y} - box_at) < 0.1);
+    }
+  }
+  CHECK(cut > 0);             // the view's edge did cut it
+  CHECK(fastest < 0.1);       // static: it never seemed to move
+  REQUIRE(last_seen > 0.0);
+  REQUIRE(last_seen < 3.5);   // out of view at the end ...
+  CHECK(h.out->count == 0);   // ... and not kept there: only dynamic tracks are
+}
