@@ -169,6 +169,16 @@ double LocalPlanner::dynamic_cost(const Twist& u, double t_move) const noexcept 
   return worst;
 }
 
+double LocalPlanner::intent_dynamic_cost(const Twist& v, const Twist& vel, double dt, double cap) const noexcept {
+  // Where the sample leads when its change of velocity is carried on: a step aside is judged as
+  // the step, not as the first 2 cm of it.
+  const double k = config_.dynamic_react_s / dt;
+  const Twist intent = limit_twist({vel.vx + k * (v.vx - vel.vx), vel.vy + k * (v.vy - vel.vy), vel.w + k * (v.w - vel.w)},
+                                   vel, config_.dynamic_react_s, config_.limits, cap);
+  const Sweep si = sweep(intent, config_.horizon_s, 0.0, dt);
+  return dynamic_cost(intent, std::min(si.t_collide, config_.horizon_s));
+}
+
 double LocalPlanner::wanted_heading(double s, double goal_theta, double goal_gap) const noexcept {
   // Along the path, face along it (the laser looks ahead); over the last heading_blend metres turn
   // smoothly towards the goal's heading, where there is room to turn.
@@ -421,16 +431,7 @@ void LocalPlanner::follow_step(const LocalInput& in, double dt, LocalOutput& out
                                         (config_.preferred_clearance - config_.stop_clearance), 0.0, 1.0);
     const double collision = sw.t_collide < t_score ? 1.0 - sw.t_collide / t_score : 0.0;
     const double slow = cap > 0.0 ? (cap - speed(v)) / cap : 0.0;
-    // Where this sample leads when its change of velocity is carried on: a step aside is judged as
-    // the step, not as the first 2 cm of it.
-    double dyn = 0.0;
-    if (n_dynamic_ > 0) {
-      const double k = config_.dynamic_react_s / dt;
-      const Twist intent = limit_twist({vel.vx + k * (v.vx - vel.vx), vel.vy + k * (v.vy - vel.vy), vel.w + k * (v.w - vel.w)},
-                                       vel, config_.dynamic_react_s, lim, cap);
-      const Sweep si = sweep(intent, config_.horizon_s, 0.0, dt);
-      dyn = dynamic_cost(intent, std::min(si.t_collide, config_.horizon_s));
-    }
+    const double dyn = n_dynamic_ > 0 ? intent_dynamic_cost(v, vel, dt, cap) : 0.0;
     const double j = -config_.w_progress * progress + config_.w_path * path_d + config_.w_heading * heading +
                      config_.w_clearance * clear + config_.w_dynamic * dyn +
                      config_.w_speed * slow + config_.w_collision * collision;

@@ -149,6 +149,9 @@ class LocalPlanner {
   // predicted dynamic objects over dynamic_horizon_s: 0 when they stay dynamic_keep away, growing
   // without bound with the predicted overlap, sooner counting more.
   double dynamic_cost(const Twist& u, double t_move) const noexcept;
+  // dynamic_cost of the sample v from the current velocity vel, its change of velocity carried on
+  // for dynamic_react_s (within the limits and cap), held until the sweep's first static contact.
+  double intent_dynamic_cost(const Twist& v, const Twist& vel, double dt, double cap) const noexcept;
   double wanted_heading(double s, double goal_theta, double goal_gap) const noexcept;
   double wrapped_pursuit_heading(double goal_theta, double goal_gap) const noexcept;
   void final_step(const LocalInput& in, double dt, LocalOutput& out) noexcept;
