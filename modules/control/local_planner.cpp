@@ -128,20 +128,55 @@ bool LocalPlanner::blind(const Twist& v, const Pose2& pose) const noexcept {
   return true;  // no trail yet (just started): behind is unknown
 }
 
-double LocalPlanner::dynamic_cost(const Twist& v, double t) const noexcept {
+namespace {
+
+// The gap from the footprint to a tracked object's box whose centre is at c (robot frame; the box's
+// sides lie along the map's axes, which are turned by map_theta from the robot's): the distance
+// from the footprint to the centre less the box's reach towards the footprint (its support along
+// that direction). Never more than the true gap (the footprint lies on its side of the plane
+// through its nearest point), equal to it for a box face to face with the body (a trolley beside
+// it), and for a person (a disc, tracked as a square of its diameter) coming along the map's axes,
+// as in a hallway; on a diagonal it under-states a disc's gap by at most 41 % of its radius.
+// Negative when they overlap.
+double box_gap(const Footprint& f, Vec2 c, double map_theta, double hx, double hy) noexcept {
+  const Vec2 q{std::clamp(c.x, f.x_min, f.x_max), std::clamp(c.y, f.y_min, f.y_max)};
+  const Vec2 e = c - q;
+  const double d = norm(e);
+  if (d < 1e-9) return -std::hypot(hx, hy);  // the centre within the body
+  const Vec2 u = rotate((1.0 / d) * e, map_theta);
+  return d - (hx * std::fabs(u.x) + hy * std::fabs(u.y));
+}
+
+}  // namespace
+
+double LocalPlanner::dynamic_cost(const Twist& u, double t_move) const noexcept {
+  if (n_dynamic_ == 0 || !(config_.dynamic_keep > 0.0)) return 0.0;
+  constexpr int kSteps = 15;
+  const double horizon = std::max(config_.dynamic_horizon_s, 1e-3);
   double worst = 0.0;
-  const double rc = config_.footprint.circumradius();
-  for (uint32_t i = 0; i < n_dynamic_; ++i) {
-    const Dynamic& d = dynamic_[i];
-    for (int j = 1; j <= 4; ++j) {
-      const double tau = t * j / 4.0;
-      const Pose2 p = integrate_twist(v, tau);
-      const Vec2 o = d.p + tau * d.v;
-      const double gap = norm(o - position(p)) - d.r - rc;
-      worst = std::max(worst, (config_.dynamic_keep - gap) / config_.dynamic_keep);
+  for (int j = 0; j <= kSteps; ++j) {
+    const double tau = horizon * j / kSteps;
+    const Pose2 p = integrate_twist(u, std::min(tau, t_move));
+    const Pose2 inv = inverse(p);
+    // A contact soon leaves less time to react than one at the horizon's end.
+    const double urgency = 1.0 - 0.5 * tau / horizon;
+    for (uint32_t i = 0; i < n_dynamic_; ++i) {
+      const Dynamic& d = dynamic_[i];
+      const double gap = box_gap(config_.footprint, transform(inv, d.p + tau * d.v), dynamic_theta_ + p.theta, d.hx, d.hy);
+      worst = std::max(worst, urgency * (config_.dynamic_keep - gap) / config_.dynamic_keep);
     }
   }
-  return std::clamp(worst, 0.0, 1.0);
+  return worst;
+}
+
+double LocalPlanner::intent_dynamic_cost(const Twist& v, const Twist& vel, double dt, double cap) const noexcept {
+  // Where the sample leads when its change of velocity is carried on: a step aside is judged as
+  // the step, not as the first 2 cm of it.
+  const double k = config_.dynamic_react_s / dt;
+  const Twist intent = limit_twist({vel.vx + k * (v.vx - vel.vx), vel.vy + k * (v.vy - vel.vy), vel.w + k * (v.w - vel.w)},
+                                   vel, config_.dynamic_react_s, config_.limits, cap);
+  const Sweep si = sweep(intent, config_.horizon_s, 0.0, dt);
+  return dynamic_cost(intent, std::min(si.t_collide, config_.horizon_s));
 }
 
 double LocalPlanner::wanted_heading(double s, double goal_theta, double goal_gap) const noexcept {
@@ -211,6 +246,7 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
 
   // Dynamic objects, in the robot frame.
   n_dynamic_ = 0;
+  dynamic_theta_ = pose_ok ? in.pose.theta : 0.0;
   double nearest = kInf;
   if (in.obstacles && pose_ok) {
     const uint32_t n = std::min<uint32_t>(in.obstacles->count, msgs::Obstacles::kMaxObstacles);
@@ -222,6 +258,8 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
       d.p = transform(inv, {o.x, o.y});
       d.v = std::isfinite(o.vx) && std::isfinite(o.vy) ? rotate({o.vx, o.vy}, -in.pose.theta) : Vec2{};
       d.r = std::max(0.05, 0.5 * std::hypot(o.length, o.width));
+      d.hx = std::max(0.025, 0.5 * o.length);
+      d.hy = std::max(0.025, 0.5 * o.width);
       if (norm(d.p) > 4.0) continue;
       nearest = std::min(nearest, distance_to_footprint(config_.footprint, d.p) - d.r);
       dynamic_[n_dynamic_++] = d;
@@ -393,8 +431,9 @@ void LocalPlanner::follow_step(const LocalInput& in, double dt, LocalOutput& out
                                         (config_.preferred_clearance - config_.stop_clearance), 0.0, 1.0);
     const double collision = sw.t_collide < t_score ? 1.0 - sw.t_collide / t_score : 0.0;
     const double slow = cap > 0.0 ? (cap - speed(v)) / cap : 0.0;
+    const double dyn = n_dynamic_ > 0 ? intent_dynamic_cost(v, vel, dt, cap) : 0.0;
     const double j = -config_.w_progress * progress + config_.w_path * path_d + config_.w_heading * heading +
-                     config_.w_clearance * clear + config_.w_dynamic * dynamic_cost(v, t_end) +
+                     config_.w_clearance * clear + config_.w_dynamic * dyn +
                      config_.w_speed * slow + config_.w_collision * collision;
     if (j < best_cost) {
       best_cost = j;

@@ -2,8 +2,9 @@
 // acceleration limits are sampled, each held constant along an exact arc and swept against the laser
 // points with the rectangular footprint, and the admissible ones (able to stop before coming within
 // stop_clearance) are scored on progress along the path, distance to it, heading alignment,
-// clearance, distance to dynamic objects and speed. Near the goal a holonomic pose controller takes
-// over and drives to the exact (x, y, theta). Limits: |(vx, vy)| <= 0.5, |w| <= 1.2, acceleration,
+// clearance, the predicted distance to moving objects (people do not avoid the robot: standing in
+// their way scores as badly as driving into them, so it steps aside) and speed. Near the goal a
+// holonomic pose controller takes over and drives to the exact (x, y, theta). Limits: |(vx, vy)| <= 0.5, |w| <= 1.2, acceleration,
 // and at most 0.3 m/s while a dynamic object is near. Call reset() for a new goal, set_path() for
 // every new plan. No allocation after construction.
 #pragma once
@@ -37,7 +38,13 @@ struct LocalPlannerConfig {
   // footprint (0.8 m rule + margin for reaction).
   double dynamic_slow_radius = 0.95;
   double dynamic_speed_cap = robot::kMaxSpeedNearDynamic;
-  double dynamic_keep = robot::kDynamicRadius;  // preferred footprint-to-object distance
+  double dynamic_keep = 0.25;      // m: preferred footprint-to-box distance, predicted (the track's box itself)
+  // Moving objects are predicted at their tracked velocity this far ahead. People do not avoid the
+  // robot, so standing still in their way is a collision too: each sample is judged by where it
+  // leads, its change of velocity carried on for dynamic_react_s (within the limits) and held
+  // until the sweep's horizon or its first static contact, then standing there.
+  double dynamic_horizon_s = 4.0;
+  double dynamic_react_s = 0.5;
   double lookahead = 0.6;          // m along the path for the pursuit sample and heading
   double path_width = 0.3;         // normalises the distance-to-path cost
   double heading_blend = 1.0;      // m before the goal: the wanted heading becomes the goal's
@@ -67,7 +74,7 @@ struct LocalPlannerConfig {
   double w_path = 0.5;
   double w_heading = 0.3;
   double w_clearance = 0.3;
-  double w_dynamic = 1.5;
+  double w_dynamic = 4.0;
   double w_speed = 0.1;
   double w_collision = 2.0;
 };
@@ -128,7 +135,8 @@ class LocalPlanner {
   struct Dynamic {
     Vec2 p;   // robot frame
     Vec2 v;
-    double r;
+    double r;       // half-diagonal of the track's box: the bound for the speed cap
+    double hx, hy;  // half the box's sides along the map's x and y (tracks are map-aligned boxes)
   };
   Sweep sweep(const Twist& v, double horizon, double need, double dt) const noexcept;
   double need_time(const Twist& v, double dt) const noexcept;
@@ -137,7 +145,13 @@ class LocalPlanner {
   // True when v translates into the blind sector in a way the trail does not vouch for.
   bool blind(const Twist& v, const Pose2& pose) const noexcept;
   void remember(Vec2 position) noexcept;
-  double dynamic_cost(const Twist& v, double t) const noexcept;
+  // How close the motion `u` (held for at most `t_move`, then standing) brings the body to the
+  // predicted dynamic objects over dynamic_horizon_s: 0 when they stay dynamic_keep away, growing
+  // without bound with the predicted overlap, sooner counting more.
+  double dynamic_cost(const Twist& u, double t_move) const noexcept;
+  // dynamic_cost of the sample v from the current velocity vel, its change of velocity carried on
+  // for dynamic_react_s (within the limits and cap), held until the sweep's first static contact.
+  double intent_dynamic_cost(const Twist& v, const Twist& vel, double dt, double cap) const noexcept;
   double wanted_heading(double s, double goal_theta, double goal_gap) const noexcept;
   double wrapped_pursuit_heading(double goal_theta, double goal_gap) const noexcept;
   void final_step(const LocalInput& in, double dt, LocalOutput& out) noexcept;
@@ -169,6 +183,7 @@ class LocalPlanner {
   uint32_t trail_count_ = 0;
   uint32_t trail_head_ = 0;
   uint32_t n_dynamic_ = 0;
+  double dynamic_theta_ = 0.0;  // the robot's heading (map frame) when dynamic_ was filled
   Dynamic dynamic_[msgs::Obstacles::kMaxObstacles];
 };
 
