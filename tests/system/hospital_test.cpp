@@ -113,7 +113,7 @@ TEST_CASE("hospital in the scenario's own order: grid seed 9 and JSON seed 4") {
 // an odometry jump hit the run. The bar is over all 20 runs together: every mission complete, the
 // robot never drives into anything, at most one person walks into it, never idle over 25 s.
 // Hidden ([.crowd]) until it meets its bar: run it with
-//   flock /tmp/picopilot-roudi.lock build/tests/system/system_tests "[.crowd]"
+//   build/tests/system/system_test "[.crowd]"
 TEST_CASE("hospital_crowd: 20 seeds, 3 people in the hallway, doors shutting, faults", "[.crowd]") {
   int completed = 0, robot_contacts = 0, struck_contacts = 0;
   double worst_clearance = 1e9, longest_mission = 0.0, longest_idle = 0.0;
