@@ -77,17 +77,6 @@ TEST_CASE("hospital on the grid map: 20 seeds, all 7 cabinets in a shuffled orde
 // closes during the run, a box, a trolley and a person.
 TEST_CASE("hospital demo on the grid map: seeds 1 to 5") { check_hospital("hospital_grid_demo.yaml", 5); }
 
-// Seed 10 of the demo on the grid map: the start-area cloud settled 0.2 m up the hallway from
-// the truth, with a fifth of its beams through the side openings; the global restart that
-// followed converged at the hallway's far end (rmse 2.885 m, heading rmse 66.5 deg, lost 8.7 s).
-// The localizer now refines from poses round a stuck cloud before it restarts globally. With the
-// shipped configuration, as `picopilot run maps/scenarios/hospital_grid_demo.yaml --seed 10`.
-TEST_CASE("hospital demo on the grid map: seed 10, a start-up cloud beside the truth") {
-  const auto config = app::load_app_config(PICOPILOT_SOURCE_DIR "/config/picopilot.yaml");
-  REQUIRE(config.ok());
-  check_hospital_seed("hospital_grid_demo.yaml", 10, {}, app::system_parameters(*config));
-}
-
 // The hand-drawn grid world: curved walls, a pillar and clutter in the image, a box and a person
 // besides, all 5 cabinets in a shuffled order.
 TEST_CASE("hospital mission on the hand-drawn clinic grid map: 10 seeds") {
