@@ -268,6 +268,7 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
     if (good_scans_ >= params_.converge_count) {
       converged_ = true;
       ever_converged_ = true;
+      start_prior_ = false;
       tracking_ = true;
       bad_scans_ = 0;
       stuck_scans_ = 0;
@@ -283,9 +284,11 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
       ++stats_.stuck_restarts;
       // Along a corridor the beam-end model hardly tells poses a few decimetres apart, and a cloud
       // can settle on one whose beams pass through the walls' openings: the see-through gate
-      // rejects it. The truth is usually next to it, and a global spread would rather find
-      // one of the map's aliases; so look round the cloud first.
-      if (const auto near = search_near(at_scan, rn, n)) {
+      // rejects it. While the particles come from the start area the truth is next to it, and a
+      // global spread would rather find one of the map's aliases; so look round the cloud first.
+      // A cloud from a global spread has no such prior: near it there may be only a look-alike
+      // (hospital_kidnap seed 4 at 16 s: one passed the gate, and the robot was lost 17.5 s).
+      if (const auto near = start_prior_ ? search_near(at_scan, rn, n) : std::nullopt) {
         ++stats_.stuck_found_near;
         restart_around(near->pose, odom_scan, scan_to_now, near->agreement);
         return;
@@ -405,6 +408,7 @@ void Localizer::relocalize_global() noexcept { start_global_search(false); }
 
 void Localizer::start_global_search(bool keep_check) noexcept {
   ++stats_.global_relocalizations;
+  start_prior_ = false;
   filter_.init_free_space(rng_);
   begin_new_track(last_odom_);
   match_ = 0.0;

@@ -88,7 +88,7 @@ class Localizer {
   Pose2 odom_at(int64_t stamp_ns) const noexcept;
   void publish_from_filter() noexcept;
   double see_through(const Pose2& pose, int n) const noexcept;
-  // A stuck cloud's neighbourhood: the refined pose, started from a ring of offsets round `at`
+  // A stuck start-area cloud's neighbourhood: the refined pose, started from a ring of offsets round `at`
   // (stuck_search_radius), that best agrees with the scan and passes the convergence gate's
   // agreement and see-through; nullopt when none does. rn refinement beams, n valid beams.
   std::optional<RefineResult> search_near(const Pose2& at, int rn, int n) noexcept;
@@ -143,6 +143,9 @@ class Localizer {
   bool tracking_ = false;   // pose_ comes from a converged track
   bool converged_ = false;
   bool ever_converged_ = false;  // the global check runs from the first convergence on
+  // Until the first convergence, while the particles come from the start area (no global spread
+  // since): the robot is known to be near them, so a stuck cloud may look round itself.
+  bool start_prior_ = true;
   bool have_challenger_ = false;
   Pose2 challenger_{};           // correction of odometry (map pose = challenger_ o odometry)
   int challenger_wins_ = 0;
