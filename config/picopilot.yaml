@@ -132,7 +132,7 @@ localization:             # particle filter and scan-to-map refinement (modules/
   lost_count: 10          # consecutive bad scans to give the track up (global search); not below suspect_count, [1, 10000]
   min_valid_beams: 30     # fewer valid beams: the scan is not used, [3, 1000]
   stuck_count: 30         # scans a tight cloud may fail the convergence gate before a global restart, [1, 10000]
-  stuck_search_radius: 0.30  # m: before that restart, refine from a ring of poses this far round the cloud (0: none), [0, 2]
+  stuck_search_radius: 0.30  # m: at start-up, before that restart, refine from rings of poses this far round the cloud (0: none), [0, 2]
   far_range: 1.0          # m: a beam longer than this sees past the robot's surroundings, [0.1, 10]
   far_fraction_converged: 0.10  # of the valid beams must be that long to converge (boxed in: no), [0, 1]
   # Global check (kidnapping): the whole map is swept a slice per scan; a distinct pose that

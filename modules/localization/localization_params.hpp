@@ -80,7 +80,7 @@ struct LocalizationParams {
   double far_range = 1.0;               // m
   double far_fraction_converged = 0.10; // valid beams longer than far_range needed to converge
   int stuck_count = 30;                // scans a tight cloud may fail the convergence gate before a global restart
-  double stuck_search_radius = 0.30;   // m: a stuck cloud first looks this far round itself (0: straight to global)
+  double stuck_search_radius = 0.30;   // m: a stuck start-up cloud first looks this far round itself (0: straight to global)
 
   // Global check of a converged hypothesis (global_check.hpp): a coarse sweep over the whole map,
   // a slice per scan; a distinct pose whose refined agreement beats the track's by the margin on
