@@ -50,13 +50,11 @@ int convert(const Args& args) {
   return kExitOk;
 }
 
-// A grid map's side file when --side names none: the one `map convert` writes beside it
-// (MAP's stem + ".side.yaml"), if it is there; empty otherwise.
+// A grid map's side file when --side names none: the one `map convert` writes beside it, if it
+// is there; empty otherwise (and for a JSON map, which takes none).
 std::string side_file_beside(const std::string& map_path) {
-  const std::string suffix = ".yaml";
-  if (map_path.size() <= suffix.size() || map_path.compare(map_path.size() - suffix.size(), suffix.size(), suffix) != 0)
-    return {};
-  const std::string side = map_path.substr(0, map_path.size() - suffix.size()) + ".side.yaml";
+  if (std::filesystem::path(map_path).extension() != ".yaml") return {};
+  const std::string side = map::side_file_for(map_path);
   return std::filesystem::exists(side) ? side : std::string{};
 }
 

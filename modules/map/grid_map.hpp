@@ -35,4 +35,7 @@ OccupancyGrid grid_of(const Map& json_map, double resolution_m);
 Result<std::vector<std::string>> write_grid_map(const OccupancyGrid& grid, const Map& features,
                                                 const std::string& yaml_path);
 
+// The side file that belongs to a map_server YAML: <stem>.side.yaml beside it.
+std::string side_file_for(const std::string& yaml_path);
+
 }  // namespace pp::map

@@ -50,12 +50,17 @@ bool write_text(const std::string& path, const std::string& text) {
 
 }  // namespace
 
+std::string side_file_for(const std::string& yaml_path) {
+  const fs::path yaml(yaml_path);
+  return (yaml.parent_path() / (yaml.stem().string() + ".side.yaml")).string();
+}
+
 Result<std::vector<std::string>> write_grid_map(const OccupancyGrid& g, const Map& features,
                                                 const std::string& yaml_path) {
   const fs::path yaml(yaml_path);
   const fs::path dir = yaml.parent_path();
   const std::string stem = yaml.stem().string();
-  const fs::path pgm = dir / (stem + ".pgm"), side = dir / (stem + ".side.yaml");
+  const fs::path pgm = dir / (stem + ".pgm"), side = side_file_for(yaml_path);
 
   cv::Mat im(g.rows, g.cols, CV_8U);
   for (int r = 0; r < g.rows; ++r) {
