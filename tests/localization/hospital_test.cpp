@@ -163,6 +163,25 @@ TEST_CASE("hospital: the far face of a thick wall is not in the field") {
   CHECK(field.visible_static_segments() > map::static_segments(m).size() / 2);
 }
 
+namespace {
+
+map::Map hospital_map(const std::string& which) {
+  const std::string src = PICOPILOT_SOURCE_DIR;
+  auto loaded = which == "json" ? map::load_map(src + "/maps/hospital.json")
+                                : map::load_map(src + "/maps/hospital_grid.yaml", src + "/maps/hospital_grid.side.yaml");
+  REQUIRE(loaded.ok());
+  return *loaded;
+}
+
+// The hospital demo's doors: L2's (1) closed, the others open.
+std::vector<bool> demo_doors(const map::Map& m) {
+  std::vector<bool> closed(m.doors.size(), false);
+  closed[1] = true;
+  return closed;
+}
+
+}  // namespace
+
 TEST_CASE("hospital: a converged track takes in no random particles while a person stands in view") {
   // hospital_grid_full seed 9: a moving object 0.35 m from the robot hid a quarter of the scan,
   // the recovery averages called for random particles, one landed on the hospital's half-turn
@@ -172,12 +191,8 @@ TEST_CASE("hospital: a converged track takes in no random particles while a pers
   // 5.8 s. Replacing a track is the global check's job (a clear margin, 10 scans, no beam
   // through a wall); a tracked filter takes no random particles. Before that, 9 (JSON) and 11
   // (grid) of this drive's tracked resamplings injected some.
-  const std::string src = PICOPILOT_SOURCE_DIR;
   for (const std::string& which : {std::string("json"), std::string("grid")}) {
-    const auto loaded = which == "json" ? map::load_map(src + "/maps/hospital.json")
-                                        : map::load_map(src + "/maps/hospital_grid.yaml", src + "/maps/hospital_grid.side.yaml");
-    REQUIRE(loaded.ok());
-    const map::Map& m = *loaded;
+    const map::Map m = hospital_map(which);
     localization::LocalizationParams p;
     localization::Localizer loc(m, p);
     const World base = world_from_map(m, kDoorsClosed);
@@ -224,24 +239,6 @@ TEST_CASE("hospital: a converged track takes in no random particles while a pers
   }
 }
 
-namespace {
-
-map::Map hospital_map(const std::string& which) {
-  const std::string src = PICOPILOT_SOURCE_DIR;
-  auto loaded = which == "json" ? map::load_map(src + "/maps/hospital.json")
-                                : map::load_map(src + "/maps/hospital_grid.yaml", src + "/maps/hospital_grid.side.yaml");
-  REQUIRE(loaded.ok());
-  return *loaded;
-}
-
-// The hospital demo's doors: L2's (1) closed, the others open.
-std::vector<bool> demo_doors(const map::Map& m) {
-  std::vector<bool> closed(m.doors.size(), false);
-  closed[1] = true;
-  return closed;
-}
-
-}  // namespace
 
 TEST_CASE("hospital: beams through an open doorway past a jamb's end are not through a wall") {
   // At (3.39, -2.73) facing 1.70 rad in the start area, four beams of the hundred checked pass
