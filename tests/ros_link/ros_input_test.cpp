@@ -159,7 +159,9 @@ TEST_CASE("bad ROS input is refused and counted, and the base stops where it mus
     send_and_settle([&] {
       nav_msgs::Odometry o = odom_at(ros::Time::now());
       for (double& c : o.pose.covariance) c = kNaN;  // picopilot does not use it: fine
-      o.pose.pose.position.x = 123.0;
+      // Marked by its velocity: a marker in the pose would be an odometry jump, which the safety
+      // monitor rightly stops for whenever ROS delivers it apart from the next good message.
+      o.twist.twist.linear.x = 0.123;
       odom.publish(o);
     });
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -177,7 +179,7 @@ TEST_CASE("bad ROS input is refused and counted, and the base stops where it mus
     });
     bus_odoms.drain([&](const msgs::Odometry& o) {
       odd_odom = odd_odom || std::isnan(o.x);
-      covariance_one = covariance_one || o.x == 123.0;
+      covariance_one = covariance_one || o.vx == 0.123;
     });
     CHECK(scans_on_bus == base.counters().scans - good_scans);
     CHECK_FALSE(odd_scan);
