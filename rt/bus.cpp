@@ -39,8 +39,7 @@ std::atomic<bool> g_external_used{false};
 // streams whatever the log level; keep it off while the bus starts.
 class QuietStreams {
  public:
-  QuietStreams()
-      : out_(std::cout.rdbuf(nullptr)), err_(std::cerr.rdbuf(nullptr)), log_(std::clog.rdbuf(nullptr)) {}
+  QuietStreams() : out_(std::cout.rdbuf(nullptr)), err_(std::cerr.rdbuf(nullptr)), log_(std::clog.rdbuf(nullptr)) {}
   ~QuietStreams() {
     std::cout.rdbuf(out_);
     std::cerr.rdbuf(err_);
@@ -59,8 +58,7 @@ class QuietStreams {
 bool valid_app_name(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;
   for (char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '-';
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
     if (!ok) return false;
   }
   return true;
@@ -114,28 +112,26 @@ std::optional<std::string> access_problem(BusMode mode, const std::string& app_n
   for (const std::string& path : ours) {
     struct stat st {};
     if (::lstat(path.c_str(), &st) != 0 || st.st_uid == ::geteuid()) continue;
-    return "bus: " + path + " belongs to " + user_name(st.st_uid) + ", not to " +
-           user_name(::geteuid()) + ", so iceoryx cannot create it: it is left from a run as " +
-           user_name(st.st_uid) + " or put there to block the bus; remove it (as root) or run as " +
-           user_name(st.st_uid);
+    return "bus: " + path + " belongs to " + user_name(st.st_uid) + ", not to " + user_name(::geteuid()) +
+           ", so iceoryx cannot create it: it is left from a run as " + user_name(st.st_uid) +
+           " or put there to block the bus; remove it (as root) or run as " + user_name(st.st_uid);
   }
   if (mode == BusMode::external) {
     const std::string roudi = socket_path(iox::roudi::IPC_CHANNEL_ROUDI_NAME);
     struct stat st {};
     if (::stat(roudi.c_str(), &st) != 0) return std::nullopt;  // no RouDi: Bus::start says so
     if (::access(roudi.c_str(), W_OK) != 0) {
-      return "bus: the RouDi running here (user " + user_name(st.st_uid) + ") does not let " +
-             user_name(::geteuid()) + " in: its socket " + roudi + " is for user " +
-             user_name(st.st_uid) + " and group " + group_name(st.st_gid) +
-             " only; add this user to group " + group_name(st.st_gid) +
+      return "bus: the RouDi running here (user " + user_name(st.st_uid) + ") does not let " + user_name(::geteuid()) +
+             " in: its socket " + roudi + " is for user " + user_name(st.st_uid) + " and group " +
+             group_name(st.st_gid) + " only; add this user to group " + group_name(st.st_gid) +
              " and run with it as the primary group (sg " + group_name(st.st_gid) + " -c '...')";
     }
     // RouDi answers through a socket this process makes (mode 660, its primary group): a RouDi
     // of another user can write to it only through that group (iceoryx would wait 60 s, then abort).
     if (st.st_uid != 0 && st.st_uid != ::geteuid() && st.st_gid != ::getegid()) {
       return "bus: the RouDi running here (user " + user_name(st.st_uid) + ") could not answer " +
-             user_name(::geteuid()) + ": run with " + group_name(st.st_gid) +
-             " as the primary group (sg " + group_name(st.st_gid) + " -c '...')";
+             user_name(::geteuid()) + ": run with " + group_name(st.st_gid) + " as the primary group (sg " +
+             group_name(st.st_gid) + " -c '...')";
     }
   }
   return std::nullopt;
@@ -151,9 +147,12 @@ std::string process_name(long pid) {
 
 const char* to_string(BusMode mode) noexcept {
   switch (mode) {
-    case BusMode::embedded: return "embedded";
-    case BusMode::external: return "external";
-    case BusMode::in_process: return "in_process";
+    case BusMode::embedded:
+      return "embedded";
+    case BusMode::external:
+      return "external";
+    case BusMode::in_process:
+      return "in_process";
   }
   return "?";
 }
@@ -258,7 +257,7 @@ Bus::~Bus() {
 }
 
 pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app_name,
-                                             const std::vector<MemPool>& extra_pools) {
+                                            const std::vector<MemPool>& extra_pools) {
   if (!valid_app_name(app_name)) {
     return pp::Error{"bus: invalid application name '" + app_name +
                      "' (1 to 64 characters of a-z, A-Z, 0-9, '_', '-')"};
@@ -276,8 +275,8 @@ pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app
   const std::string roudi_lock = roudi_lock_path();
   const auto roudi_holder = lock_holder(roudi_lock);
   if (mode == BusMode::embedded && roudi_holder) {
-    return pp::Error{"bus: another iceoryx RouDi is running on this machine (" + roudi_lock + " " +
-                     *roudi_holder + "); stop it or use --bus external"};
+    return pp::Error{"bus: another iceoryx RouDi is running on this machine (" + roudi_lock + " " + *roudi_holder +
+                     "); stop it or use --bus external"};
   }
   if (mode == BusMode::external && !roudi_holder) {
     return pp::Error{"bus: no iceoryx RouDi is running on this machine (" + roudi_lock +
@@ -341,8 +340,8 @@ std::optional<uint64_t> Bus::used_chunks() const {
   auto segments = embedded_->components->rouDiMemoryManager.segmentManager();
   if (!segments.has_value()) return std::nullopt;
   // Our one segment is the one this process's user writes (start() made it for its group).
-  auto info = (*segments)->getSegmentInformationWithWriteAccessForUser(
-      iox::posix::PosixUser::getUserOfCurrentProcess());
+  auto info =
+      (*segments)->getSegmentInformationWithWriteAccessForUser(iox::posix::PosixUser::getUserOfCurrentProcess());
   if (!info.m_memoryManager.has_value()) return std::nullopt;
   const iox::mepoo::MemoryManager& memory = info.m_memoryManager->get();
   uint64_t used = 0;

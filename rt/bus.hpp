@@ -166,9 +166,7 @@ class Publisher {
   }
 
   // What subscribers see as this publisher's Origin.
-  Origin origin() const noexcept {
-    return local_ ? local_->origin() : static_cast<Origin>(pub_->getUid());
-  }
+  Origin origin() const noexcept { return local_ ? local_->origin() : static_cast<Origin>(pub_->getUid()); }
   uint64_t sequence() const noexcept { return seq_; }  // last sequence number handed out
   uint64_t failures() const noexcept { return failures_; }
   bool has_subscribers() noexcept { return local_ ? local_->has_subscribers() : pub_->hasSubscribers(); }
@@ -184,7 +182,7 @@ class Publisher {
 
   Bus& bus_;
   const char* topic_;
-  std::unique_ptr<iox::popo::Publisher<T>> pub_;     // iceoryx modes
+  std::unique_ptr<iox::popo::Publisher<T>> pub_;  // iceoryx modes
   std::unique_ptr<inproc::PublisherPort> local_;  // in_process
   uint64_t seq_ = 0;
   uint64_t failures_ = 0;
@@ -249,8 +247,8 @@ class Subscriber final : public SubscriberBase {
   Subscriber(Bus& bus, msgs::Topic<T> topic, QueueKind kind = QueueKind::latest, uint32_t depth = 1)
       : SubscriberBase(topic.name), bus_(bus) {
     if (inproc::Registry* local = bus.in_process()) {
-      local_ = std::make_unique<inproc::SubscriberPort>(*local, topic.name, sizeof(T), depth,
-                                                        kind == QueueKind::latest);
+      local_ =
+          std::make_unique<inproc::SubscriberPort>(*local, topic.name, sizeof(T), depth, kind == QueueKind::latest);
     } else {
       sub_ = std::make_unique<iox::popo::UntypedSubscriber>(service_for(topic.name), options(kind, depth));
     }
@@ -301,9 +299,7 @@ class Subscriber final : public SubscriberBase {
   // The newest sample taken so far; valid until the next update()/drain(). nullptr if none.
   const T* latest() const noexcept { return latest_; }
   // now - latest()->header.stamp_ns, or kNever if no sample was taken yet.
-  Nanos age(Nanos now) const noexcept {
-    return latest_ != nullptr ? now - latest_->header.stamp_ns : kNever;
-  }
+  Nanos age(Nanos now) const noexcept { return latest_ != nullptr ? now - latest_->header.stamp_ns : kNever; }
 
   bool has_data() const noexcept override { return local_ ? local_->has_data() : sub_->hasData(); }
   bool subscribed() const noexcept override {

@@ -67,8 +67,7 @@ bool SimClock::is_shut_down() const noexcept {
 }
 
 std::size_t SimClock::blocked_locked() const noexcept {
-  return static_cast<std::size_t>(
-      std::count_if(targets_.begin(), targets_.end(), [&](Nanos t) { return t > now_; }));
+  return static_cast<std::size_t>(std::count_if(targets_.begin(), targets_.end(), [&](Nanos t) { return t > now_; }));
 }
 
 std::size_t SimClock::blocked() const noexcept {
@@ -87,8 +86,7 @@ Nanos SimClock::next_wakeup() const noexcept {
 
 bool SimClock::wait_blocked(std::size_t n, int64_t timeout_ms) const noexcept {
   std::unique_lock<std::mutex> lock(mutex_);
-  return changed_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
-                           [&] { return blocked_locked() >= n; });
+  return changed_.wait_for(lock, std::chrono::milliseconds(timeout_ms), [&] { return blocked_locked() >= n; });
 }
 
 }  // namespace pp::rt

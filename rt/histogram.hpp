@@ -18,7 +18,7 @@ class Histogram {
   static constexpr int kSubBits = 5;
   static constexpr int64_t kSub = int64_t{1} << kSubBits;
   static constexpr Nanos kMaxValue = 10 * kNanosPerSecond;  // larger values count in the last bucket
-  static constexpr int kMaxExponent = 33;                    // 2^33 <= kMaxValue < 2^34
+  static constexpr int kMaxExponent = 33;                   // 2^33 <= kMaxValue < 2^34
   static constexpr std::size_t kBuckets = static_cast<std::size_t>(kSub * (kMaxExponent - kSubBits + 2));
 
   Histogram() noexcept;

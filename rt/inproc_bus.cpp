@@ -143,8 +143,7 @@ bool PublisherPort::has_subscribers() const noexcept {
   return !topic_.subscribers.empty();
 }
 
-SubscriberPort::SubscriberPort(Registry& registry, const char* topic, std::size_t bytes, uint32_t depth,
-                               bool history)
+SubscriberPort::SubscriberPort(Registry& registry, const char* topic, std::size_t bytes, uint32_t depth, bool history)
     : topic_(registry.topic(topic, bytes)),
       bytes_(bytes),
       stride_(slot_bytes(bytes)),

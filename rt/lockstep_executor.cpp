@@ -49,8 +49,7 @@ void LockstepExecutor::run_instant(Nanos t) {
     if (pick == tasks_.size()) return;
     if (!timers_[pick].due(t) && ++event_runs_[pick] == kMaxRunsPerInstant) {
       ++livelocks_;
-      log_warn("lockstep: task '%s' keeps finding trigger data without taking it",
-               tasks_[pick]->spec().name.c_str());
+      log_warn("lockstep: task '%s' keeps finding trigger data without taking it", tasks_[pick]->spec().name.c_str());
     }
     run_cycle(*tasks_[pick], timers_[pick], clock_, t);
   }

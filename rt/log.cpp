@@ -20,9 +20,12 @@ struct Record {
 
 const char* level_tag(LogLevel level) {
   switch (level) {
-    case LogLevel::info: return "I";
-    case LogLevel::warn: return "W";
-    case LogLevel::error: return "E";
+    case LogLevel::info:
+      return "I";
+    case LogLevel::warn:
+      return "W";
+    case LogLevel::error:
+      return "E";
   }
   return "?";
 }
@@ -73,8 +76,7 @@ std::size_t Logger::drain() {
   std::size_t n = 0;
   while (auto r = impl_->queue.pop()) {
     char head[32];
-    std::snprintf(head, sizeof head, "[%11.6f] %s ", to_seconds(r->stamp - epoch_),
-                  level_tag(r->level));
+    std::snprintf(head, sizeof head, "[%11.6f] %s ", to_seconds(r->stamp - epoch_), level_tag(r->level));
     emit(std::string(head) + r->text);
     ++n;
   }
@@ -122,12 +124,12 @@ Logger& Logger::global() {
   return logger;
 }
 
-#define PP_RT_LOG_FN(name, level)             \
-  void name(const char* fmt, ...) noexcept {  \
-    va_list args;                             \
-    va_start(args, fmt);                      \
-    Logger::global().vlog(level, fmt, args);  \
-    va_end(args);                             \
+#define PP_RT_LOG_FN(name, level)            \
+  void name(const char* fmt, ...) noexcept { \
+    va_list args;                            \
+    va_start(args, fmt);                     \
+    Logger::global().vlog(level, fmt, args); \
+    va_end(args);                            \
   }
 PP_RT_LOG_FN(log_info, LogLevel::info)
 PP_RT_LOG_FN(log_warn, LogLevel::warn)

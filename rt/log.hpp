@@ -19,8 +19,8 @@ enum class LogLevel : uint8_t { info, warn, error };
 
 class Logger {
  public:
-  static constexpr std::size_t kCapacity = 1024;   // records
-  static constexpr std::size_t kTextBytes = 232;   // longer messages are cut
+  static constexpr std::size_t kCapacity = 1024;  // records
+  static constexpr std::size_t kTextBytes = 232;  // longer messages are cut
   // Receives each finished line (with timestamp and level, without newline).
   using Sink = std::function<void(const std::string& line)>;
 

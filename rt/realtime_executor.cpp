@@ -65,8 +65,7 @@ struct RealtimeExecutor::Worker {
   std::atomic<WaitSet*> waitset{nullptr};
 };
 
-RealtimeExecutor::RealtimeExecutor(RtPolicy policy, Clock& clock)
-    : policy_(std::move(policy)), clock_(clock) {}
+RealtimeExecutor::RealtimeExecutor(RtPolicy policy, Clock& clock) : policy_(std::move(policy)), clock_(clock) {}
 
 RealtimeExecutor::~RealtimeExecutor() {
   request_stop();
@@ -109,8 +108,8 @@ int RealtimeExecutor::create_thread(Worker& w, bool fifo) {
   }
   sched_param param{};
   if (fifo) {
-    param.sched_priority = std::clamp(spec.priority, sched_get_priority_min(SCHED_FIFO),
-                                      sched_get_priority_max(SCHED_FIFO));
+    param.sched_priority =
+        std::clamp(spec.priority, sched_get_priority_min(SCHED_FIFO), sched_get_priority_max(SCHED_FIFO));
   }
   if (rc == 0) rc = pthread_attr_setinheritsched(&attr, PTHREAD_EXPLICIT_SCHED);
   if (rc == 0) rc = pthread_attr_setschedpolicy(&attr, fifo ? SCHED_FIFO : SCHED_OTHER);
@@ -149,8 +148,7 @@ std::string RealtimeExecutor::start_threads() {
     const TaskSpec& spec = w->task->spec();
     w->use_cpu = spec.cpu >= 0 && cpu_available(spec.cpu);
     if (spec.cpu >= 0 && !w->use_cpu) {
-      warn("task '" + spec.name + "': CPU " + std::to_string(spec.cpu) +
-           " is not available; running it on any CPU");
+      warn("task '" + spec.name + "': CPU " + std::to_string(spec.cpu) + " is not available; running it on any CPU");
     }
     int rc = fifo ? create_thread(*w, true) : EPERM;
     if (fifo && rc == EPERM) {

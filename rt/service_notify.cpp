@@ -19,8 +19,7 @@ void notify_status(const std::string& status) noexcept {
   sd_notifyf(0, "STATUS=%s", status.c_str());
 }
 
-TaskLiveness::TaskLiveness(std::vector<const Task*> tasks, Nanos grace)
-    : tasks_(std::move(tasks)), grace_(grace) {}
+TaskLiveness::TaskLiveness(std::vector<const Task*> tasks, Nanos grace) : tasks_(std::move(tasks)), grace_(grace) {}
 
 bool TaskLiveness::all_started() const noexcept {
   for (const Task* t : tasks_) {

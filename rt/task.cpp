@@ -7,11 +7,16 @@ namespace pp::rt {
 
 const char* to_string(SchedMode mode) noexcept {
   switch (mode) {
-    case SchedMode::not_started: return "-";
-    case SchedMode::fifo: return "fifo";
-    case SchedMode::other: return "other";
-    case SchedMode::degraded: return "DEGRADED";
-    case SchedMode::lockstep: return "lockstep";
+    case SchedMode::not_started:
+      return "-";
+    case SchedMode::fifo:
+      return "fifo";
+    case SchedMode::other:
+      return "other";
+    case SchedMode::degraded:
+      return "DEGRADED";
+    case SchedMode::lockstep:
+      return "lockstep";
   }
   return "?";
 }

@@ -32,17 +32,17 @@ struct TaskSpec {
 // How a task's thread is scheduled, as the executor found it.
 enum class SchedMode : uint8_t {
   not_started,
-  fifo,       // SCHED_FIFO at the task priority
-  other,      // SCHED_OTHER because the policy asked for it
-  degraded,   // SCHED_OTHER because SCHED_FIFO (or mlockall) was refused
-  lockstep,   // one thread on the simulated clock
+  fifo,      // SCHED_FIFO at the task priority
+  other,     // SCHED_OTHER because the policy asked for it
+  degraded,  // SCHED_OTHER because SCHED_FIFO (or mlockall) was refused
+  lockstep,  // one thread on the simulated clock
 };
 const char* to_string(SchedMode mode) noexcept;
 
 // Counters are atomics written by the task's thread and read by the health thread.
 struct TaskStats {
-  Histogram wakeup;  // timer cycles: start - release
-  Histogram exec;    // every cycle: end - start, measured on the monotonic clock
+  Histogram wakeup;      // timer cycles: start - release
+  Histogram exec;        // every cycle: end - start, measured on the monotonic clock
   Histogram input_exec;  // cycles that began with a trigger's sample waiting: the work per input
   std::atomic<uint64_t> cycles{0};
   std::atomic<uint64_t> timer_cycles{0};
@@ -88,8 +88,7 @@ class Task {
 // A task whose step is a function: for tests, demos and small glue.
 class FunctionTask final : public Task {
  public:
-  FunctionTask(TaskSpec spec, std::function<void(Nanos)> body)
-      : Task(std::move(spec)), body_(std::move(body)) {}
+  FunctionTask(TaskSpec spec, std::function<void(Nanos)> body) : Task(std::move(spec)), body_(std::move(body)) {}
   void step(Nanos now) noexcept override { body_(now); }
 
  private:

@@ -73,9 +73,7 @@ void read_section(config::Node& root, AppConfig& c) {
   c.safety.max_angular_accel = c.robot.max_angular_accel;
 }
 
-Result<AppConfig> load_app_config(const std::string& path) {
-  return config::read_file<AppConfig>(path);
-}
+Result<AppConfig> load_app_config(const std::string& path) { return config::read_file<AppConfig>(path); }
 
 std::string default_config_path() { return config_dir() + "/picopilot.yaml"; }
 
@@ -100,9 +98,10 @@ std::optional<Error> check_grids(const map::Map& map, const system::Parameters& 
     const char* key;
     double resolution, padding;
   };
-  const Grid grids[] = {{"localization.field_resolution", p.localization.field_resolution, p.localization.field_padding},
-                        {"obstacles.grid_resolution", p.tracker.grid_resolution, p.tracker.grid_padding},
-                        {"planning.resolution", p.planning.resolution, 0.5}};
+  const Grid grids[] = {
+      {"localization.field_resolution", p.localization.field_resolution, p.localization.field_padding},
+      {"obstacles.grid_resolution", p.tracker.grid_resolution, p.tracker.grid_padding},
+      {"planning.resolution", p.planning.resolution, 0.5}};
   for (const Grid& g : grids) {
     const double cells = ((w + 2.0 * g.padding) / g.resolution + 2.0) * ((h + 2.0 * g.padding) / g.resolution + 2.0);
     if (cells > kMaxGridCells) {

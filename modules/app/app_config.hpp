@@ -36,7 +36,7 @@ struct AppConfig {
   // "sensing" holds two mappings: scan and odometry.
   sensing::ScanParams scan = system::pico_scan_params();
   sensing::OdometryParams odometry;
-  obstacles::TrackerParams tracker;                               // "obstacles"
+  obstacles::TrackerParams tracker;  // "obstacles"
   nodes::PlanningNodeConfig planning;
   nodes::ControlNodeConfig control = system::pico_control_config();
   mission::HospitalConfig hospital = system::pico_hospital_config();

@@ -75,8 +75,8 @@ void print_general_help() {
 
 // usage_name: "picopilot run" for a subcommand, "picopilot-bench" for a single-command program.
 void print_command_help(const Command& c, const std::string& usage_name) {
-  std::printf("Usage: %s [OPTIONS]%s%s\n\n%s\n", usage_name.c_str(),
-              c.positionals.empty() ? "" : " ", c.positionals.c_str(), c.summary.c_str());
+  std::printf("Usage: %s [OPTIONS]%s%s\n\n%s\n", usage_name.c_str(), c.positionals.empty() ? "" : " ",
+              c.positionals.c_str(), c.summary.c_str());
   if (!c.description.empty()) std::printf("\n%s\n", c.description.c_str());
   std::printf("\nOptions:\n");
   print_options(c.options);
@@ -148,11 +148,13 @@ bool register_command(Command command) {
 
 const std::vector<OptionSpec>& common_options() {
   static const std::vector<OptionSpec> options = {
-      {"--config", "FILE",
+      {"--config",
+       "FILE",
        "configuration file (default: config/picopilot.yaml in the current directory, else the "
        "installed one (<prefix>/etc/picopilot, /etc/picopilot for /usr), else the source tree's)",
        {}},
-      {"--bus", "MODE",
+      {"--bus",
+       "MODE",
        "embedded: RouDi inside picopilot; external: connect to an iox-roudi started with "
        "config/roudi.toml (default: the configuration's bus.mode)",
        {"embedded", "external"}},
@@ -237,10 +239,9 @@ int parse_and_run(const Command& command, const std::vector<std::string>& words,
     // A path option given as "--config=" (or "") would read or write "", whose message names nothing.
     if (value.empty() && (spec->value == "FILE" || spec->value == "F" || spec->value == "DIR")) {
       return usage_error(usage_name, "option " + name + " needs a " + (spec->value == "DIR" ? "folder" : "file") +
-                                      " name (" + spec->value + "), got an empty value");
+                                         " name (" + spec->value + "), got an empty value");
     }
-    if (!spec->choices.empty() &&
-        std::find(spec->choices.begin(), spec->choices.end(), value) == spec->choices.end()) {
+    if (!spec->choices.empty() && std::find(spec->choices.begin(), spec->choices.end(), value) == spec->choices.end()) {
       std::string allowed;
       for (const auto& choice : spec->choices) allowed += (allowed.empty() ? "" : " or ") + choice;
       return usage_error(usage_name, name + " must be " + allowed + ", got '" + value + "'");

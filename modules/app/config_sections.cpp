@@ -15,8 +15,8 @@ namespace pp::app {
 namespace {
 // Records "key 'control.local.final_approach_max' must not be below control.local.final_approach_radius
 // (0.45)" (the wording of the reader's own cross-checks).
-void fail_order(config::Node& n, const std::string& key, const char* relation,
-                const std::string& other, double other_value) {
+void fail_order(config::Node& n, const std::string& key, const char* relation, const std::string& other,
+                double other_value) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", other_value);
   n.fail(key, std::string("must ") + relation + " " + n.key_path(other) + " (" + buf + ")");
@@ -181,8 +181,7 @@ void read_section(config::Node& n, EscapeConfig& p) {
 void read_section(config::Node& n, GapParams& p) {
   n.number("min_width", p.min_width, 0.1, 3.0);
   n.number("max_width", p.max_width, 0.1, 5.0);
-  if (n.ok() && p.max_width < p.min_width)
-    app::fail_order(n, "max_width", "not be below", "min_width", p.min_width);
+  if (n.ok() && p.max_width < p.min_width) app::fail_order(n, "max_width", "not be below", "min_width", p.min_width);
   n.number("collinear_angle", p.collinear_angle, 0.0, 1.0);
   n.number("collinear_offset", p.collinear_offset, 0.0, 1.0);
   n.number("min_depth", p.min_depth, 0.05, 5.0);

@@ -8,8 +8,8 @@
 #include "control/twist.hpp"
 #include "localization/localization_params.hpp"
 #include "mission/escape_mission.hpp"
-#include "mission/wall_follower.hpp"
 #include "mission/hospital_mission.hpp"
+#include "mission/wall_follower.hpp"
 #include "nodes/control_node.hpp"
 #include "nodes/planning_node.hpp"
 #include "obstacles/door_monitor.hpp"
@@ -38,26 +38,26 @@ void read_section(config::Node& n, FreeDirectionParams& p);
 void read_section(config::Node& n, ClearanceParams& p);
 void read_section(config::Node& n, WallFollowParams& p);
 void read_section(config::Node& n, HospitalConfig& p);
-}
+}  // namespace pp::mission
 namespace pp::sensing {
 void read_section(config::Node& n, ScanParams& p);
 void read_section(config::Node& n, OdometryParams& p);
-}
+}  // namespace pp::sensing
 namespace pp::obstacles {
 void read_section(config::Node& n, TrackerParams& p);
 void read_section(config::Node& n, DoorParams& p);
-}
+}  // namespace pp::obstacles
 namespace pp::planning {
 void read_section(config::Node& n, CostmapConfig& p);
 void read_section(config::Node& n, PlannerConfig& p);
-}
+}  // namespace pp::planning
 namespace pp::control {
 // The local planner's and the recovery supervisor's limits come from one "control.limits".
 void read_section(config::Node& n, MotionLimits& p);
 void read_section(config::Node& n, LocalPlannerConfig& p);
 void read_section(config::Node& n, RecoveryConfig& p);
-}
+}  // namespace pp::control
 namespace pp::nodes {
 void read_section(config::Node& n, PlanningNodeConfig& p);
 void read_section(config::Node& n, ControlNodeConfig& p);
-}
+}  // namespace pp::nodes

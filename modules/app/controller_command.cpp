@@ -25,8 +25,7 @@ const bool registered = register_command({
     "monitor of `picopilot safety SCENARIO.yaml`, which must run first (it owns the base). Ends\n"
     "when the mission ends or on SIGINT/SIGTERM. Under systemd it reports READY=1 and WATCHDOG=1.\n"
     "Exit status: 0 the mission succeeded, 1 it did not (or no RouDi runs), 2 bad input.",
-    {{"--seed", "N", "override the scenario's seed", {}},
-     {"--quiet", "", "no progress lines and no health table", {}}},
+    {{"--seed", "N", "override the scenario's seed", {}}, {"--quiet", "", "no progress lines and no health table", {}}},
     "SCENARIO.yaml",
     run_controller,
 });

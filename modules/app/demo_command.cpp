@@ -108,10 +108,8 @@ int run_demo(const Args& args) {
   std::printf(
       "bus: scans %llu published, %llu received, %llu missed; odometry %llu published, %llu "
       "received, %llu missed; stale-scan cycles %llu\n",
-      static_cast<unsigned long long>(scans.published()),
-      static_cast<unsigned long long>(consumer.scans().received()),
-      static_cast<unsigned long long>(consumer.scans().missed()),
-      static_cast<unsigned long long>(odometry.published()),
+      static_cast<unsigned long long>(scans.published()), static_cast<unsigned long long>(consumer.scans().received()),
+      static_cast<unsigned long long>(consumer.scans().missed()), static_cast<unsigned long long>(odometry.published()),
       static_cast<unsigned long long>(consumer.odometry().received()),
       static_cast<unsigned long long>(consumer.odometry().missed()),
       static_cast<unsigned long long>(consumer.stale_cycles()));

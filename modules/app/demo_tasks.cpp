@@ -26,8 +26,7 @@ double ray_to_wall(double a) {
 }
 }  // namespace
 
-DemoScanSource::DemoScanSource(rt::Bus& bus, rt::TaskSpec spec)
-    : Task(std::move(spec)), pub_(bus, kDemoScan) {}
+DemoScanSource::DemoScanSource(rt::Bus& bus, rt::TaskSpec spec) : Task(std::move(spec)), pub_(bus, kDemoScan) {}
 
 void DemoScanSource::step(rt::Nanos now) noexcept {
   const double heading = kDemoTurnRate * rt::to_seconds(now);
@@ -40,8 +39,7 @@ void DemoScanSource::step(rt::Nanos now) noexcept {
   });
 }
 
-DemoOdometrySource::DemoOdometrySource(rt::Bus& bus, rt::TaskSpec spec)
-    : Task(std::move(spec)), pub_(bus, kDemoOdom) {}
+DemoOdometrySource::DemoOdometrySource(rt::Bus& bus, rt::TaskSpec spec) : Task(std::move(spec)), pub_(bus, kDemoOdom) {}
 
 void DemoOdometrySource::step(rt::Nanos now) noexcept {
   if (last_ >= 0) theta_ = wrap_angle(theta_ + kDemoTurnRate * rt::to_seconds(now - last_));
@@ -74,8 +72,7 @@ void DemoConsumer::step(rt::Nanos now) noexcept {
     const double range = s.ranges[nearest];
     if (s.header.seq % 30 == 0) {
       rt::log_info("demo_consume: scan %llu: nearest wall %.2f m at %+.2f rad; odometry %+.2f rad",
-                   static_cast<unsigned long long>(s.header.seq), range,
-                   s.angle_min + nearest * s.angle_increment,
+                   static_cast<unsigned long long>(s.header.seq), range, s.angle_min + nearest * s.angle_increment,
                    odom_.latest() ? odom_.latest()->theta : 0.0);
     }
     msgs::BaseCommand c;

@@ -62,8 +62,8 @@ int run_drive(const Args& args) {
   auto duration = args.number("--duration", 5.0, 0.0, 3600.0);
   auto cmd = parse_cmd(args.value_or("--cmd", ""), duration ? *duration : 5.0);
   auto scenario = load_scenario_arg(args, args.positionals()[0]);
-  for (const std::string* e : {cmd ? nullptr : &cmd.error(), duration ? nullptr : &duration.error(),
-                               scenario ? nullptr : &scenario.error()}) {
+  for (const std::string* e :
+       {cmd ? nullptr : &cmd.error(), duration ? nullptr : &duration.error(), scenario ? nullptr : &scenario.error()}) {
     if (e != nullptr) {
       std::fprintf(stderr, "picopilot drive: %s\n", e->c_str());
       return kExitUsage;
@@ -76,7 +76,8 @@ int run_drive(const Args& args) {
 
 std::vector<OptionSpec> drive_options() {
   std::vector<OptionSpec> o = {
-      {"--cmd", "VX,VY,W[/S][;...]",
+      {"--cmd",
+       "VX,VY,W[/S][;...]",
        "the request (m/s forward, m/s left, rad/s ccw), or up to 16 steps each held /S s: '0,0,1.2/2.6;-0.3,0,0/6'",
        {}},
       {"--duration", "S", "how long a step without /S lasts (default 5); after the last step, zero", {}},

@@ -16,8 +16,7 @@ Result<Segment> parse_segment(const std::string& text) {
   Segment s;
   char c1 = 0, c2 = 0, c3 = 0;
   std::istringstream in(text);
-  if (!(in >> s.a.x >> c1 >> s.a.y >> c2 >> s.b.x >> c3 >> s.b.y) || c1 != ',' || c2 != ',' ||
-      c3 != ',' || !in.eof()) {
+  if (!(in >> s.a.x >> c1 >> s.a.y >> c2 >> s.b.x >> c3 >> s.b.y) || c1 != ',' || c2 != ',' || c3 != ',' || !in.eof()) {
     return Error{"--finish: expected X1,Y1,X2,Y2 in metres (map frame), got '" + text + "'"};
   }
   return s;
@@ -58,8 +57,7 @@ Result<scenario::Scenario> escape_scenario_for(const Args& args, map::Map& map_o
   const map::GeneratedRoom room = map::generate_escape_room(n);
   map_out = room.map;
   const std::string name = "generated escape room (seed " + std::to_string(static_cast<uint64_t>(*seed)) + ")";
-  return scenario::escape_scenario(name, name, room.finish_line, room.start,
-                                   static_cast<uint64_t>(*seed));
+  return scenario::escape_scenario(name, name, room.finish_line, room.start, static_cast<uint64_t>(*seed));
 }
 
 int run_escape(const Args& args) {
@@ -86,7 +84,10 @@ std::vector<OptionSpec> escape_options() {
       {"--scenario", "F", "an escape scenario file (map, start, finish line)", {}},
       {"--map", "F", "an escape room map; the start is random in its start_area (needs --finish)", {}},
       {"--finish", "X1,Y1,X2,Y2", "with --map: the finish line the referee judges against", {}},
-      {"--cluttered", "", "without a file: a generated room with an alcove, two boxes and a bending corridor (gen escape --help)", {}},
+      {"--cluttered",
+       "",
+       "without a file: a generated room with an alcove, two boxes and a bending corridor (gen escape --help)",
+       {}},
       {"--strategy", "S", "gap (default: find the exit as a gap in the wall) or wall-follow", {"gap", "wall-follow"}},
   };
   for (const OptionSpec& r : run_options()) o.push_back(r);

@@ -58,8 +58,8 @@ int run_gen(const Args& args) {
     map = room.map;
     finish = room.finish_line;
     start = room.start;
-    std::snprintf(summary, sizeof summary, "room %.2f x %.2f m, corridor %.2f m wide and %.2f m long",
-                  room.room_width, room.room_height, room.corridor_width, room.corridor_length);
+    std::snprintf(summary, sizeof summary, "room %.2f x %.2f m, corridor %.2f m wide and %.2f m long", room.room_width,
+                  room.room_height, room.corridor_width, room.corridor_length);
   }
   if (ec || !write_file(map_path, map::to_json(map)) ||
       !write_file(scenario_path, scenario::escape_scenario_yaml(stem + ".json", finish, start, n, 300.0, boxes))) {

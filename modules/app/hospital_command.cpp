@@ -38,8 +38,8 @@ int run_hospital(const Args& args) {
     return kExitUsage;
   }
   if (scenario->mission != scenario::Mission::hospital) {
-    std::fprintf(stderr, "picopilot hospital: %s: key 'mission': expected hospital, got '%s'\n",
-                 file.c_str(), scenario::mission_name(scenario->mission).c_str());
+    std::fprintf(stderr, "picopilot hospital: %s: key 'mission': expected hospital, got '%s'\n", file.c_str(),
+                 scenario::mission_name(scenario->mission).c_str());
     return kExitUsage;
   }
   map::Map map;

@@ -28,7 +28,8 @@ int convert(const Args& args) {
     return kExitUsage;
   }
   if (m->grid) {
-    std::fprintf(stderr, "picopilot map convert: %s is a grid map already (convert takes a course JSON map)\n", in.c_str());
+    std::fprintf(stderr, "picopilot map convert: %s is a grid map already (convert takes a course JSON map)\n",
+                 in.c_str());
     return kExitUsage;
   }
   const map::OccupancyGrid grid = map::grid_of(*m, *res);
@@ -101,7 +102,10 @@ const bool registered = register_command({
     "file (default: MAP's stem + .side.yaml beside it, when there is one), as the run pictures do.",
     {
         {"--resolution", "R", "convert: metres per cell (default 0.025)", {}},
-        {"--side", "F", "show: the side file of a grid map (cabinets, doors, start area; default: MAP's stem + .side.yaml if present)", {}},
+        {"--side",
+         "F",
+         "show: the side file of a grid map (cabinets, doors, start area; default: MAP's stem + .side.yaml if present)",
+         {}},
     },
     "convert IN OUT | show MAP OUT.png",
     run_map,

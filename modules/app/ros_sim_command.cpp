@@ -97,8 +97,10 @@ int run_ros_sim(const Args& args) {
   }
   if (!record_dir.empty()) {
     auto png = sim.write_png(record_dir + "/run.png", report.success ? "success" : "FAILED");
-    if (!png) std::fprintf(stderr, "picopilot ros-sim: %s\n", png.error().c_str());
-    else std::printf("picture: %s\n", png.value().c_str());
+    if (!png)
+      std::fprintf(stderr, "picopilot ros-sim: %s\n", png.error().c_str());
+    else
+      std::printf("picture: %s\n", png.value().c_str());
   }
   ros_link::stop_ros();
   return status;

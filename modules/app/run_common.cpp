@@ -4,9 +4,9 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -32,7 +32,10 @@ std::vector<OptionSpec> run_options() {
       {"--view", "", "show the run live in a window (needs a display)", {}},
       {"--seed", "N", "override the scenario's seed", {}},
       {"--quiet", "", "no progress lines and no health table", {}},
-      {"--base", "B", "sim: the built-in simulator (default, base.kind); ros: the robot over ROS 1 at ROS_MASTER_URI", {"sim", "ros"}},
+      {"--base",
+       "B",
+       "sim: the built-in simulator (default, base.kind); ros: the robot over ROS 1 at ROS_MASTER_URI",
+       {"sim", "ros"}},
       {"--robot", "F", "with --base ros: the robot profile (default base.robot, config/robots/pico.yaml)", {}},
   };
 }
@@ -52,8 +55,7 @@ std::vector<OptionSpec> realtime_run_options() {
 
 std::string maps_dir() { return data_dir() + "/maps"; }
 
-std::string robot_profile_path(const Args& args, const std::string& config_path,
-                               const std::string& configured) {
+std::string robot_profile_path(const Args& args, const std::string& config_path, const std::string& configured) {
   if (auto given = args.value("--robot")) return *given;
   const std::filesystem::path p(configured);
   if (p.is_absolute()) return configured;
@@ -83,8 +85,7 @@ Result<scenario::Scenario> load_scenario_arg(const Args& args, const std::string
 std::optional<scenario::Scenario> scenario_positional(const Args& args) {
   const char* command = args.command().c_str();
   if (args.positionals().size() != 1) {
-    std::fprintf(stderr, "picopilot %s: expected one SCENARIO.yaml (see picopilot %s --help)\n",
-                 command, command);
+    std::fprintf(stderr, "picopilot %s: expected one SCENARIO.yaml (see picopilot %s --help)\n", command, command);
     return std::nullopt;
   }
   auto scenario = load_scenario_arg(args, args.positionals()[0]);
@@ -124,35 +125,38 @@ std::optional<std::string> check_outputs(const Args& args, const std::string& re
 
 // Long on purpose: every run command's start-up, one check and one early exit per step (outputs,
 // map, configuration, bus, run, report, picture), in the order a user meets their errors.
-int run_and_judge(const Args& args, const scenario::Scenario& scenario,
-                  system::RunOptions options, const map::Map* given_map) {
+int run_and_judge(const Args& args, const scenario::Scenario& scenario, system::RunOptions options,
+                  const map::Map* given_map) {
   const std::string config_path = args.value_or("--config", default_config_path());
   auto config = load_app_config(config_path);
   if (!config) {
     std::fprintf(stderr, "picopilot: %s\n", config.error().c_str());
     return kExitUsage;
   }
-  Result<map::Map> map = given_map ? Result<map::Map>(*given_map) : map::load_map(scenario.map_path, scenario.map_side_path);
+  Result<map::Map> map =
+      given_map ? Result<map::Map>(*given_map) : map::load_map(scenario.map_path, scenario.map_side_path);
   if (!map) {
     std::fprintf(stderr, "picopilot: %s\n", map.error().c_str());
     return kExitUsage;
   }
   if (args.flag("--lockstep") && args.flag("--realtime")) {
-    std::fprintf(stderr, "picopilot %s: --lockstep and --realtime exclude each other\n",
-                 args.command().c_str());
+    std::fprintf(stderr, "picopilot %s: --lockstep and --realtime exclude each other\n", args.command().c_str());
     return kExitUsage;
   }
   // The robot over ROS: real time only, and no pictures (they are drawn from a simulator's truth).
   if (args.value_or("--base", config->base.kind) == "ros") {
     const std::string& command = args.command();
     if (args.flag("--lockstep")) {
-      std::fprintf(stderr, "picopilot %s: --base ros runs on the real clock: lockstep has no meaning against a real robot\n",
+      std::fprintf(stderr,
+                   "picopilot %s: --base ros runs on the real clock: lockstep has no meaning against a real robot\n",
                    command.c_str());
       return kExitUsage;
     }
     if (args.value("--record") || args.flag("--video") || args.flag("--view")) {
-      std::fprintf(stderr, "picopilot %s: --record, --video and --view draw the simulator's world; with --base ros, "
-                   "record the run with rosbag and watch it in rviz (README, \"The robot over ROS\")\n", command.c_str());
+      std::fprintf(stderr,
+                   "picopilot %s: --record, --video and --view draw the simulator's world; with --base ros, "
+                   "record the run with rosbag and watch it in rviz (README, \"The robot over ROS\")\n",
+                   command.c_str());
       return kExitUsage;
     }
     const std::string robot_path = robot_profile_path(args, config_path, config->base.robot);

@@ -23,8 +23,7 @@ std::vector<OptionSpec> realtime_run_options();
 std::string maps_dir();
 
 // The robot profile for --base ros: --robot, else base.robot relative to the configuration's folder.
-std::string robot_profile_path(const Args& args, const std::string& config_path,
-                               const std::string& configured);
+std::string robot_profile_path(const Args& args, const std::string& config_path, const std::string& configured);
 
 // --seed as the scenario's seed is written (0 to 2^64-1), fallback when absent.
 Result<uint64_t> seed_option(const Args& args, uint64_t fallback);
@@ -43,7 +42,7 @@ std::optional<std::string> check_outputs(const Args& args, const std::string& re
 // scenario's map file unless `map` is given (a generated room). Returns the exit status:
 // 0 success, 1 the mission failed, 2 bad input. options.part other than all (the two-process
 // setup) connects to an external RouDi under the name picopilot-<command>.
-int run_and_judge(const Args& args, const scenario::Scenario& scenario,
-                  system::RunOptions options, const map::Map* map = nullptr);
+int run_and_judge(const Args& args, const scenario::Scenario& scenario, system::RunOptions options,
+                  const map::Map* map = nullptr);
 
 }  // namespace pp::app

@@ -45,8 +45,7 @@ struct ProgramLink {
     run = std::make_unique<rt::Publisher<msgs::MissionEvent>>(bus, topics::kSimRun);
     std::printf("waiting for a program to connect, e.g. an emc program (Ctrl-C to stop)\n");
     std::fflush(stdout);
-    while (!run->has_subscribers() && !stop_requested())
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    while (!run->has_subscribers() && !stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (stop_requested()) return;
     std::printf("a program connected: the run starts\n");
     std::fflush(stdout);

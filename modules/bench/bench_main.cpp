@@ -100,16 +100,18 @@ int run_bench(const Args& args) {
   }
 
   const nlohmann::json machine = bench::machine_info();
-  std::printf("picopilot-bench: %s; %d CPUs, %s, %s, %s\n",
-              [&] {
-                std::string list;
-                for (const char* k : {"bus", "loop", "e2e", "modules"}) {
-                  if (chosen.count(k)) list += (list.empty() ? "" : " ") + std::string(k);
-                }
-                return list;
-              }().c_str(),
-              machine["nproc"].get<int>(), machine["cpu_model"].get<std::string>().c_str(),
-              machine["kernel"].get<std::string>().c_str(), machine["date"].get<std::string>().c_str());
+  std::printf(
+      "picopilot-bench: %s; %d CPUs, %s, %s, %s\n",
+      [&] {
+        std::string list;
+        for (const char* k : {"bus", "loop", "e2e", "modules"}) {
+          if (chosen.count(k)) list += (list.empty() ? "" : " ") + std::string(k);
+        }
+        return list;
+      }()
+          .c_str(),
+      machine["nproc"].get<int>(), machine["cpu_model"].get<std::string>().c_str(),
+      machine["kernel"].get<std::string>().c_str(), machine["date"].get<std::string>().c_str());
   std::fflush(stdout);
   const bench::Progress progress = [quiet](const std::string& line) {
     if (quiet) return;
@@ -240,14 +242,20 @@ const Command kBench{
     "(use --bus external with a running iox-roudi). The configuration is read only by e2e (the\n"
     "run's parameters) and by bus without --bus (its bus.mode).",
     {
-        {"--samples", "N", "samples per benchmark instead of each one's default (bus and modules: N per case, N/100 plans per pair)", {}},
+        {"--samples",
+         "N",
+         "samples per benchmark instead of each one's default (bus and modules: N per case, N/100 plans per pair)",
+         {}},
         {"--out", "DIR", "where the plots (and by default the JSON) go (default out/bench)", {}},
         {"--json", "F", "write the JSON document to F (default DIR/bench.json)", {}},
         {"--with-samples", "", "also put every sample into the JSON", {}},
         {"--rate", "HZ", "bus: messages per second (default 1000)", {}},
         {"--copy", "", "bus: iceoryx publishes a copy instead of filling the loaned chunk", {}},
         {"--priority", "P", "SCHED_FIFO priority of the bus sender (receiver P+1) and of the loop (default 80)", {}},
-        {"--no-realtime", "", "our benchmark threads stay SCHED_OTHER (cyclictest and the e2e pipeline's nodes still ask)", {}},
+        {"--no-realtime",
+         "",
+         "our benchmark threads stay SCHED_OTHER (cyclictest and the e2e pipeline's nodes still ask)",
+         {}},
         {"--dma-latency", "US", "hold /dev/cpu_dma_latency at US while running (default 0; -1: leave it)", {}},
         {"--no-cyclictest", "", "loop: measure only picopilot's thread", {}},
         {"--cyclictest", "PATH", "loop: the cyclictest to run (default /usr/bin/cyclictest)", {}},

@@ -260,7 +260,8 @@ TransportResult run_iceoryx_case(const BusCase& c, std::size_t samples, bool bus
   };
   out.fan = run_fan(o, c, samples, busy, send, receive);
   for (auto& w : waitsets) w.reset();
-  if (loan_failures != 0) out.error = "iceoryx " + c.name + ": " + std::to_string(loan_failures) + " loans failed (no chunk free)";
+  if (loan_failures != 0)
+    out.error = "iceoryx " + c.name + ": " + std::to_string(loan_failures) + " loans failed (no chunk free)";
   out.how = "untyped publisher, payload written into the loaned chunk";
   subs.clear();
   return out;
@@ -332,10 +333,11 @@ TransportResult run_mqueue_case(const BusCase& c, std::size_t samples, bool busy
   TransportResult out;
   const long msgsize_max = mqueue_limit("msgsize_max");
   const long msg_max = mqueue_limit("msg_max");
-  const std::size_t piece = msgsize_max > 0 ? std::min<std::size_t>(c.bytes, static_cast<std::size_t>(msgsize_max)) : c.bytes;
+  const std::size_t piece =
+      msgsize_max > 0 ? std::min<std::size_t>(c.bytes, static_cast<std::size_t>(msgsize_max)) : c.bytes;
   const long depth = msg_max > 0 ? std::min<long>(msg_max, 10) : 8;
-  out.how = "one queue per subscriber, " + std::to_string(depth) + " messages of " + std::to_string(piece) +
-            " bytes" + (piece < c.bytes ? " (the payload split in " + std::to_string((c.bytes + piece - 1) / piece) + ")" : "");
+  out.how = "one queue per subscriber, " + std::to_string(depth) + " messages of " + std::to_string(piece) + " bytes" +
+            (piece < c.bytes ? " (the payload split in " + std::to_string((c.bytes + piece - 1) / piece) + ")" : "");
   std::vector<mqd_t> queues, readers;  // the readers' descriptors are non-blocking when busy
   for (int r = 0; r < c.subscribers; ++r) {
     const std::string name = "/picopilot_bench_" + std::to_string(getpid()) + "_" + std::to_string(r);
@@ -368,13 +370,15 @@ TransportResult run_mqueue_case(const BusCase& c, std::size_t samples, bool busy
   std::vector<std::size_t> partial(c.subscribers, 0);
   auto receive = [&](int r, PayloadHeader& h, bool busy) {
     if (busy) {
-      const ssize_t n = mq_receive(readers[r], reinterpret_cast<char*>(incoming[r].data() + partial[r]), piece, nullptr);
+      const ssize_t n =
+          mq_receive(readers[r], reinterpret_cast<char*>(incoming[r].data() + partial[r]), piece, nullptr);
       return gathered(n, partial[r], c.bytes, incoming[r].data(), h);
     }
     std::size_t got = 0;
     while (got < c.bytes) {
       const timespec until = realtime_in(100'000'000);
-      const ssize_t n = mq_timedreceive(readers[r], reinterpret_cast<char*>(incoming[r].data() + got), piece, nullptr, &until);
+      const ssize_t n =
+          mq_timedreceive(readers[r], reinterpret_cast<char*>(incoming[r].data() + got), piece, nullptr, &until);
       if (n > 0) {
         got += static_cast<std::size_t>(n);
         continue;
@@ -404,12 +408,9 @@ long mqueue_limit(const char* name) {
 
 const std::vector<BusCase>& bus_cases() {
   static const std::vector<BusCase> cases = {
-      {"1KB", 1 * kKiB, 1, 1000, 1000},
-      {"4KB", 4 * kKiB, 1, 1000, 1000},
-      {"64KB", 64 * kKiB, 1, 1000, 1000},
-      {"1MB", 1024 * kKiB, 1, 200, 500},
-      {"4MB", 4096 * kKiB, 1, 50, 200},
-      {"fanout4_1MB", 1024 * kKiB, 4, 100, 300},
+      {"1KB", 1 * kKiB, 1, 1000, 1000},         {"4KB", 4 * kKiB, 1, 1000, 1000},
+      {"64KB", 64 * kKiB, 1, 1000, 1000},       {"1MB", 1024 * kKiB, 1, 200, 500},
+      {"4MB", 4096 * kKiB, 1, 50, 200},         {"fanout4_1MB", 1024 * kKiB, 4, 100, 300},
       {"fanout8_1MB", 1024 * kKiB, 8, 50, 200},
   };
   return cases;
@@ -425,8 +426,8 @@ const std::vector<rt::MemPool>& bench_mempools() {
   return pools;
 }
 
-void run_bus_case(rt::Bus& bus, const BusCase& c, std::size_t samples, const BusOptions& o,
-                  const Progress& progress, Section& s) {
+void run_bus_case(rt::Bus& bus, const BusCase& c, std::size_t samples, const BusOptions& o, const Progress& progress,
+                  Section& s) {
   if (samples == 0) samples = c.samples;
   (void)source_bytes(c.bytes);  // made before the sender runs
   for (const bool busy : {true, false}) {
@@ -440,18 +441,19 @@ void run_bus_case(rt::Bus& bus, const BusCase& c, std::size_t samples, const Bus
       runs.emplace_back("iceoryx", run_iceoryx_case(c, samples, busy, o));
       bus.settle();
     } else {
-      s.notes.push_back("iceoryx " + name + ": not run on an external RouDi (config/roudi.toml has no pool this large)");
+      s.notes.push_back("iceoryx " + name +
+                        ": not run on an external RouDi (config/roudi.toml has no pool this large)");
     }
     if (o.uds) runs.emplace_back("uds", run_uds_case(c, samples, busy, o));
     if (o.mqueue) runs.emplace_back("mqueue", run_mqueue_case(c, samples, busy, o));
 
-    nlohmann::json info = {{"bytes", c.bytes},
-                           {"subscribers", c.subscribers},
-                           {"rate_hz", c.rate_hz},
-                           {"messages", samples},
-                           {"warmup", kWarmup},
-                           {"receive", busy ? "one thread polling every subscriber (busy)"
-                                            : "a thread per subscriber, blocking"}};
+    nlohmann::json info = {
+        {"bytes", c.bytes},
+        {"subscribers", c.subscribers},
+        {"rate_hz", c.rate_hz},
+        {"messages", samples},
+        {"warmup", kWarmup},
+        {"receive", busy ? "one thread polling every subscriber (busy)" : "a thread per subscriber, blocking"}};
     const std::size_t first = s.series.size();
     for (auto& [t, r] : runs) {
       const std::string key = t + "_" + name;
@@ -471,7 +473,8 @@ void run_bus_case(rt::Bus& bus, const BusCase& c, std::size_t samples, const Bus
       const Series& other = s.series[i];
       if (&other == ice || other.summary.n == 0 || ice->summary.n == 0) continue;
       const std::string t = other.key.substr(0, other.key.find('_'));
-      s.ratios.push_back(ratio(t + "_over_iceoryx_" + name, (t == "uds" ? "UDS" : t) + " / iceoryx, " + name, other, *ice));
+      s.ratios.push_back(
+          ratio(t + "_over_iceoryx_" + name, (t == "uds" ? "UDS" : t) + " / iceoryx, " + name, other, *ice));
     }
     s.info["cases"][name] = info;
   }

@@ -25,11 +25,11 @@
 namespace pp::bench {
 
 struct BusCase {
-  std::string name;        // JSON suffix: iceoryx_<name>, uds_over_iceoryx_<name>
-  std::size_t bytes;       // payload
-  int subscribers;         // receivers, each its own thread (and socket, queue)
-  double rate_hz;          // sending rate: slow enough for the slowest transport
-  std::size_t samples;     // messages by default (each delivered to every subscriber)
+  std::string name;     // JSON suffix: iceoryx_<name>, uds_over_iceoryx_<name>
+  std::size_t bytes;    // payload
+  int subscribers;      // receivers, each its own thread (and socket, queue)
+  double rate_hz;       // sending rate: slow enough for the slowest transport
+  std::size_t samples;  // messages by default (each delivered to every subscriber)
 };
 
 // 1KB, 4KB, 64KB, 1MB, 4MB, fanout4_1MB, fanout8_1MB.

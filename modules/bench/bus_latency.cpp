@@ -53,8 +53,8 @@ void fill_outgoing(msgs::LaserScan& out) noexcept {
 // warm-up. send(seq) stamps and sends one message; poll(on) waits up to 100 ms and calls
 // on(stamp, seq, arrival) for each message that arrived.
 template <typename Send, typename Poll>
-TransportRun run_paced(const BusOptions& o, const std::string& key, const std::string& label,
-                       Send&& send, Poll&& poll, const Progress& progress) {
+TransportRun run_paced(const BusOptions& o, const std::string& key, const std::string& label, Send&& send, Poll&& poll,
+                       const Progress& progress) {
   TransportRun run;
   std::vector<double> latency;
   latency.reserve(o.samples);
@@ -136,9 +136,7 @@ TransportRun run_iceoryx(rt::Bus& bus, const BusOptions& o, const Progress& prog
   auto poll = [&](auto&& on) -> std::size_t {
     if (!attached) attached = sub.attach(ws);
     ws.timed_wait(100 * rt::kNanosPerMilli);
-    return sub.drain([&](const msgs::LaserScan& s) {
-      on(s.header.stamp_ns, s.header.seq, rt::monotonic_now());
-    });
+    return sub.drain([&](const msgs::LaserScan& s) { on(s.header.stamp_ns, s.header.seq, rt::monotonic_now()); });
   };
   TransportRun run = run_paced(o, "iceoryx", label, send, poll, progress);
   run.lost = sub.missed();
@@ -222,8 +220,10 @@ Section run_bus(rt::Bus& bus, const BusOptions& o, const Progress& progress) {
     std::ifstream in("/proc/sys/fs/mqueue/msgsize_max");
     in >> msgsize_max;
   }
-  s.info = {{"bytes", scan_bytes()},        {"rate_hz", o.rate_hz},
-            {"samples", o.samples},         {"warmup", kWarmup},
+  s.info = {{"bytes", scan_bytes()},
+            {"rate_hz", o.rate_hz},
+            {"samples", o.samples},
+            {"warmup", kWarmup},
             {"iceoryx_publish", o.in_place ? "in_place" : "copy"},
             {"mqueue_msgsize_max", msgsize_max},
             {"mqueue_msgsize_enough", msgsize_max < 0 || static_cast<std::size_t>(msgsize_max) >= scan_bytes()},
@@ -241,8 +241,9 @@ Section run_bus(rt::Bus& bus, const BusOptions& o, const Progress& progress) {
     BusOptions chunk = o;
     chunk.samples = (o.samples - done) / (rounds - r);
     done += chunk.samples;
-    if (progress) progress("bus: round " + std::to_string(r + 1) + "/" + std::to_string(rounds) + ", " +
-                           std::to_string(chunk.samples) + " samples per transport");
+    if (progress)
+      progress("bus: round " + std::to_string(r + 1) + "/" + std::to_string(rounds) + ", " +
+               std::to_string(chunk.samples) + " samples per transport");
     std::vector<TransportRun> round;
     round.push_back(run_iceoryx(bus, chunk, progress));
     if (o.uds) round.push_back(run_uds(chunk, progress));
@@ -290,8 +291,8 @@ Section run_bus(rt::Bus& bus, const BusOptions& o, const Progress& progress) {
   for (std::size_t i = 1; i < s.series.size(); ++i) {
     if (s.series[i].summary.n == 0 || ice.summary.n == 0) continue;
     const std::string k = s.series[i].key;
-    s.ratios.push_back(ratio(k + "_over_iceoryx", (k == "uds" ? "UDS" : k) + " / iceoryx (p50, p99)",
-                             s.series[i], ice));
+    s.ratios.push_back(
+        ratio(k + "_over_iceoryx", (k == "uds" ? "UDS" : k) + " / iceoryx (p50, p99)", s.series[i], ice));
   }
   if (o.cases) {
     for (const BusCase& c : bus_cases()) run_bus_case(bus, c, o.case_samples, o, progress, s);
@@ -300,9 +301,10 @@ Section run_bus(rt::Bus& bus, const BusOptions& o, const Progress& progress) {
   if (o.cases || o.pingpong) {
     s.title = "bus: one-way latency, a " + std::to_string(scan_bytes()) +
               "-byte LaserScan, payloads 1 kB to 4 MB, fan-out to 4 and 8, ping-pong between processes, " + sched;
-    s.notes.push_back("cases: the Unix socket is SOCK_STREAM (default buffers; a datagram cannot hold 1 MB), the "
-                      "queue's messages are at most fs.mqueue.msgsize_max (" +
-                      std::to_string(msgsize_max) + ") bytes, larger payloads split into such messages");
+    s.notes.push_back(
+        "cases: the Unix socket is SOCK_STREAM (default buffers; a datagram cannot hold 1 MB), the "
+        "queue's messages are at most fs.mqueue.msgsize_max (" +
+        std::to_string(msgsize_max) + ") bytes, larger payloads split into such messages");
   }
   return s;
 }

@@ -17,8 +17,8 @@ namespace pp::bench {
 struct BusOptions {
   std::size_t samples = 5000;  // per transport, after 16 warm-up messages
   double rate_hz = 1000.0;
-  bool in_place = true;        // iceoryx: fill the loaned chunk (zero copy); false: publish a copy
-  bool realtime = true;        // SCHED_FIFO: sender `priority`, receiver `priority` + 1
+  bool in_place = true;  // iceoryx: fill the loaned chunk (zero copy); false: publish a copy
+  bool realtime = true;  // SCHED_FIFO: sender `priority`, receiver `priority` + 1
   int priority = 80;
   bool uds = true;
   bool mqueue = true;

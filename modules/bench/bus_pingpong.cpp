@@ -122,9 +122,7 @@ const void* take_sample(iox::popo::UntypedSubscriber& sub, rt::WaitSet* ws, Mode
   return got;
 }
 
-void stamp(uint8_t* payload, uint64_t seq) noexcept {
-  std::memcpy(payload + sizeof(rt::Nanos), &seq, sizeof seq);
-}
+void stamp(uint8_t* payload, uint64_t seq) noexcept { std::memcpy(payload + sizeof(rt::Nanos), &seq, sizeof seq); }
 
 std::string own_executable() {
   std::error_code ec;
@@ -397,7 +395,9 @@ void run_pingpong(rt::Bus& bus, std::size_t round_trips, const BusOptions& o, co
     runs.emplace_back("iceoryx", pingpong_iceoryx(bus, mode, n, o));
     if (o.uds) runs.emplace_back("uds", pingpong_uds(mode, n, o));
     if (o.mqueue) runs.emplace_back("mqueue", pingpong_mqueue(mode, n, o));
-    nlohmann::json info = {{"bytes", kBytes}, {"round_trips", n}, {"warmup", kWarmup},
+    nlohmann::json info = {{"bytes", kBytes},
+                           {"round_trips", n},
+                           {"warmup", kWarmup},
                            {"polling", mode == Mode::busy ? "busy on both sides" : "blocking on both sides"}};
     const std::size_t first = s.series.size();
     for (auto& [t, m] : runs) {
@@ -407,7 +407,8 @@ void run_pingpong(rt::Bus& bus, std::size_t round_trips, const BusOptions& o, co
       if (m.error.empty() && (!m.loop.complete || m.peer_status != 0)) {
         s.notes.push_back(key + ": the echo stopped coming (peer status " + std::to_string(m.peer_status) + ")");
       }
-      const std::string label = (t == "uds" ? std::string("UDS") : t) + ", " + name + " between processes (one way: RTT/2)";
+      const std::string label =
+          (t == "uds" ? std::string("UDS") : t) + ", " + name + " between processes (one way: RTT/2)";
       s.series.push_back(make_series(key, label, std::move(m.loop.one_way)));
     }
     const Series* ice = &s.series[first];
@@ -415,7 +416,8 @@ void run_pingpong(rt::Bus& bus, std::size_t round_trips, const BusOptions& o, co
       const Series& other = s.series[i];
       if (other.summary.n == 0 || ice->summary.n == 0) continue;
       const std::string t = other.key.substr(0, other.key.find('_'));
-      s.ratios.push_back(ratio(t + "_over_iceoryx_" + name, (t == "uds" ? "UDS" : t) + " / iceoryx, " + name, other, *ice));
+      s.ratios.push_back(
+          ratio(t + "_over_iceoryx_" + name, (t == "uds" ? "UDS" : t) + " / iceoryx, " + name, other, *ice));
     }
     s.info["cases"][name] = info;
   }

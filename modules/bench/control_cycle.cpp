@@ -9,8 +9,8 @@
 #include "bench/thread_cpu.hpp"
 #include "control/local_planner.hpp"
 #include "control/recovery_supervisor.hpp"
-#include "sensing/scan_memory.hpp"
 #include "kinematic_world.hpp"
+#include "sensing/scan_memory.hpp"
 
 namespace pp::bench {
 
@@ -55,14 +55,14 @@ Section run_control_cycle(const ModuleOptions& o) {
   world.noise = 0.01;
   // Hallway y in [-0.75, 0.75] along x in [0, 8]; a door (0.9 m) in the upper wall at x in [5, 5.9]
   // into a room y in [0.75, 3.75]; a cabinet at the room's top wall.
-  world.walls = {{{0.0, -0.75}, {8.0, -0.75}}, {{0.0, 0.75}, {5.0, 0.75}}, {{5.9, 0.75}, {8.0, 0.75}},
-                 {{0.0, -0.75}, {0.0, 0.75}},  {{8.0, -0.75}, {8.0, 0.75}}, {{4.0, 0.75}, {4.0, 3.75}},
-                 {{8.0, 0.75}, {8.0, 3.75}},   {{4.0, 3.75}, {8.0, 3.75}},  {{5.25, 3.35}, {5.65, 3.35}},
-                 {{5.25, 3.35}, {5.25, 3.75}}, {{5.65, 3.35}, {5.65, 3.75}},
-                 {{2.5, -0.75}, {2.5, -0.45}}, {{2.5, -0.45}, {2.8, -0.45}}, {{2.8, -0.45}, {2.8, -0.75}}};
+  world.walls = {{{0.0, -0.75}, {8.0, -0.75}}, {{0.0, 0.75}, {5.0, 0.75}},   {{5.9, 0.75}, {8.0, 0.75}},
+                 {{0.0, -0.75}, {0.0, 0.75}},  {{8.0, -0.75}, {8.0, 0.75}},  {{4.0, 0.75}, {4.0, 3.75}},
+                 {{8.0, 0.75}, {8.0, 3.75}},   {{4.0, 3.75}, {8.0, 3.75}},   {{5.25, 3.35}, {5.65, 3.35}},
+                 {{5.25, 3.35}, {5.25, 3.75}}, {{5.65, 3.35}, {5.65, 3.75}}, {{2.5, -0.75}, {2.5, -0.45}},
+                 {{2.5, -0.45}, {2.8, -0.45}}, {{2.8, -0.45}, {2.8, -0.75}}};
   const Pose2 goal{5.45, 3.05, kPi / 2};
-  const msgs::Path path = polyline({{0.5, 0.0, 0.0}, {2.65, 0.1, 0.0}, {5.45, 0.0, 0.0}, {5.45, 1.2, kPi / 2},
-                                    {5.45, 2.6, kPi / 2}});
+  const msgs::Path path =
+      polyline({{0.5, 0.0, 0.0}, {2.65, 0.1, 0.0}, {5.45, 0.0, 0.0}, {5.45, 1.2, kPi / 2}, {5.45, 2.6, kPi / 2}});
   msgs::Obstacles obs;
   obs.count = 1;
   obs.items[0].length = obs.items[0].width = 0.4;
@@ -157,16 +157,17 @@ Section run_control_cycle(const ModuleOptions& o) {
     reached_x = pose.x;
   }
   s.series.push_back(make_series("local_planner", "local planner cycle, hallway to cabinet", ms(step.wall_us), "ms"));
-  s.series.push_back(make_series("local_planner_cpu", "local planner cycle, hallway to cabinet", ms(step.cpu_us),
-                                 "ms", "cpu time"));
+  s.series.push_back(
+      make_series("local_planner_cpu", "local planner cycle, hallway to cabinet", ms(step.cpu_us), "ms", "cpu time"));
   s.series.push_back(make_series("local_planner_narrow", "local planner cycle, 8 cm each side (worst case)",
                                  ms(narrow_t.wall_us), "ms"));
   s.series.push_back(make_series("local_planner_narrow_cpu", "local planner cycle, 8 cm each side (worst case)",
                                  ms(narrow_t.cpu_us), "ms", "cpu time"));
   s.series.push_back(make_series("recovery", "recovery supervisor step", std::move(recovery.cpu_us), "us", "cpu time"));
-  s.series.push_back(make_series("scan_memory", "scan memory update + blind points", std::move(mem.cpu_us), "us", "cpu time"));
-  s.info = {{"runs", runs}, {"arrived", arrived}, {"narrow_reached_x_m", reached_x},
-            {"scan_memory_points", memory.size()}};
+  s.series.push_back(
+      make_series("scan_memory", "scan memory update + blind points", std::move(mem.cpu_us), "us", "cpu time"));
+  s.info = {
+      {"runs", runs}, {"arrived", arrived}, {"narrow_reached_x_m", reached_x}, {"scan_memory_points", memory.size()}};
   return s;
 }
 

@@ -13,9 +13,9 @@
 namespace pp::bench {
 
 struct CyclictestOutput {
-  std::vector<Bin> bins;  // 1 us bins [v, v + 1) for every value line of the histogram
-  uint64_t total = 0;     // "# Total:"
-  uint64_t overflows = 0; // "# Histogram Overflows:" (values above the histogram's range)
+  std::vector<Bin> bins;   // 1 us bins [v, v + 1) for every value line of the histogram
+  uint64_t total = 0;      // "# Total:"
+  uint64_t overflows = 0;  // "# Histogram Overflows:" (values above the histogram's range)
   double min_us = 0.0, avg_us = 0.0, max_us = 0.0;
 };
 

@@ -29,8 +29,7 @@ struct Event {
 // A queued subscription whose arrivals go into a preallocated log (no allocation while running).
 template <typename T>
 struct Watched {
-  Watched(rt::Bus& bus, msgs::Topic<T> topic, std::size_t capacity)
-      : sub(bus, topic, rt::QueueKind::queued, 256) {
+  Watched(rt::Bus& bus, msgs::Topic<T> topic, std::size_t capacity) : sub(bus, topic, rt::QueueKind::queued, 256) {
     log.reserve(capacity);
   }
   void drain() {
@@ -179,7 +178,8 @@ void run_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2eOpt
     total.push_back(rt::to_micros(e->arrival - st));
     wake.push_back(rt::to_micros(e->stamp - st));
   }
-  s.series.push_back(make_series("reflex_bus", "reflex: scan published -> gated base/cmd (SafetyNode)", std::move(total)));
+  s.series.push_back(
+      make_series("reflex_bus", "reflex: scan published -> gated base/cmd (SafetyNode)", std::move(total)));
   s.series.push_back(make_series("reflex_wake", "reflex: scan published -> safety cycle starts", std::move(wake)));
   const bool all_fifo = observer.fifo() && driver_fifo && !executor.degraded();
   s.info["reflex"] = {{"scans", scan_stamps.size()},
@@ -191,8 +191,10 @@ void run_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2eOpt
                       {"last_state", static_cast<int>(last.state)},
                       {"last_reason", static_cast<int>(last.reason)}};
   for (const std::string& w : warnings) s.notes.push_back("reflex executor: " + w);
-  if (o.realtime && !all_fifo) s.notes.push_back("reflex: SCHED_FIFO refused for some threads: fell back to SCHED_OTHER");
-  if (unanswered != 0) s.notes.push_back("reflex: " + std::to_string(unanswered) + " scans had no command before the next request (7 ms)");
+  if (o.realtime && !all_fifo)
+    s.notes.push_back("reflex: SCHED_FIFO refused for some threads: fell back to SCHED_OTHER");
+  if (unanswered != 0)
+    s.notes.push_back("reflex: " + std::to_string(unanswered) + " scans had no command before the next request (7 ms)");
 }
 
 // Long on purpose, as every benchmark runner here: set up, measure, tear down and report in the
@@ -301,10 +303,12 @@ void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::M
   char period[96];
   std::snprintf(period, sizeof period, " (control woken by the obstacle list, fallback %g ms)",
                 rt::to_micros(parameters.tasks.control.period) / 1000.0);
-  s.series.push_back(make_series("pipeline_base_scan", "pipeline: scan stamped -> published (sim ray casting)", std::move(to_raw)));
+  s.series.push_back(
+      make_series("pipeline_base_scan", "pipeline: scan stamped -> published (sim ray casting)", std::move(to_raw)));
   s.series.push_back(make_series("pipeline_sensing", "pipeline: scan published -> sensing/scan", std::move(to_sensed)));
   s.series.push_back(make_series("pipeline_pose", "pipeline: scan published -> localization/pose", std::move(to_pose)));
-  s.series.push_back(make_series("pipeline_obstacles", "pipeline: scan published -> world/obstacles", std::move(to_obstacles)));
+  s.series.push_back(
+      make_series("pipeline_obstacles", "pipeline: scan published -> world/obstacles", std::move(to_obstacles)));
   s.series.push_back(make_series("pipeline_request", std::string("pipeline: scan published -> control/cmd") + period,
                                  std::move(to_request), "ms"));
   s.series.push_back(make_series("pipeline_command", "pipeline: scan published -> gated base/cmd (full pipeline)",

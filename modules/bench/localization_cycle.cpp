@@ -15,13 +15,12 @@ using namespace pp::loctest;
 
 // start: inside the start area; step: the robot-frame move of the "moving" case, reversed every
 // 60 scans so the robot stays in free space.
-void run_map(const char* key, const map::Map& m, const World& world, Pose2 start, Pose2 step,
-             std::size_t samples, Section& out) {
+void run_map(const char* key, const map::Map& m, const World& world, Pose2 start, Pose2 step, std::size_t samples,
+             Section& out) {
   localization::LocalizationParams p;
   const auto t0 = std::chrono::steady_clock::now();
   localization::Localizer loc(m, p);
-  const double build_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   localization::Rng rng(99);
   msgs::LaserScan scan{};
   msgs::Odometry odom{};
@@ -58,14 +57,14 @@ void run_map(const char* key, const map::Map& m, const World& world, Pose2 start
     unconverged.measure([&] { loc.on_scan(scan); });
   }
   const std::string k = key;
-  out.series.push_back(make_series(k + "_moving", "localization update, " + k + ", converged and moving",
-                                   std::move(moving.wall_us)));
+  out.series.push_back(
+      make_series(k + "_moving", "localization update, " + k + ", converged and moving", std::move(moving.wall_us)));
   out.series.push_back(make_series(k + "_moving_cpu", "localization update, " + k + ", converged and moving",
                                    std::move(moving.cpu_us), "us", "cpu time"));
-  out.series.push_back(make_series(k + "_still", "localization update, " + k + ", converged and still",
-                                   std::move(still.wall_us)));
-  out.series.push_back(make_series(k + "_unconverged", "localization update, " + k + ", not converged",
-                                   std::move(unconverged.wall_us)));
+  out.series.push_back(
+      make_series(k + "_still", "localization update, " + k + ", converged and still", std::move(still.wall_us)));
+  out.series.push_back(
+      make_series(k + "_unconverged", "localization update, " + k + ", not converged", std::move(unconverged.wall_us)));
   out.series.push_back(make_series(k + "_unconverged_cpu", "localization update, " + k + ", not converged",
                                    std::move(unconverged.cpu_us), "us", "cpu time"));
   out.info[k] = {{"field_rows", loc.field().rows()},
@@ -88,16 +87,16 @@ Section run_localization_cycle(const ModuleOptions& o) {
   const auto hospital = map::load_map(o.hospital_map);
   if (hospital.ok()) {
     // Up and down the hallway from the start area.
-    run_map("hospital", *hospital, world_from_map(*hospital, false), {3.25, -2.5, 1.5708}, {0.025, 0.0, 0.0},
-            o.samples, s);
+    run_map("hospital", *hospital, world_from_map(*hospital, false), {3.25, -2.5, 1.5708}, {0.025, 0.0, 0.0}, o.samples,
+            s);
   } else {
     s.notes.push_back("hospital map not loaded: " + hospital.error());
   }
   // The same hospital as a 0.025 m grid: the field is built from the outline of its cells.
   const auto grid = map::load_map(o.hospital_grid_map, o.hospital_grid_side);
   if (grid.ok()) {
-    run_map("hospital_grid", *grid, world_from_map(*grid, false), {3.25, -2.5, 1.5708}, {0.025, 0.0, 0.0},
-            o.samples, s);
+    run_map("hospital_grid", *grid, world_from_map(*grid, false), {3.25, -2.5, 1.5708}, {0.025, 0.0, 0.0}, o.samples,
+            s);
   } else {
     s.notes.push_back("hospital grid map not loaded: " + grid.error());
   }

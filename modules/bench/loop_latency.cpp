@@ -75,7 +75,8 @@ Series series_from_histogram(std::string key, std::string label, const rt::Histo
   for (std::size_t b = 0; b < rt::Histogram::kBuckets; ++b) {
     const uint64_t n = h.bucket_count(b);
     if (n == 0) continue;
-    s.bins.push_back({rt::to_micros(rt::Histogram::bucket_lower(b)), rt::to_micros(rt::Histogram::bucket_upper(b) + 1), n});
+    s.bins.push_back(
+        {rt::to_micros(rt::Histogram::bucket_lower(b)), rt::to_micros(rt::Histogram::bucket_upper(b) + 1), n});
   }
   s.overflow = 0;  // values above the histogram's 10 s sit in its last bucket
   s.summary.n = h.count();
@@ -97,8 +98,11 @@ Section run_loop(const LoopOptions& o, const Progress& progress) {
   s.title = "loop: wake-up latency of a periodic thread, " + std::to_string(o.period_us) + " us period";
   // Rounds, ours and cyclictest in turn, so a change in the machine's load falls on both alike.
   const std::size_t rounds = o.cycles >= 2000 ? 5 : 1;
-  s.info = {{"period_us", o.period_us}, {"priority", o.priority}, {"cycles", o.cycles},
-            {"warmup_per_round", kWarmup},  {"rounds", rounds}};
+  s.info = {{"period_us", o.period_us},
+            {"priority", o.priority},
+            {"cycles", o.cycles},
+            {"warmup_per_round", kWarmup},
+            {"rounds", rounds}};
 
   CyclictestOptions c;
   c.path = o.cyclictest_path;
@@ -118,16 +122,17 @@ Section run_loop(const LoopOptions& o, const Progress& progress) {
   for (std::size_t r = 0; r < rounds; ++r) {
     const std::size_t cycles = (o.cycles - done) / (rounds - r);
     done += cycles;
-    if (progress) progress("loop: round " + std::to_string(r + 1) + "/" + std::to_string(rounds) +
-                           ": RealtimeExecutor task, " + std::to_string(cycles) + " cycles");
+    if (progress)
+      progress("loop: round " + std::to_string(r + 1) + "/" + std::to_string(rounds) + ": RealtimeExecutor task, " +
+               std::to_string(cycles) + " cycles");
     const OurRound round = run_ours(o, cycles, ours, warnings, progress);
     if (r == 0 || round.mode != rt::SchedMode::fifo) our_round = round;
     skipped += round.skipped;
     misses += round.misses;
     if (!cyclictest) continue;
     c.loops = cycles;
-    if (progress) progress("loop: round " + std::to_string(r + 1) + "/" + std::to_string(rounds) + ": " +
-                           cyclictest_command(c));
+    if (progress)
+      progress("loop: round " + std::to_string(r + 1) + "/" + std::to_string(rounds) + ": " + cyclictest_command(c));
     auto ct = run_cyclictest(c);
     if (!ct) {
       cyclictest = false;
@@ -177,15 +182,16 @@ Section run_loop(const LoopOptions& o, const Progress& progress) {
   const double avg = ct_total > 0 ? ct_sum / static_cast<double>(ct_total) : 0.0;
   cs.summary = summarize_bins(cs.bins, ct_overflows, ct_min, ct_max, avg);
   s.info["cyclictest_overflows"] = ct_overflows;
-  s.notes.push_back("cyclictest writes 0 to /dev/cpu_dma_latency while it runs; our executor holds it too "
-                    "(RtPolicy::cpu_dma_latency_us, 0 by default), and so does picopilot-bench");
+  s.notes.push_back(
+      "cyclictest writes 0 to /dev/cpu_dma_latency while it runs; our executor holds it too "
+      "(RtPolicy::cpu_dma_latency_us, 0 by default), and so does picopilot-bench");
   if (ct_overflows != 0) {
     s.notes.push_back("cyclictest: " + std::to_string(ct_overflows) + " values above " +
                       std::to_string(c.histogram_max_us) + " us count as its max");
   }
   s.series.push_back(std::move(cs));
-  s.ratios.push_back(ratio("rt_executor_over_cyclictest", "RealtimeExecutor / cyclictest (p50, p99)",
-                           s.series[0], s.series[1]));
+  s.ratios.push_back(
+      ratio("rt_executor_over_cyclictest", "RealtimeExecutor / cyclictest (p50, p99)", s.series[0], s.series[1]));
   return s;
 }
 

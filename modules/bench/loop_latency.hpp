@@ -14,8 +14,8 @@ namespace pp::bench {
 struct LoopOptions {
   std::size_t cycles = 10000;  // measured cycles of each, after 100 warm-up cycles of ours
   int period_us = 1000;
-  int priority = 80;           // SCHED_FIFO priority of both
-  bool realtime = true;        // false: our thread on SCHED_OTHER (cyclictest still asks for FIFO)
+  int priority = 80;     // SCHED_FIFO priority of both
+  bool realtime = true;  // false: our thread on SCHED_OTHER (cyclictest still asks for FIFO)
   bool cyclictest = true;
   std::string cyclictest_path = "/usr/bin/cyclictest";
 };

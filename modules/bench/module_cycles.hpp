@@ -12,12 +12,12 @@
 namespace pp::bench {
 
 struct ModuleOptions {
-  std::size_t samples = 2000;    // per case (localization unconverged: a quarter; control: up to 10 runs)
-  int plan_repetitions = 20;     // per place pair
-  std::string hospital_map;      // maps/hospital.json
+  std::size_t samples = 2000;      // per case (localization unconverged: a quarter; control: up to 10 runs)
+  int plan_repetitions = 20;       // per place pair
+  std::string hospital_map;        // maps/hospital.json
   std::string hospital_grid_map;   // maps/hospital_grid.yaml: the same hospital as a map_server grid
   std::string hospital_grid_side;  // its side file (cabinets, doors, start area)
-  bool realtime = true;          // run_modules: on SCHED_FIFO `priority` (less preemption), else as is
+  bool realtime = true;            // run_modules: on SCHED_FIFO `priority` (less preemption), else as is
   int priority = 70;
 };
 

@@ -25,8 +25,7 @@ void measure_map(const map::Map& m, const std::string& key, const std::string& l
   Costmap cm(map::rasterize(m, 0.05, 0.5, false));
   for (int d = 0; d < static_cast<int>(m.doors.size()); ++d) cm.add_door(map::door_segments(m, d));
   cm.update(0.0);
-  const double build_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_build).count();
+  const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_build).count();
 
   std::vector<Pose2> places;
   if (m.start_area) {
@@ -84,9 +83,10 @@ void measure_map(const map::Map& m, const std::string& key, const std::string& l
     for (double& v : us) v /= 1000.0;
     return us;
   };
-  s.series.push_back(make_series(key + "plan_all_pairs", "global plan, all place pairs" + label, ms(all.wall_us), "ms"));
   s.series.push_back(
-      make_series(key + "plan_all_pairs_cpu", "global plan, all place pairs" + label, ms(all.cpu_us), "ms", "cpu time"));
+      make_series(key + "plan_all_pairs", "global plan, all place pairs" + label, ms(all.wall_us), "ms"));
+  s.series.push_back(make_series(key + "plan_all_pairs_cpu", "global plan, all place pairs" + label, ms(all.cpu_us),
+                                 "ms", "cpu time"));
   s.series.push_back(make_series(key + "plan_longest", "global plan, longest pair" + label, ms(longest.wall_us), "ms"));
   s.series.push_back(make_series(key + "plan_doors_closed", "global plan, every door closed (unreachable)" + label,
                                  ms(closed_t.wall_us), "ms"));
@@ -94,13 +94,17 @@ void measure_map(const map::Map& m, const std::string& key, const std::string& l
   s.series.push_back(make_series(key + "mark_scan", "costmap mark_scan, 1000 beams" + label, ms(mark_t.wall_us), "ms"));
   s.info[key.empty() ? "json" : "grid"] = {{"map", m.source},
                                            {"cols", cm.cols()},
-            {"rows", cm.rows()},
-            {"costmap_built_ms", build_ms},
-            {"places", places.size()},
-            {"repetitions", reps},
-            {"longest_path_m", max_len},
-            {"status_counts", {{"ok", statuses[0]}, {"approach", statuses[1]}, {"no_route", statuses[2]},
-                               {"goal_blocked", statuses[3]}, {"invalid", statuses[4]}}}};
+                                           {"rows", cm.rows()},
+                                           {"costmap_built_ms", build_ms},
+                                           {"places", places.size()},
+                                           {"repetitions", reps},
+                                           {"longest_path_m", max_len},
+                                           {"status_counts",
+                                            {{"ok", statuses[0]},
+                                             {"approach", statuses[1]},
+                                             {"no_route", statuses[2]},
+                                             {"goal_blocked", statuses[3]},
+                                             {"invalid", statuses[4]}}}};
 }
 
 }  // namespace
@@ -110,11 +114,15 @@ Section run_planning_cycle(const ModuleOptions& o) {
   s.name = "planning";
   s.title = "planning: global plans on the hospital map at 5 cm (JSON and grid)";
   auto json = map::load_map(o.hospital_map);
-  if (json) measure_map(*json, "", "", o, s);
-  else s.notes.push_back("planning not measured on the JSON hospital: " + json.error());
+  if (json)
+    measure_map(*json, "", "", o, s);
+  else
+    s.notes.push_back("planning not measured on the JSON hospital: " + json.error());
   auto grid = map::load_map(o.hospital_grid_map, o.hospital_grid_side);
-  if (grid) measure_map(*grid, "grid_", ", grid map", o, s);
-  else s.notes.push_back("planning not measured on the grid hospital: " + grid.error());
+  if (grid)
+    measure_map(*grid, "grid_", ", grid map", o, s);
+  else
+    s.notes.push_back("planning not measured on the grid hospital: " + grid.error());
   return s;
 }
 

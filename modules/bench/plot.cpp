@@ -65,15 +65,15 @@ void draw_panel(cv::Mat& img, int y0, const Series& s, double hi) {
   const double scale = std::log10(1.0 + std::max(peak, 1.0));
   auto height = [&](double c) { return static_cast<int>((bottom - top) * std::log10(1.0 + c) / scale); };
 
-  std::string title = s.label + "  (n=" + std::to_string(s.summary.n) + ", p50 " + fmt(s.summary.p50) +
-                      ", p99 " + fmt(s.summary.p99) + ", p99.9 " + fmt(s.summary.p999) + ", max " +
-                      fmt(s.summary.max) + " " + s.unit + ")";
+  std::string title = s.label + "  (n=" + std::to_string(s.summary.n) + ", p50 " + fmt(s.summary.p50) + ", p99 " +
+                      fmt(s.summary.p99) + ", p99.9 " + fmt(s.summary.p999) + ", max " + fmt(s.summary.max) + " " +
+                      s.unit + ")";
   cv::putText(img, title, {x0, y0 + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, ink, 1, cv::LINE_AA);
   for (int k = 0; k <= 4; ++k) {
     const int x = x0 + (x1 - x0) * k / 4;
     cv::line(img, {x, top}, {x, bottom}, grid, 1);
-    cv::putText(img, fmt(r.hi * k / 4.0), {k == 4 ? x - 30 : x - 14, bottom + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.38, ink, 1,
-                cv::LINE_AA);
+    cv::putText(img, fmt(r.hi * k / 4.0), {k == 4 ? x - 30 : x - 14, bottom + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.38, ink,
+                1, cv::LINE_AA);
   }
   cv::putText(img, s.unit, {8, bottom + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.38, ink, 1, cv::LINE_AA);
   cv::putText(img, "log n", {8, top + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.38, ink, 1, cv::LINE_AA);
@@ -85,8 +85,8 @@ void draw_panel(cv::Mat& img, int y0, const Series& s, double hi) {
     cv::rectangle(img, {xa, bottom - std::max(1, height(c))}, {xb, bottom}, bar, cv::FILLED);
   }
   if (r.beyond > 0) {
-    cv::rectangle(img, {x1 + 12, bottom - std::max(1, height(r.beyond))}, {x1 + 30, bottom},
-                  cv::Scalar(60, 60, 200), cv::FILLED);
+    cv::rectangle(img, {x1 + 12, bottom - std::max(1, height(r.beyond))}, {x1 + 30, bottom}, cv::Scalar(60, 60, 200),
+                  cv::FILLED);
     cv::putText(img, ">", {x1 + 16, top + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.4, ink, 1, cv::LINE_AA);
   }
   const std::pair<double, cv::Scalar> marks[] = {{s.summary.p50, cv::Scalar(60, 160, 60)},
@@ -113,12 +113,13 @@ Result<std::string> write_plot(const Section& section, const std::string& dir) {
   constexpr int kHeader = 46;
   cv::Mat img(kHeader + rows * kPanel, kWidth, CV_8UC3, cv::Scalar(255, 255, 255));
   cv::putText(img, section.title, {10, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(img, "counts on a log scale; green p50, orange p99, red p99.9; the last bar: beyond the axis",
-              {10, 38}, cv::FONT_HERSHEY_SIMPLEX, 0.38, cv::Scalar(90, 90, 90), 1, cv::LINE_AA);
+  cv::putText(img, "counts on a log scale; green p50, orange p99, red p99.9; the last bar: beyond the axis", {10, 38},
+              cv::FONT_HERSHEY_SIMPLEX, 0.38, cv::Scalar(90, 90, 90), 1, cv::LINE_AA);
   double shared = 0.0;
   for (const Series* s : shown) shared = std::max(shared, axis_end(*s));
   for (std::size_t i = 0; i < shown.size(); ++i) {
-    draw_panel(img, kHeader + static_cast<int>(i) * kPanel, *shown[i], section.same_axis ? shared : axis_end(*shown[i]));
+    draw_panel(img, kHeader + static_cast<int>(i) * kPanel, *shown[i],
+               section.same_axis ? shared : axis_end(*shown[i]));
   }
   const std::string path = dir + "/bench_" + section.name + ".png";
   bool ok = false;

@@ -25,15 +25,19 @@ std::string cpu_model() {
 // Few digits for small values, so 7.6 us and 1.11 ms both read well.
 std::string number(double v) {
   char buf[32];
-  if (v != 0.0 && v < 1.0) std::snprintf(buf, sizeof buf, "%.3f", v);
-  else if (v < 10.0) std::snprintf(buf, sizeof buf, "%.2f", v);
-  else if (v < 1000.0) std::snprintf(buf, sizeof buf, "%.1f", v);
-  else std::snprintf(buf, sizeof buf, "%.0f", v);
+  if (v != 0.0 && v < 1.0)
+    std::snprintf(buf, sizeof buf, "%.3f", v);
+  else if (v < 10.0)
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+  else if (v < 1000.0)
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.0f", v);
   return buf;
 }
 
 nlohmann::json summary_json(const Summary& s) {
-  return {{"n", s.n},       {"min", s.min},   {"p50", s.p50},   {"p99", s.p99},
+  return {{"n", s.n},        {"min", s.min}, {"p50", s.p50},  {"p99", s.p99},
           {"p99_9", s.p999}, {"max", s.max}, {"mean", s.mean}};
 }
 }  // namespace
@@ -59,8 +63,7 @@ nlohmann::json machine_info() {
 
 void print_section(std::FILE* out, const Section& section) {
   std::fprintf(out, "\n%s\n", section.title.c_str());
-  std::fprintf(out, "  %-64s %7s %9s %9s %9s %9s  %s\n", "what", "n", "p50", "p99", "p99.9", "max",
-               "unit");
+  std::fprintf(out, "  %-64s %7s %9s %9s %9s %9s  %s\n", "what", "n", "p50", "p99", "p99.9", "max", "unit");
   for (const Series& s : section.series) {
     const Summary& m = s.summary;
     std::string label = s.label;
@@ -100,8 +103,11 @@ nlohmann::json to_json(const Section& section, bool with_samples) {
   }
   nlohmann::json ratios = nlohmann::json::object();
   for (const Ratio& r : section.ratios) ratios[r.key] = {{"label", r.label}, {"p50", r.p50}, {"p99", r.p99}};
-  return {{"title", section.title}, {"series", series}, {"ratios", ratios},
-          {"notes", section.notes}, {"info", section.info}};
+  return {{"title", section.title},
+          {"series", series},
+          {"ratios", ratios},
+          {"notes", section.notes},
+          {"info", section.info}};
 }
 
 nlohmann::json to_json(const std::vector<Section>& sections, bool with_samples) {

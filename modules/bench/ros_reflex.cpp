@@ -51,15 +51,15 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
 
 }  // namespace
 
-void run_ros_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2eOptions& o,
-                    const Progress& progress, Section& s) {
+void run_ros_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2eOptions& o, const Progress& progress,
+                    Section& s) {
   auto ros = ros_link::start_ros("picopilot_bench", 10.0);
   if (!ros) {
     s.notes.push_back("ros reflex: " + ros.error());
     return;
   }
-  const std::string dir = std::filesystem::temp_directory_path().string() + "/picopilot_bench_ros_" +
-                          std::to_string(::getpid());
+  const std::string dir =
+      std::filesystem::temp_directory_path().string() + "/picopilot_bench_ros_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   const std::string latency_file = dir + "/latency.txt", log = dir + "/ros_sim.log";
   const pid_t robot = spawn({own_executable(), "ros-sim", o.ros_scenario, "--quiet", "--latency", latency_file}, log);
@@ -120,9 +120,8 @@ void run_ros_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2
     s.notes.push_back("ros reflex: ros-sim measured nothing (its log: " + log + ")");
     return;
   }
-  s.series.push_back(make_series("ros_reflex",
-                                 "over ROS: /pico/laser published -> SafetyNode -> /pico/cmd_vel",
-                                 std::move(latency)));
+  s.series.push_back(
+      make_series("ros_reflex", "over ROS: /pico/laser published -> SafetyNode -> /pico/cmd_vel", std::move(latency)));
   for (const std::string& w : warnings) s.notes.push_back("ros reflex executor: " + w);
   std::filesystem::remove_all(dir);
 }

@@ -79,8 +79,8 @@ void run_scene(const Scene& sc, std::size_t iterations, Section& out) {
   out.series.push_back(make_series(key + "_step", std::string("safety step(), ") + sc.name, std::move(step_us)));
   out.series.push_back(
       make_series(key + "_reaction", std::string("safety scan -> command, ") + sc.name, std::move(reaction_us)));
-  out.series.push_back(make_series(key + "_remember", std::string("safety remember() (part of the reaction), ") + sc.name,
-                                   std::move(remember_us)));
+  out.series.push_back(make_series(
+      key + "_remember", std::string("safety remember() (part of the reaction), ") + sc.name, std::move(remember_us)));
   out.info[key] = {{"state", static_cast<int>(status.state)},
                    {"reason", static_cast<int>(status.reason)},
                    {"scale", status.scale},
@@ -94,8 +94,8 @@ Section run_safety_cycle(const ModuleOptions& o) {
   Section s;
   s.name = "safety";
   s.title = "safety cycle: SafetyMonitor with a new 1000-beam scan every step (in process, no bus)";
-  std::vector<Segment> corridor = {{{-5.0, 0.26}, {5.0, 0.26}}, {{-5.0, -0.26}, {5.0, -0.26}},
-                                   {{0.5, -0.26}, {0.5, 0.26}}};
+  std::vector<Segment> corridor = {
+      {{-5.0, 0.26}, {5.0, 0.26}}, {{-5.0, -0.26}, {5.0, -0.26}}, {{0.5, -0.26}, {0.5, 0.26}}};
   std::vector<Segment> post = room(-4.0, -4.0, 4.0, 4.0);
   post.push_back({{0.13, 0.10}, {0.13, 0.20}});
   const Scene scenes[] = {

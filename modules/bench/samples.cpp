@@ -35,8 +35,8 @@ Summary summarize(std::vector<double> samples) {
   return s;
 }
 
-Summary summarize_bins(const std::vector<Bin>& bins, uint64_t overflow, double min_value,
-                       double max_value, double mean) {
+Summary summarize_bins(const std::vector<Bin>& bins, uint64_t overflow, double min_value, double max_value,
+                       double mean) {
   Summary s;
   uint64_t total = overflow;
   for (const Bin& b : bins) total += b.count;
@@ -60,8 +60,8 @@ Summary summarize_bins(const std::vector<Bin>& bins, uint64_t overflow, double m
   return s;
 }
 
-Series make_series(std::string key, std::string label, std::vector<double> samples,
-                   std::string unit, std::string note) {
+Series make_series(std::string key, std::string label, std::vector<double> samples, std::string unit,
+                   std::string note) {
   Series s;
   s.key = std::move(key);
   s.label = std::move(label);

@@ -28,23 +28,23 @@ Summary summarize(std::vector<double> samples);
 // From bins in increasing order: a percentile is the upper bound of the bin holding its rank,
 // clamped to [min_value, max_value] (the true extremes, which a histogram keeps separately).
 // overflow: values above the last bin; a rank among them reports max_value.
-Summary summarize_bins(const std::vector<Bin>& bins, uint64_t overflow, double min_value,
-                       double max_value, double mean);
+Summary summarize_bins(const std::vector<Bin>& bins, uint64_t overflow, double min_value, double max_value,
+                       double mean);
 
 // One measured quantity: a row of the table, a key in the JSON, a panel in the plot.
 struct Series {
-  std::string key;     // JSON key, e.g. "iceoryx"
-  std::string label;   // table row, e.g. "iceoryx, publish in place"
+  std::string key;    // JSON key, e.g. "iceoryx"
+  std::string label;  // table row, e.g. "iceoryx, publish in place"
   std::string unit = "us";
   std::vector<double> samples;  // every sample, when kept
   std::vector<Bin> bins;        // the histogram, when the samples are not kept
   uint64_t overflow = 0;        // with bins: values above the last bin
   Summary summary;
-  std::string note;             // e.g. "cpu time", "bucket upper bounds (within 3.1 %)"
+  std::string note;  // e.g. "cpu time", "bucket upper bounds (within 3.1 %)"
 };
 
 // A series from every sample (the summary is computed here).
-Series make_series(std::string key, std::string label, std::vector<double> samples,
-                   std::string unit = "us", std::string note = "");
+Series make_series(std::string key, std::string label, std::vector<double> samples, std::string unit = "us",
+                   std::string note = "");
 
 }  // namespace pp::bench

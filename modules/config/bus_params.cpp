@@ -3,8 +3,6 @@
 
 namespace pp::config {
 
-void read_section(Node& n, BusParams& params) {
-  params.mode = n.choice("mode", {"embedded", "external"});
-}
+void read_section(Node& n, BusParams& params) { params.mode = n.choice("mode", {"embedded", "external"}); }
 
 }  // namespace pp::config

@@ -1,7 +1,6 @@
 // yaml-cpp behind the validating Node: typed getters with ranges, and the bookkeeping of which keys
 // each section asked for, so a key nobody reads (a typo, a removed parameter) is an error.
 #include "config/config.hpp"
-#include "core/input_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -14,6 +13,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "core/input_file.hpp"
 
 namespace pp::config {
 
@@ -29,9 +30,7 @@ struct State {
 
 namespace {
 
-std::string join(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
 std::string format_number(double v) {
   char buf[32];
@@ -81,8 +80,7 @@ namespace {
 void remember(State& s, const std::string& path, const std::string& key);  // below
 }  // namespace
 
-Node::Node(std::shared_ptr<State> state, std::string path)
-    : state_(std::move(state)), path_(std::move(path)) {}
+Node::Node(std::shared_ptr<State> state, std::string path) : state_(std::move(state)), path_(std::move(path)) {}
 
 bool Node::ok() const { return !state_->error.has_value(); }
 
@@ -108,8 +106,7 @@ void Node::fail(const std::string& key, const std::string& message) {
   if (!ok()) return;
   const YAML::Node& m = state_->mappings[path_];
   const YAML::Node k = find_key(m, key);
-  state_->error = Error{location(*state_, k.IsDefined() ? k : m) + ": key '" + key_path(key) + "' " +
-                        message};
+  state_->error = Error{location(*state_, k.IsDefined() ? k : m) + ": key '" + key_path(key) + "' " + message};
 }
 
 namespace {
@@ -139,8 +136,8 @@ void remember(State& s, const std::string& path, const std::string& key) {
 
 // Looks `key` up for a getter: remembers it as known, marks it read, records "missing" when it is
 // required and absent. Nothing after an earlier error.
-std::optional<YAML::Node> lookup(State& s, const std::string& path, const std::string& key,
-                                 bool required, const std::string& expectation) {
+std::optional<YAML::Node> lookup(State& s, const std::string& path, const std::string& key, bool required,
+                                 const std::string& expectation) {
   remember(s, path, key);
   if (s.error) return std::nullopt;
   const YAML::Node& mapping = s.mappings[path];
@@ -154,8 +151,8 @@ std::optional<YAML::Node> lookup(State& s, const std::string& path, const std::s
           hint = "; is '" + join(path, other) + "' a misspelling?";
         }
       }
-      s.error = Error{(path.empty() ? s.file : location(s, mapping)) + ": missing key '" +
-                      join(path, key) + "' (" + expectation + ")" + hint};
+      s.error = Error{(path.empty() ? s.file : location(s, mapping)) + ": missing key '" + join(path, key) + "' (" +
+                      expectation + ")" + hint};
     }
     return std::nullopt;
   }
@@ -168,13 +165,11 @@ std::optional<YAML::Node> lookup(State& s, const std::string& path, const std::s
 void wrong(State& s, const std::string& path, const std::string& key, const YAML::Node& value,
            const std::string& expectation) {
   const YAML::Node k = find_key(s.mappings[path], key);
-  s.error = Error{location(s, k.IsDefined() ? k : value) + ": key '" + join(path, key) +
-                  "' must be " + expectation + ", got " + describe(value)};
+  s.error = Error{location(s, k.IsDefined() ? k : value) + ": key '" + join(path, key) + "' must be " + expectation +
+                  ", got " + describe(value)};
 }
 
-std::string range(double lo, double hi) {
-  return "a number in [" + format_number(lo) + ", " + format_number(hi) + "]";
-}
+std::string range(double lo, double hi) { return "a number in [" + format_number(lo) + ", " + format_number(hi) + "]"; }
 
 std::string int_range(int64_t lo, int64_t hi) {
   return "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
@@ -251,8 +246,8 @@ int64_t Node::integer(const std::string& key, int64_t lo, int64_t hi) {
   return v;
 }
 
-void Node::declare(const std::string& key, Declaration::Kind kind, double lo, double hi,
-                   double compiled, double value, const void* member, std::size_t size) {
+void Node::declare(const std::string& key, Declaration::Kind kind, double lo, double hi, double compiled, double value,
+                   const void* member, std::size_t size) {
   Declaration d;
   d.key = key_path(key);
   d.kind = kind;
@@ -275,13 +270,13 @@ void Node::number(const std::string& key, double& member, double lo, double hi) 
   member = v;
 }
 
-void Node::declare_integer(const std::string& key, int64_t& value, int64_t lo, int64_t hi,
-                           const void* member, std::size_t size) {
+void Node::declare_integer(const std::string& key, int64_t& value, int64_t lo, int64_t hi, const void* member,
+                           std::size_t size) {
   const bool fine = ok();
   const int64_t v = integer(key, lo, hi);
   if (!fine || !ok()) return;
-  declare(key, Declaration::Kind::integer, static_cast<double>(lo), static_cast<double>(hi),
-          static_cast<double>(value), static_cast<double>(v), member, size);
+  declare(key, Declaration::Kind::integer, static_cast<double>(lo), static_cast<double>(hi), static_cast<double>(value),
+          static_cast<double>(v), member, size);
   value = v;
 }
 
@@ -289,8 +284,7 @@ void Node::boolean(const std::string& key, bool& member) {
   const bool fine = ok();
   const bool v = boolean(key);
   if (!fine || !ok()) return;
-  declare(key, Declaration::Kind::boolean, 0.0, 1.0, member ? 1.0 : 0.0, v ? 1.0 : 0.0, &member,
-          sizeof member);
+  declare(key, Declaration::Kind::boolean, 0.0, 1.0, member ? 1.0 : 0.0, v ? 1.0 : 0.0, &member, sizeof member);
   member = v;
 }
 
@@ -348,11 +342,10 @@ std::string Node::choice(const std::string& key, const std::vector<std::string>&
   return value->Scalar();
 }
 
-std::vector<double> Node::numbers(const std::string& key, double lo, double hi,
-                                  std::size_t min_count, std::size_t max_count) {
-  const std::string expectation = "a list of " + std::to_string(min_count) + " to " +
-                                  std::to_string(max_count) + " numbers in [" + format_number(lo) +
-                                  ", " + format_number(hi) + "]";
+std::vector<double> Node::numbers(const std::string& key, double lo, double hi, std::size_t min_count,
+                                  std::size_t max_count) {
+  const std::string expectation = "a list of " + std::to_string(min_count) + " to " + std::to_string(max_count) +
+                                  " numbers in [" + format_number(lo) + ", " + format_number(hi) + "]";
   const auto value = lookup(*state_, path_, key, true, expectation);
   if (!value) return {};
   if (!value->IsSequence() || value->size() < min_count || value->size() > max_count) {
@@ -372,10 +365,9 @@ std::vector<double> Node::numbers(const std::string& key, double lo, double hi,
   return out;
 }
 
-std::vector<std::string> Node::texts(const std::string& key, std::size_t min_count,
-                                     std::size_t max_count) {
-  const std::string expectation = "a list of " + std::to_string(min_count) + " to " +
-                                  std::to_string(max_count) + " strings";
+std::vector<std::string> Node::texts(const std::string& key, std::size_t min_count, std::size_t max_count) {
+  const std::string expectation =
+      "a list of " + std::to_string(min_count) + " to " + std::to_string(max_count) + " strings";
   const auto value = lookup(*state_, path_, key, true, expectation);
   if (!value) return {};
   if (!value->IsSequence() || value->size() < min_count || value->size() > max_count) {
@@ -412,12 +404,11 @@ Result<Document> Document::parse(const std::string& yaml_text, const std::string
   try {
     state->root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    return Error{name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                 std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg};
+    return Error{name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                 ": YAML syntax error: " + e.msg};
   }
   if (!state->root.IsMap()) {
-    return Error{name + ": the top level must be a mapping of sections, got " +
-                 describe(state->root)};
+    return Error{name + ": the top level must be a mapping of sections, got " + describe(state->root)};
   }
   state->mappings[""] = state->root;
   return Document(state);

@@ -30,13 +30,13 @@ struct State;
 // one place, the section reader. Tests compare these with the shipped file and its comments.
 struct Declaration {
   enum class Kind : uint8_t { number, integer, boolean };
-  std::string key;        // full path, "safety.max_brake"
+  std::string key;  // full path, "safety.max_brake"
   Kind kind = Kind::number;
-  double lo = 0.0;        // range (booleans: 0..1)
+  double lo = 0.0;  // range (booleans: 0..1)
   double hi = 0.0;
-  double compiled = 0.0;  // the member's value before reading: the code's default
-  double value = 0.0;     // the file's
-  int line = 0;           // 1-based line of the key in the file
+  double compiled = 0.0;         // the member's value before reading: the code's default
+  double value = 0.0;            // the file's
+  int line = 0;                  // 1-based line of the key in the file
   const void* member = nullptr;  // where it was read into, and its size in bytes
   std::size_t size = 0;
   // The member's offset in the configuration object read_file/read_text filled; -1 when it lies
@@ -56,8 +56,7 @@ class Node {
   std::vector<double> numbers(const std::string& key, double lo, double hi, std::size_t min_count,
                               std::size_t max_count);
   // A list of strings (e.g. thread names) with min_count..max_count entries.
-  std::vector<std::string> texts(const std::string& key, std::size_t min_count,
-                                 std::size_t max_count);
+  std::vector<std::string> texts(const std::string& key, std::size_t min_count, std::size_t max_count);
 
   // Required keys read into a member: the member's value is the compiled default (recorded as a
   // Declaration), the file's value replaces it. On error the member keeps its value.
@@ -75,8 +74,7 @@ class Node {
   double number_or(const std::string& key, double fallback, double lo, double hi);
   int64_t integer_or(const std::string& key, int64_t fallback, int64_t lo, int64_t hi);
   bool boolean_or(const std::string& key, bool fallback);
-  std::string choice_or(const std::string& key, const std::string& fallback,
-                        const std::vector<std::string>& allowed);
+  std::string choice_or(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
 
   // A nested mapping (required). On error the returned node is empty and reads nothing.
   Node child(const std::string& key);
@@ -89,8 +87,10 @@ class Node {
   // The same for an optional section: params keep their values when the key is absent.
   template <typename P>
   void section_or_default(const std::string& key, P& params) {
-    if (has(key)) section(key, params);
-    else note_known(key);
+    if (has(key))
+      section(key, params);
+    else
+      note_known(key);
   }
 
   bool has(const std::string& key) const;
@@ -109,10 +109,10 @@ class Node {
   friend class Document;
   Node(std::shared_ptr<State> state, std::string path);
   void note_known(const std::string& key);
-  void declare_integer(const std::string& key, int64_t& value, int64_t lo, int64_t hi,
-                       const void* member, std::size_t size);
-  void declare(const std::string& key, Declaration::Kind kind, double lo, double hi, double compiled,
-               double value, const void* member, std::size_t size);
+  void declare_integer(const std::string& key, int64_t& value, int64_t lo, int64_t hi, const void* member,
+                       std::size_t size);
+  void declare(const std::string& key, Declaration::Kind kind, double lo, double hi, double compiled, double value,
+               const void* member, std::size_t size);
 
   std::shared_ptr<State> state_;
   std::string path_;

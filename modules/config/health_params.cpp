@@ -3,8 +3,6 @@
 
 namespace pp::config {
 
-void read_section(Node& n, HealthParams& params) {
-  n.number("print_period_s", params.print_period_s, 0.0, 3600.0);
-}
+void read_section(Node& n, HealthParams& params) { n.number("print_period_s", params.print_period_s, 0.0, 3600.0); }
 
 }  // namespace pp::config

@@ -18,8 +18,7 @@ double distance_to_footprint(const Footprint& f, Vec2 p) noexcept {
   return std::hypot(dx, dy);
 }
 
-double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, uint32_t n,
-                           double cap) noexcept {
+double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, uint32_t n, double cap) noexcept {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   double best_sq = cap * cap;
   for (uint32_t i = 0; i < n; ++i) {
@@ -36,8 +35,8 @@ double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* po
   return std::sqrt(best_sq);
 }
 
-double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, const double* offsets,
-                           uint32_t n, double cap) noexcept {
+double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, const double* offsets, uint32_t n,
+                           double cap) noexcept {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   double best = cap;
   for (uint32_t i = 0; i < n; ++i) {

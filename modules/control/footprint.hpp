@@ -23,11 +23,10 @@ double distance_to_footprint(const Footprint& f, Vec2 p) noexcept;
 
 // Smallest distance from the footprint placed at `pose` to any of the points (both in the same
 // frame), but at most cap (points farther than cap do not matter to the caller).
-double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, uint32_t n,
-                           double cap) noexcept;
+double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, uint32_t n, double cap) noexcept;
 
 // As footprint_clearance, with each point's distance increased by offsets[i].
-double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, const double* offsets,
-                           uint32_t n, double cap) noexcept;
+double footprint_clearance(const Footprint& f, const Pose2& pose, const Vec2* points, const double* offsets, uint32_t n,
+                           double cap) noexcept;
 
 }  // namespace pp::control

@@ -15,11 +15,16 @@ constexpr double kFineStep = 0.003;        // m of body motion between samples w
 
 const char* to_string(LocalStatus status) noexcept {
   switch (status) {
-    case LocalStatus::idle: return "idle";
-    case LocalStatus::following: return "following";
-    case LocalStatus::final_approach: return "final_approach";
-    case LocalStatus::arrived: return "arrived";
-    case LocalStatus::blocked: return "blocked";
+    case LocalStatus::idle:
+      return "idle";
+    case LocalStatus::following:
+      return "following";
+    case LocalStatus::final_approach:
+      return "final_approach";
+    case LocalStatus::arrived:
+      return "arrived";
+    case LocalStatus::blocked:
+      return "blocked";
   }
   return "?";
 }
@@ -162,7 +167,8 @@ double LocalPlanner::dynamic_cost(const Twist& u, double t_move) const noexcept 
     const double urgency = 1.0 - 0.5 * tau / horizon;
     for (uint32_t i = 0; i < n_dynamic_; ++i) {
       const Dynamic& d = dynamic_[i];
-      const double gap = box_gap(config_.footprint, transform(inv, d.p + tau * d.v), dynamic_theta_ + p.theta, d.hx, d.hy);
+      const double gap =
+          box_gap(config_.footprint, transform(inv, d.p + tau * d.v), dynamic_theta_ + p.theta, d.hx, d.hy);
       worst = std::max(worst, urgency * (config_.dynamic_keep - gap) / config_.dynamic_keep);
     }
   }
@@ -173,8 +179,9 @@ double LocalPlanner::intent_dynamic_cost(const Twist& v, const Twist& vel, doubl
   // Where the sample leads when its change of velocity is carried on: a step aside is judged as
   // the step, not as the first 2 cm of it.
   const double k = config_.dynamic_react_s / dt;
-  const Twist intent = limit_twist({vel.vx + k * (v.vx - vel.vx), vel.vy + k * (v.vy - vel.vy), vel.w + k * (v.w - vel.w)},
-                                   vel, config_.dynamic_react_s, config_.limits, cap);
+  const Twist intent =
+      limit_twist({vel.vx + k * (v.vx - vel.vx), vel.vy + k * (v.vy - vel.vy), vel.w + k * (v.w - vel.w)}, vel,
+                  config_.dynamic_react_s, config_.limits, cap);
   const Sweep si = sweep(intent, config_.horizon_s, 0.0, dt);
   return dynamic_cost(intent, std::min(si.t_collide, config_.horizon_s));
 }
@@ -280,7 +287,8 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
   out.heading_error = wrap_angle(in.goal.theta - in.pose.theta);
   double remaining = 0.0;
   if (!tracker_.empty()) {
-    Projection pr = have_progress_ ? tracker_.project(pos, s_ - 0.3, s_ + 1.5) : tracker_.project(pos, 0.0, tracker_.length());
+    Projection pr =
+        have_progress_ ? tracker_.project(pos, s_ - 0.3, s_ + 1.5) : tracker_.project(pos, 0.0, tracker_.length());
     if (have_progress_ && pr.distance > 1.0) pr = tracker_.project(pos, 0.0, tracker_.length());
     s_ = pr.s;
     have_progress_ = true;
@@ -348,13 +356,15 @@ void LocalPlanner::final_step(const LocalInput& in, double dt, LocalOutput& out)
       }
     }
   }
-  const double w_mag = std::min({config_.final_turn, config_.final_turn_gain * std::fabs(turn),
-                                 std::sqrt(2.0 * aw * 0.6 * std::fabs(turn))});
+  const double w_mag = std::min(
+      {config_.final_turn, config_.final_turn_gain * std::fabs(turn), std::sqrt(2.0 * aw * 0.6 * std::fabs(turn))});
   desired.w = turn >= 0.0 ? w_mag : -w_mag;
   out.status = LocalStatus::final_approach;
   // The first admissible of: the command, its translation alone (reaching the goal often frees the
   // turn), its rotation alone, then smaller fractions of it (the goal may be close to a cabinet).
-  const Twist candidates[6] = {desired, {desired.vx, desired.vy, 0.0}, {0.0, 0.0, desired.w},
+  const Twist candidates[6] = {desired,
+                               {desired.vx, desired.vy, 0.0},
+                               {0.0, 0.0, desired.w},
                                {0.6 * desired.vx, 0.6 * desired.vy, 0.6 * desired.w},
                                {0.3 * desired.vx, 0.3 * desired.vy, 0.3 * desired.w},
                                {0.1 * desired.vx, 0.1 * desired.vy, 0.1 * desired.w}};
@@ -427,14 +437,14 @@ void LocalPlanner::follow_step(const LocalInput& in, double dt, LocalOutput& out
     const double progress = (pr.s - s_) / (lim.max_speed * t_score);
     const double path_d = pr.distance / config_.path_width;
     const double heading = std::fabs(wrap_angle(end.theta - wanted_heading(pr.s, in.goal.theta, goal_gap))) / kPi;
-    const double clear = std::clamp((config_.preferred_clearance - sw.c_min) /
-                                        (config_.preferred_clearance - config_.stop_clearance), 0.0, 1.0);
+    const double clear = std::clamp(
+        (config_.preferred_clearance - sw.c_min) / (config_.preferred_clearance - config_.stop_clearance), 0.0, 1.0);
     const double collision = sw.t_collide < t_score ? 1.0 - sw.t_collide / t_score : 0.0;
     const double slow = cap > 0.0 ? (cap - speed(v)) / cap : 0.0;
     const double dyn = n_dynamic_ > 0 ? intent_dynamic_cost(v, vel, dt, cap) : 0.0;
     const double j = -config_.w_progress * progress + config_.w_path * path_d + config_.w_heading * heading +
-                     config_.w_clearance * clear + config_.w_dynamic * dyn +
-                     config_.w_speed * slow + config_.w_collision * collision;
+                     config_.w_clearance * clear + config_.w_dynamic * dyn + config_.w_speed * slow +
+                     config_.w_collision * collision;
     if (j < best_cost) {
       best_cost = j;
       best = v;

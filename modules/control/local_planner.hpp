@@ -4,9 +4,9 @@
 // stop_clearance) are scored on progress along the path, distance to it, heading alignment,
 // clearance, the predicted distance to moving objects (people do not avoid the robot: standing in
 // their way scores as badly as driving into them, so it steps aside) and speed. Near the goal a
-// holonomic pose controller takes over and drives to the exact (x, y, theta). Limits: |(vx, vy)| <= 0.5, |w| <= 1.2, acceleration,
-// and at most 0.3 m/s while a dynamic object is near. Call reset() for a new goal, set_path() for
-// every new plan. No allocation after construction.
+// holonomic pose controller takes over and drives to the exact (x, y, theta). Limits: |(vx, vy)| <= 0.5, |w| <= 1.2,
+// acceleration, and at most 0.3 m/s while a dynamic object is near. Call reset() for a new goal, set_path() for every
+// new plan. No allocation after construction.
 #pragma once
 
 #include <cstdint>
@@ -26,9 +26,9 @@ namespace pp::control {
 struct LocalPlannerConfig {
   MotionLimits limits;
   Footprint footprint;
-  double period_s = 0.05;          // used when LocalInput::dt is not positive
-  double horizon_s = 1.2;          // constant-velocity sweep checked for collision
-  double score_horizon_s = 1.0;    // where a trajectory's end pose is scored
+  double period_s = 0.05;        // used when LocalInput::dt is not positive
+  double horizon_s = 1.2;        // constant-velocity sweep checked for collision
+  double score_horizon_s = 1.0;  // where a trajectory's end pose is scored
   // The body is never planned closer than this to a laser point: the 5 cm rule plus 1 cm of laser
   // noise. The sweep is conservative by up to check_resolution more.
   double stop_clearance = 0.06;
@@ -38,25 +38,25 @@ struct LocalPlannerConfig {
   // footprint (0.8 m rule + margin for reaction).
   double dynamic_slow_radius = 0.95;
   double dynamic_speed_cap = robot::kMaxSpeedNearDynamic;
-  double dynamic_keep = 0.25;      // m: preferred footprint-to-box distance, predicted (the track's box itself)
+  double dynamic_keep = 0.25;  // m: preferred footprint-to-box distance, predicted (the track's box itself)
   // Moving objects are predicted at their tracked velocity this far ahead. People do not avoid the
   // robot, so standing still in their way is a collision too: each sample is judged by where it
   // leads, its change of velocity carried on for dynamic_react_s (within the limits) and held
   // until the sweep's horizon or its first static contact, then standing there.
   double dynamic_horizon_s = 4.0;
   double dynamic_react_s = 0.5;
-  double lookahead = 0.6;          // m along the path for the pursuit sample and heading
-  double path_width = 0.3;         // normalises the distance-to-path cost
-  double heading_blend = 1.0;      // m before the goal: the wanted heading becomes the goal's
+  double lookahead = 0.6;      // m along the path for the pursuit sample and heading
+  double path_width = 0.3;     // normalises the distance-to-path cost
+  double heading_blend = 1.0;  // m before the goal: the wanted heading becomes the goal's
   // The laser sees +-2 rad; behind the robot is blind (an unseen box there was hit in testing).
   // Translating in a direction beyond blind_angle is only allowed back along the robot's own trail
   // (where its body just was) and at most at blind_speed; otherwise the robot turns first. Points
   // from the costmap behind the robot (walls, remembered obstacles) make such moves safer still.
-  double blind_angle = 1.75;       // rad
-  double blind_speed = 0.1;        // m/s
-  double trail_spacing = 0.05;     // m between remembered trail points
-  double trail_lookback = 0.2;     // m: backing must head towards where the robot was this far back
-  double trail_cone = 0.8;         // rad: ... within this angle
+  double blind_angle = 1.75;    // rad
+  double blind_speed = 0.1;     // m/s
+  double trail_spacing = 0.05;  // m between remembered trail points
+  double trail_lookback = 0.2;  // m: backing must head towards where the robot was this far back
+  double trail_cone = 0.8;      // rad: ... within this angle
   // Final approach: when the goal is this close and the path nearly done, or the path done and the
   // goal within final_approach_max (an approach point), the pose controller drives.
   double final_approach_radius = 0.45;
@@ -80,17 +80,17 @@ struct LocalPlannerConfig {
 };
 
 struct LocalInput {
-  Pose2 pose;                      // map frame
-  Twist velocity;                  // robot frame: the base's current velocity (the last command)
-  Pose2 goal;                      // map frame, exact final pose
-  double tolerance_xy = 0.0;       // <= 0: the configuration's
+  Pose2 pose;                 // map frame
+  Twist velocity;             // robot frame: the base's current velocity (the last command)
+  Pose2 goal;                 // map frame, exact final pose
+  double tolerance_xy = 0.0;  // <= 0: the configuration's
   double tolerance_theta = 0.0;
   // Obstacles in the robot frame: the laser returns (scan_to_points) plus stand-ins for the blind
   // sector behind (append_blind_points with the map's segments, ScanMemory::append_blind).
   const Vec2* points = nullptr;
   uint32_t point_count = 0;
   const msgs::Obstacles* obstacles = nullptr;  // map frame; only dynamic ones are used
-  double dt = 0.0;                 // s since the last cycle; <= 0: the configured period
+  double dt = 0.0;                             // s since the last cycle; <= 0: the configured period
 };
 
 enum class LocalStatus : uint8_t { idle, following, final_approach, arrived, blocked };
@@ -103,10 +103,10 @@ struct LocalOutput {
   double heading_error = 0.0;     // rad: goal heading minus current heading
   double clearance = 0.0;         // m: footprint to the nearest point now (at most 1 m)
   double nearest_dynamic = std::numeric_limits<double>::infinity();  // footprint to a dynamic object's edge
-  double speed_cap = 0.0;         // the cap applied this cycle (m/s)
-  double progress = 0.0;          // m along the path
-  uint32_t samples = 0;           // trajectories evaluated
-  uint32_t admissible = 0;        // of which admissible
+  double speed_cap = 0.0;                                            // the cap applied this cycle (m/s)
+  double progress = 0.0;                                             // m along the path
+  uint32_t samples = 0;                                              // trajectories evaluated
+  uint32_t admissible = 0;                                           // of which admissible
 };
 
 class LocalPlanner {
@@ -133,7 +133,7 @@ class LocalPlanner {
     double c_min;      // smallest clearance before that
   };
   struct Dynamic {
-    Vec2 p;   // robot frame
+    Vec2 p;  // robot frame
     Vec2 v;
     double r;       // half-diagonal of the track's box: the bound for the speed cap
     double hx, hy;  // half the box's sides along the map's x and y (tracks are map-aligned boxes)
@@ -175,11 +175,11 @@ class LocalPlanner {
   std::vector<uint32_t> bucket_start_;  // buckets^2 + 1 prefix sums into points_
   std::vector<uint32_t> bucket_fill_;
   Vec2 points_[kMaxPoints];
-  double offsets_[kMaxPoints];     // added to each point's distance: max(0, stop - distance now)
+  double offsets_[kMaxPoints];  // added to each point's distance: max(0, stop - distance now)
   Vec2 scratch_[kMaxPoints];
   uint32_t scratch_bucket_[kMaxPoints];
   static constexpr uint32_t kTrail = 64;
-  Vec2 trail_[kTrail];             // map frame, newest at trail_head_ - 1
+  Vec2 trail_[kTrail];  // map frame, newest at trail_head_ - 1
   uint32_t trail_count_ = 0;
   uint32_t trail_head_ = 0;
   uint32_t n_dynamic_ = 0;

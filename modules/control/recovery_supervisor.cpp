@@ -13,13 +13,20 @@ constexpr double kRotateLook = 0.3;  // rad of rotation checked ahead each cycle
 
 const char* to_string(RecoveryLevel level) noexcept {
   switch (level) {
-    case RecoveryLevel::none: return "none";
-    case RecoveryLevel::clear_obstacles: return "clear_obstacles";
-    case RecoveryLevel::rotate: return "rotate";
-    case RecoveryLevel::back_off: return "back_off";
-    case RecoveryLevel::alternative_route: return "alternative_route";
-    case RecoveryLevel::wait_dynamic: return "wait_dynamic";
-    case RecoveryLevel::failed: return "failed";
+    case RecoveryLevel::none:
+      return "none";
+    case RecoveryLevel::clear_obstacles:
+      return "clear_obstacles";
+    case RecoveryLevel::rotate:
+      return "rotate";
+    case RecoveryLevel::back_off:
+      return "back_off";
+    case RecoveryLevel::alternative_route:
+      return "alternative_route";
+    case RecoveryLevel::wait_dynamic:
+      return "wait_dynamic";
+    case RecoveryLevel::failed:
+      return "failed";
   }
   return "?";
 }
@@ -121,7 +128,7 @@ bool RecoverySupervisor::pick_back_off(const RecoveryInput& in, Vec2& dir) const
     const double ang = wrap_angle(k * kPi / 8.0);
     const Vec2 d{std::cos(ang), std::sin(ang)};
     const double along = dot(d, away);
-    if (along < -1e-9) continue;  // never towards the obstacle
+    if (along < -1e-9) continue;                         // never towards the obstacle
     if (std::fabs(ang) > config_.blind_angle) continue;  // the laser does not see behind
     const double score = along;
     if (score <= best) continue;
@@ -162,9 +169,12 @@ void RecoverySupervisor::enter(RecoveryLevel level, const RecoveryInput& in, Rec
       out.clear_obstacles = true;
       break;
     case RecoveryLevel::rotate:
-      if (rotation_clear(in, 1.0)) rotate_dir_ = 1.0;
-      else if (rotation_clear(in, -1.0)) rotate_dir_ = -1.0;
-      else return advance_level(in, out);  // not safe: skip
+      if (rotation_clear(in, 1.0))
+        rotate_dir_ = 1.0;
+      else if (rotation_clear(in, -1.0))
+        rotate_dir_ = -1.0;
+      else
+        return advance_level(in, out);  // not safe: skip
       rotated_ = 0.0;
       break;
     case RecoveryLevel::back_off:
@@ -189,7 +199,7 @@ void RecoverySupervisor::enter(RecoveryLevel level, const RecoveryInput& in, Rec
 
 void RecoverySupervisor::advance_level(const RecoveryInput& in, RecoveryOutput& out) noexcept {
   const RecoveryLevel next = level_ == RecoveryLevel::failed ? RecoveryLevel::failed
-                                                            : static_cast<RecoveryLevel>(static_cast<int>(level_) + 1);
+                                                             : static_cast<RecoveryLevel>(static_cast<int>(level_) + 1);
   enter(next, in, out);
 }
 
@@ -294,12 +304,17 @@ RecoveryOutput RecoverySupervisor::step(const RecoveryInput& in) noexcept {
       }
       // The command of the level now in force (it may have just changed).
       switch (level_) {
-        case RecoveryLevel::rotate: command({0.0, 0.0, rotate_dir_ * config_.rotate_speed}); break;
+        case RecoveryLevel::rotate:
+          command({0.0, 0.0, rotate_dir_ * config_.rotate_speed});
+          break;
         case RecoveryLevel::back_off:
           command({config_.back_off_speed * back_dir_.x, config_.back_off_speed * back_dir_.y, 0.0});
           break;
-        case RecoveryLevel::wait_dynamic: command({}); break;
-        default: break;
+        case RecoveryLevel::wait_dynamic:
+          command({});
+          break;
+        default:
+          break;
       }
     }
   }

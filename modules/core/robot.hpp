@@ -11,11 +11,11 @@ constexpr double kFootprintYMin = -0.20;
 constexpr double kFootprintYMax = 0.20;
 constexpr double kHalfDiagonal = 0.2236;  // m
 
-constexpr double kMaxSpeed = 0.5;        // m/s, magnitude of (vx, vy)
-constexpr double kMaxTurnRate = 1.2;     // rad/s
+constexpr double kMaxSpeed = 0.5;             // m/s, magnitude of (vx, vy)
+constexpr double kMaxTurnRate = 1.2;          // rad/s
 constexpr double kMaxSpeedNearDynamic = 0.3;  // m/s while a dynamic object is within kDynamicRadius
-constexpr double kDynamicRadius = 0.8;   // m
-constexpr double kMinClearance = 0.05;   // m: the 5 cm stop
+constexpr double kDynamicRadius = 0.8;        // m
+constexpr double kMinClearance = 0.05;        // m: the 5 cm stop
 
 // Laser range finder.
 constexpr int kLaserBeams = 1000;

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "emc/convert.hpp"
-#include "iceoryx_hoofs/log/logmanager.hpp"
 #include "emc/stop_signal.hpp"
+#include "iceoryx_hoofs/log/logmanager.hpp"
 #include "msgs/topics.hpp"
 #include "rt/bus.hpp"
 #include "rt/clock.hpp"
@@ -81,7 +81,9 @@ struct Communication::Ports {
 
   struct Outputs {
     explicit Outputs(rt::Bus& bus)
-        : events(bus, topics::kMissionEvent), doors(bus, topics::kOpenDoorRequest), command(bus, topics::kCommandRequest) {}
+        : events(bus, topics::kMissionEvent),
+          doors(bus, topics::kOpenDoorRequest),
+          command(bus, topics::kCommandRequest) {}
     rt::Publisher<msgs::MissionEvent> events;
     rt::Publisher<msgs::OpenDoorRequest> doors;
     rt::Publisher<msgs::BaseCommand> command;  // also used by the holder thread, under mutex_
@@ -245,9 +247,8 @@ bool Communication::check_run() {
   const bool silent = seen_status_ && now - last_status_ns_ > kRunEndedNs;
   if (silent) simulator_vanished("the simulator stopped (no safety status for a second): the run is over");
   bool ended = silent;
-  ports_->run_state.drain([&](const msgs::MissionEvent& e) {
-    ended = ended || e.kind == msgs::MissionEventKind::ended;
-  });
+  ports_->run_state.drain(
+      [&](const msgs::MissionEvent& e) { ended = ended || e.kind == msgs::MissionEventKind::ended; });
   if (!ended) return true;
   disconnect(false);
   return false;

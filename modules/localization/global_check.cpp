@@ -9,13 +9,13 @@
 namespace pp::localization {
 
 namespace {
-constexpr int kLutSize = 256;                // coarse distance steps, as the field stores them
-constexpr double kSeparationAngle = 0.35;    // rad: candidates closer in heading (and position) are one
-constexpr double kMaxGap = 0.5;              // m: the most one step between end points adds to the outline
-constexpr int kPoolFactor = 4;               // poses pooled per candidate kept
-constexpr double kPolishXy = 0.08;           // m: first step of the hill climb
-constexpr double kPolishTheta = 0.04;        // rad
-constexpr int kPolishRounds = 4;             // each: 6 neighbours, the step halves when none is better
+constexpr int kLutSize = 256;              // coarse distance steps, as the field stores them
+constexpr double kSeparationAngle = 0.35;  // rad: candidates closer in heading (and position) are one
+constexpr double kMaxGap = 0.5;            // m: the most one step between end points adds to the outline
+constexpr int kPoolFactor = 4;             // poses pooled per candidate kept
+constexpr double kPolishXy = 0.08;         // m: first step of the hill climb
+constexpr double kPolishTheta = 0.04;      // rad
+constexpr int kPolishRounds = 4;           // each: 6 neighbours, the step halves when none is better
 }  // namespace
 
 GlobalCheck::GlobalCheck(const LikelihoodField& field, const LocalizationParams& params)

@@ -65,9 +65,9 @@ class GlobalCheck {
   int headings_ = 0;
   int per_step_ = 1;
   int next_heading_ = 0;
-  std::vector<float> lut_;        // Gaussian agreement by coarse distance step
-  std::vector<float> gx_, gy_;    // rotated beams of one heading, grid units (scratch)
-  std::vector<double> sbx_, sby_; // the subsampled beams (scratch)
+  std::vector<float> lut_;             // Gaussian agreement by coarse distance step
+  std::vector<float> gx_, gy_;         // rotated beams of one heading, grid units (scratch)
+  std::vector<double> sbx_, sby_;      // the subsampled beams (scratch)
   std::vector<GlobalCandidate> pool_;  // the sweep in progress, unsorted
   std::vector<Pose2> pool_now_;        // their poses at the odometry of the current step
   int pool_count_ = 0;

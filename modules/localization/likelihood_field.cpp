@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
 #include <opencv2/imgproc.hpp>
 
 namespace pp::localization {
@@ -40,9 +39,9 @@ std::vector<Segment> all_door_segments(const map::Map& map) {
 // Long on purpose: the field's layers (walls raster and reachable space, the faces that can be hit,
 // exact distances in the band, the transform beyond, free space) are built over the same raster and
 // its temporaries, each from the one before; it runs once, at start-up.
-LikelihoodField::LikelihoodField(const std::vector<Segment>& static_segments,
-                                 const std::vector<Segment>& door_segments, const map::Bounds& bounds_in,
-                                 const std::optional<map::Polygon>& start_area, const LocalizationParams& params)
+LikelihoodField::LikelihoodField(const std::vector<Segment>& static_segments, const std::vector<Segment>& door_segments,
+                                 const map::Bounds& bounds_in, const std::optional<map::Polygon>& start_area,
+                                 const LocalizationParams& params)
     : resolution_(params.field_resolution), inv_resolution_(1.0 / params.field_resolution) {
   map::Bounds bounds = bounds_in;
   if (!(bounds.max_x > bounds.min_x && bounds.max_y > bounds.min_y)) {
@@ -120,10 +119,14 @@ LikelihoodField::LikelihoodField(const std::vector<Segment>& static_segments,
   const double band = params.field_band;
   for (size_t k = 0; k < segments_.size(); ++k) {
     const Segment& s = segments_[k];
-    const int c0 = std::max(0, static_cast<int>(std::floor((std::min(s.a.x, s.b.x) - band - origin_x_) * inv_resolution_)));
-    const int c1 = std::min(cols_ - 1, static_cast<int>(std::ceil((std::max(s.a.x, s.b.x) + band - origin_x_) * inv_resolution_)));
-    const int r0 = std::max(0, static_cast<int>(std::floor((std::min(s.a.y, s.b.y) - band - origin_y_) * inv_resolution_)));
-    const int r1 = std::min(rows_ - 1, static_cast<int>(std::ceil((std::max(s.a.y, s.b.y) + band - origin_y_) * inv_resolution_)));
+    const int c0 =
+        std::max(0, static_cast<int>(std::floor((std::min(s.a.x, s.b.x) - band - origin_x_) * inv_resolution_)));
+    const int c1 =
+        std::min(cols_ - 1, static_cast<int>(std::ceil((std::max(s.a.x, s.b.x) + band - origin_x_) * inv_resolution_)));
+    const int r0 =
+        std::max(0, static_cast<int>(std::floor((std::min(s.a.y, s.b.y) - band - origin_y_) * inv_resolution_)));
+    const int r1 =
+        std::min(rows_ - 1, static_cast<int>(std::ceil((std::max(s.a.y, s.b.y) + band - origin_y_) * inv_resolution_)));
     for (int r = r0; r <= r1; ++r) {
       const double y = origin_y_ + (r + 0.5) * resolution_;
       for (int c = c0; c <= c1; ++c) {

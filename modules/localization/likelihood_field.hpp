@@ -84,7 +84,7 @@ class LikelihoodField {
   int rows_ = 0, cols_ = 0;
   std::vector<uint16_t> distance_mm_;
   std::vector<uint8_t> distance_coarse_;
-  std::vector<int32_t> nearest_;   // segment index, -1 beyond the band
+  std::vector<int32_t> nearest_;  // segment index, -1 beyond the band
   std::vector<uint8_t> free_mask_;
   std::vector<uint8_t> wall_mask_;  // 1 on rasterised static segments
   std::vector<int32_t> free_cells_;

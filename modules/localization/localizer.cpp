@@ -10,8 +10,8 @@ namespace pp::localization {
 namespace {
 // Odometry deltas larger than this in one sample are jumps (0.5 m/s, 1.2 rad/s at 30 Hz would
 // be 1.7 cm and 0.04 rad; the margins allow dropped samples).
-constexpr double kMaxOdomStep = 0.5;   // m
-constexpr double kMaxOdomTurn = 1.0;   // rad
+constexpr double kMaxOdomStep = 0.5;  // m
+constexpr double kMaxOdomTurn = 1.0;  // rad
 constexpr double kGolden = 0.6180339887498949;
 
 bool finite_pose(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
@@ -172,8 +172,8 @@ void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
     const double phase = std::fmod(beam_phase_ * kGolden, 1.0);
     const int nb = subsample(bx_, by_, n, want, phase, fx_, fy_);
     filter_evaluations_ = filter_.size() * nb;
-    const double sigma = std::clamp(params_.sigma_spread_gain * filter_stats_.spread_xy, params_.sigma_hit_min,
-                                    params_.sigma_hit_max);
+    const double sigma =
+        std::clamp(params_.sigma_spread_gain * filter_stats_.spread_xy, params_.sigma_hit_min, params_.sigma_hit_max);
     const double w_avg = filter_.weigh(fx_, fy_, nb, sigma);
     filter_.compute_stats();
     filter_stats_ = filter_.stats();  // before resampling: the mode needs the weights
@@ -385,7 +385,8 @@ bool Localizer::check_globally(const Pose2& odom_scan, const Pose2& at_scan, dou
   const Pose2 previous = compose(challenger_, odom_scan);
   if (have_challenger_) consider(previous);
   // The sweep's candidates are refined a few per scan (bounded time), following the odometry.
-  for (int k = 0; k < kPendingPerScan && pending_count_ > 0; ++k) consider(compose(pending_[--pending_count_], odom_scan));
+  for (int k = 0; k < kPendingPerScan && pending_count_ > 0; ++k)
+    consider(compose(pending_[--pending_count_], odom_scan));
   if (!found) {
     drop_challenger();
     return false;

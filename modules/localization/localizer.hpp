@@ -34,8 +34,8 @@
 namespace pp::localization {
 
 struct Estimate {
-  Pose2 pose;                 // map frame
-  double cov[9] = {};         // row-major over (x, y, theta): the particle cloud's covariance
+  Pose2 pose;          // map frame
+  double cov[9] = {};  // row-major over (x, y, theta): the particle cloud's covariance
   bool converged = false;
   double spread_xy = 0.0;     // m, weighted std of particle positions
   double spread_theta = 0.0;  // rad, circular std of particle headings
@@ -46,13 +46,13 @@ struct Estimate {
 // Counters for diagnostics and tests (monotonic since construction).
 struct LocalizerStats {
   uint64_t odometry_samples = 0;
-  uint64_t odometry_jumps = 0;     // deltas no base can make in one period: not integrated
+  uint64_t odometry_jumps = 0;  // deltas no base can make in one period: not integrated
   uint64_t scans = 0;
-  uint64_t scans_rejected = 0;     // too few valid beams
+  uint64_t scans_rejected = 0;  // too few valid beams
   uint64_t filter_updates = 0;
   uint64_t resamplings = 0;
   uint64_t refinements_ok = 0;
-  uint64_t lost_events = 0;        // converged track lost (agreement collapsed)
+  uint64_t lost_events = 0;  // converged track lost (agreement collapsed)
   uint64_t global_relocalizations = 0;
   uint64_t stuck_restarts = 0;     // tight cloud the scan kept rejecting: restarted (near it, else globally)
   uint64_t stuck_found_near = 0;   // of those, a pose round the cloud passed the gate: restarted there
@@ -98,7 +98,8 @@ class Localizer {
   bool check_globally(const Pose2& odom_scan, const Pose2& at_scan, double through, const Pose2& scan_to_now,
                       int n) noexcept;
   // Restarts the filter around at_scan (map pose at the scan's instant), not converged.
-  void restart_around(const Pose2& at_scan, const Pose2& odom_scan, const Pose2& scan_to_now, double agreement) noexcept;
+  void restart_around(const Pose2& at_scan, const Pose2& odom_scan, const Pose2& scan_to_now,
+                      double agreement) noexcept;
   // After the filter was re-initialised (odom_at_init: the odometry it starts from): no track,
   // convergence judged afresh, recovery averages reset.
   void begin_new_track(const Pose2& odom_at_init) noexcept;
@@ -125,7 +126,7 @@ class Localizer {
   double cx_[msgs::LaserScan::kMaxBeams] = {}, cy_[msgs::LaserScan::kMaxBeams] = {};  // global check's beams
   uint32_t beam_phase_ = 0;
   int filter_evaluations_ = 0;  // particles x beams of this scan's filter update (0: none)
-  int far_beams_ = 0;  // valid beams of the current scan longer than far_range
+  int far_beams_ = 0;           // valid beams of the current scan longer than far_range
 
   struct OdomRecord {
     int64_t stamp_ns = 0;
@@ -147,7 +148,7 @@ class Localizer {
   // since): the robot is known to be near them, so a stuck cloud may look round itself.
   bool start_prior_ = true;
   bool have_challenger_ = false;
-  Pose2 challenger_{};           // correction of odometry (map pose = challenger_ o odometry)
+  Pose2 challenger_{};  // correction of odometry (map pose = challenger_ o odometry)
   int challenger_wins_ = 0;
   static constexpr int kMaxPending = 64;     // global_check_candidates at most
   static constexpr int kPendingPerScan = 2;  // sweep candidates refined per scan

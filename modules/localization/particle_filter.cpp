@@ -11,9 +11,9 @@
 namespace pp::localization {
 
 namespace {
-constexpr int kLutSize = 256;  // coarse distance steps; the last one saturates (>= 1.02 m)
-constexpr double kModeRadius = 0.3;   // m
-constexpr double kModeAngle = 0.3;    // rad
+constexpr int kLutSize = 256;        // coarse distance steps; the last one saturates (>= 1.02 m)
+constexpr double kModeRadius = 0.3;  // m
+constexpr double kModeAngle = 0.3;   // rad
 
 bool inside(const std::vector<Vec2>& poly, Vec2 p) noexcept {
   bool in = false;
@@ -76,9 +76,7 @@ void ParticleFilter::set(int i, double x, double y, double theta) noexcept {
 }
 
 // Wraps a heading that left (-pi, pi] by less than one turn.
-inline double wrap_small(double a) noexcept {
-  return a > kPi ? a - 2.0 * kPi : (a <= -kPi ? a + 2.0 * kPi : a);
-}
+inline double wrap_small(double a) noexcept { return a > kPi ? a - 2.0 * kPi : (a <= -kPi ? a + 2.0 * kPi : a); }
 
 Pose2 ParticleFilter::sample_free(Rng& rng) const noexcept {
   const double heading = rng.uniform(-kPi, kPi);
@@ -124,7 +122,8 @@ void ParticleFilter::init_free_space(Rng& rng) noexcept {
 void ParticleFilter::init_around(const Pose2& pose, double sigma_xy, double sigma_theta, int count, Rng& rng) noexcept {
   n_ = std::clamp(count, params_.min_particles, params_.max_particles);
   for (int i = 0; i < n_; ++i) {
-    set(i, pose.x + rng.normal(sigma_xy), pose.y + rng.normal(sigma_xy), wrap_angle(pose.theta + rng.normal(sigma_theta)));
+    set(i, pose.x + rng.normal(sigma_xy), pose.y + rng.normal(sigma_xy),
+        wrap_angle(pose.theta + rng.normal(sigma_theta)));
     w_[i] = 1.0 / n_;
     logw_[i] = -std::log(static_cast<double>(n_));
   }
@@ -167,7 +166,8 @@ void ParticleFilter::set_sigma(double sigma) noexcept {
   const double norm_max = std::log(params_.z_hit + params_.z_rand);
   for (int k = 0; k < kLutSize; ++k) {
     const double d = k * LikelihoodField::kCoarseStepMm * 1e-3;
-    lut_[k] = static_cast<float>(std::log(params_.z_hit * std::exp(-0.5 * d * d / (sigma * sigma)) + params_.z_rand) - norm_max);
+    lut_[k] = static_cast<float>(std::log(params_.z_hit * std::exp(-0.5 * d * d / (sigma * sigma)) + params_.z_rand) -
+                                 norm_max);
   }
 }
 
@@ -316,8 +316,8 @@ bool ParticleFilter::resample_if_needed(double inject, Rng& rng) noexcept {
     }
   }
   const double bound = kld_bound(bins, params_.kld_epsilon, params_.kld_z);
-  const int target = static_cast<int>(std::clamp(std::ceil(bound), static_cast<double>(params_.min_particles),
-                                                 static_cast<double>(m)));
+  const int target = static_cast<int>(
+      std::clamp(std::ceil(bound), static_cast<double>(params_.min_particles), static_cast<double>(m)));
   const double step = 1.0 / target;
   double u = rng.uniform() * step, cum = w_[0];
   int i = 0;

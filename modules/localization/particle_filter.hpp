@@ -82,8 +82,8 @@ class ParticleFilter {
   std::vector<double> cos_, sin_;  // of t_, kept current by every writer of t_
   std::vector<double> nx_, ny_, nt_, nc_, ns_;
   std::vector<double> loglik_;
-  std::vector<double> logw_;  // log of w_, kept alongside (saves a log per particle and update)
-  std::vector<float> lut_;  // log-likelihood by coarse distance step (LikelihoodField::kCoarseStepMm)
+  std::vector<double> logw_;      // log of w_, kept alongside (saves a log per particle and update)
+  std::vector<float> lut_;        // log-likelihood by coarse distance step (LikelihoodField::kCoarseStepMm)
   std::vector<float> gbx_, gby_;  // beam end points in grid units (scratch)
   double lut_sigma_ = -1.0;
   std::vector<uint64_t> bin_keys_;

@@ -1,9 +1,8 @@
 // Gauss-Newton scan-to-map refinement; see scan_refiner.hpp.
 #include "localization/scan_refiner.hpp"
 
-#include <cmath>
-
 #include <Eigen/Dense>
+#include <cmath>
 
 namespace pp::localization {
 
@@ -32,7 +31,8 @@ RefineResult ScanRefiner::refine(const Pose2& start, const double* bx, const dou
   // One extra pass after the last step measures the solution (information, inliers, rms).
   for (int it = 0; it <= iters; ++it) {
     const double frac = iters > 1 ? std::min(1.0, static_cast<double>(it) / (iters - 1)) : 1.0;
-    const double gate = params_.refine_outlier_start + frac * (params_.refine_outlier_end - params_.refine_outlier_start);
+    const double gate =
+        params_.refine_outlier_start + frac * (params_.refine_outlier_end - params_.refine_outlier_start);
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     h.setZero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();

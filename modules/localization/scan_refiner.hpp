@@ -11,8 +11,8 @@
 namespace pp::localization {
 
 struct RefineResult {
-  Pose2 pose;              // refined pose (the start pose when !ok)
-  bool ok = false;         // enough constraints and a bounded correction
+  Pose2 pose;       // refined pose (the start pose when !ok)
+  bool ok = false;  // enough constraints and a bounded correction
   int iterations = 0;
   double agreement = 0.0;  // fraction of the given points within agreement_distance of the map
   int inliers = 0;         // points within the final outlier gate

@@ -24,11 +24,11 @@ struct ClutteredRoom {
   double room_width = 0;
   double room_height = 0;
   double corridor_width = 0;
-  double first_leg = 0;      // from the room's inner wall face to the bend's centre line
-  double second_leg = 0;     // from the bend's centre line to the finish line
-  bool turns_left = false;   // seen from the room, looking into the corridor
-  Vec2 alcove_mid;           // the alcove's opening, middle, map frame
-  Vec2 bend;                 // the corridor's centre line at the bend, map frame
+  double first_leg = 0;     // from the room's inner wall face to the bend's centre line
+  double second_leg = 0;    // from the bend's centre line to the finish line
+  bool turns_left = false;  // seen from the room, looking into the corridor
+  Vec2 alcove_mid;          // the alcove's opening, middle, map frame
+  Vec2 bend;                // the corridor's centre line at the bend, map frame
 };
 
 constexpr double kClutterSideMin = 3.5, kClutterSideMax = 6.0;

@@ -37,17 +37,21 @@ GeneratedRoom generate_escape_room(uint64_t seed) {
   const double g1 = g0 + room.corridor_width;
   const double t = kWallThickness, end = a + room.corridor_length;
   const std::vector<Vec2> canonical = {
-      {end, g0},    {a, g0},         {a, 0.0},     {0.0, 0.0},    {0.0, b},  {a, b},
-      {a, g1},      {end, g1},       {end, g1 + t}, {a + t, g1 + t}, {a + t, b + t}, {-t, b + t},
-      {-t, -t},     {a + t, -t},     {a + t, g0 - t}, {end, g0 - t},
+      {end, g0}, {a, g0},     {a, 0.0},        {0.0, 0.0},      {0.0, b},       {a, b},
+      {a, g1},   {end, g1},   {end, g1 + t},   {a + t, g1 + t}, {a + t, b + t}, {-t, b + t},
+      {-t, -t},  {a + t, -t}, {a + t, g0 - t}, {end, g0 - t},
   };
   // Turn the canonical layout so the exit lands on the drawn wall, keeping the room at [0,W]x[0,H].
   auto place = [&](Vec2 p) -> Vec2 {
     switch (room.exit_wall) {
-      case ExitWall::east: return p;
-      case ExitWall::north: return {b - p.y, p.x};   // +90 deg, then shift x by b
-      case ExitWall::west: return {a - p.x, b - p.y};  // 180 deg
-      case ExitWall::south: return {p.y, a - p.x};   // -90 deg, then shift y by a
+      case ExitWall::east:
+        return p;
+      case ExitWall::north:
+        return {b - p.y, p.x};  // +90 deg, then shift x by b
+      case ExitWall::west:
+        return {a - p.x, b - p.y};  // 180 deg
+      case ExitWall::south:
+        return {p.y, a - p.x};  // -90 deg, then shift y by a
     }
     return p;
   };

@@ -1,11 +1,11 @@
 // Loads a ROS map_server map (YAML + PGM/PNG) with map_server's interpretation of the pixels, and
 // refuses what would mislead every module later: no image, a resolution <= 0, thresholds out of
 // order, an image with no known cell, a map beyond the extent every raster is sized for.
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <filesystem>
-
 #include <opencv2/imgcodecs.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "core/input_file.hpp"
 #include "map/grid_map.hpp"
@@ -27,13 +27,15 @@ class GridParser {
   explicit GridParser(std::string path) : path_(std::move(path)) {}
 
   OccupancyGrid run(const YAML::Node& root) {
-    if (!root.IsMap()) throw YamlFailure{path_ + ": a map_server map must be a YAML mapping (image, resolution, origin, ...)"};
+    if (!root.IsMap())
+      throw YamlFailure{path_ + ": a map_server map must be a YAML mapping (image, resolution, origin, ...)"};
     for (const auto& kv : root) {
       const std::string k = kv.first.as<std::string>();
       if (k != "image" && k != "resolution" && k != "origin" && k != "occupied_thresh" && k != "free_thresh" &&
           k != "negate" && k != "mode")
-        fail(k, "unknown key (a map_server map has image, resolution, origin, occupied_thresh, free_thresh, "
-                "negate, mode)");
+        fail(k,
+             "unknown key (a map_server map has image, resolution, origin, occupied_thresh, free_thresh, "
+             "negate, mode)");
     }
     OccupancyGrid g;
     if (!root["image"]) fail("image", "missing (the image file beside the YAML, e.g. image: hospital.pgm)");
@@ -48,8 +50,8 @@ class GridParser {
     for (int k = 0; k < 3; ++k) {
       v[k] = as_number(o[k], "origin[" + std::to_string(k) + "]");
       if (k < 2 && std::abs(v[k]) > kMaxMapCoordinate)
-        fail("origin[" + std::to_string(k) + "]", fmt(v[k]) + " is outside the map extent (|x|, |y| <= " +
-                                                       fmt(kMaxMapCoordinate) + " m)");
+        fail("origin[" + std::to_string(k) + "]",
+             fmt(v[k]) + " is outside the map extent (|x|, |y| <= " + fmt(kMaxMapCoordinate) + " m)");
     }
     g.origin = {v[0], v[1], v[2]};
     g.occupied_thresh = number(root, "occupied_thresh");
@@ -59,16 +61,23 @@ class GridParser {
                               fmt(g.free_thresh) + ", occupied_thresh " + fmt(g.occupied_thresh));
     if (root["negate"]) {
       const std::string n = scalar(root["negate"], "negate");
-      if (n == "0" || n == "false") g.negate = false;
-      else if (n == "1" || n == "true") g.negate = true;
-      else fail("negate", "must be 0 or 1, not '" + n + "'");
+      if (n == "0" || n == "false")
+        g.negate = false;
+      else if (n == "1" || n == "true")
+        g.negate = true;
+      else
+        fail("negate", "must be 0 or 1, not '" + n + "'");
     }
     if (root["mode"]) {
       const std::string m = scalar(root["mode"], "mode");
-      if (m == "trinary") g.mode = GridMode::trinary;
-      else if (m == "scale") g.mode = GridMode::scale;
-      else if (m == "raw") g.mode = GridMode::raw;
-      else fail("mode", "must be trinary, scale or raw, not '" + m + "'");
+      if (m == "trinary")
+        g.mode = GridMode::trinary;
+      else if (m == "scale")
+        g.mode = GridMode::scale;
+      else if (m == "raw")
+        g.mode = GridMode::raw;
+      else
+        fail("mode", "must be trinary, scale or raw, not '" + m + "'");
     }
     fs::path img(image);
     if (img.is_relative()) img = fs::path(path_).parent_path() / img;
@@ -124,7 +133,8 @@ class GridParser {
         if (g.mode == GridMode::raw) {
           if (colour <= 100) {
             const double p = colour / 100.0;
-            s = p > g.occupied_thresh ? CellState::occupied : (p < g.free_thresh ? CellState::free : CellState::unknown);
+            s = p > g.occupied_thresh ? CellState::occupied
+                                      : (p < g.free_thresh ? CellState::free : CellState::unknown);
           }
         } else if (!transparent) {
           const double p = g.negate ? colour / 255.0 : (255.0 - colour) / 255.0;

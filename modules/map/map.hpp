@@ -20,11 +20,11 @@ struct Polygon {
 
 struct Cabinet {
   int index = 0;
-  Polygon shape;          // shape.sides[0] is the front
-  Vec2 centre;            // mean of the polygon's corners
-  Vec2 front_mid;         // midpoint of the front segment
-  Vec2 outward;           // unit vector from the cabinet out through its front: the front's normal
-                          // on the polygon's outside (equal to centre->front_mid for a rectangle)
+  Polygon shape;   // shape.sides[0] is the front
+  Vec2 centre;     // mean of the polygon's corners
+  Vec2 front_mid;  // midpoint of the front segment
+  Vec2 outward;    // unit vector from the cabinet out through its front: the front's normal
+                   // on the polygon's outside (equal to centre->front_mid for a rectangle)
   double front_length = 0.0;
   // The visit target: centre of the square in front of the front segment (side = front length),
   // heading facing the cabinet (opposite to outward).
@@ -36,13 +36,13 @@ struct Bounds {
 };
 
 struct Map {
-  std::string source;              // file the map came from (for messages)
+  std::string source;  // file the map came from (for messages)
   std::vector<Vec2> points;
   std::vector<Segment> walls;
   std::vector<Cabinet> cabinets;
-  std::vector<Polygon> doors;      // each door as its outline polygon
+  std::vector<Polygon> doors;  // each door as its outline polygon
   std::optional<Polygon> start_area;
-  Bounds bounds;                   // of every point (a grid map: of the image)
+  Bounds bounds;  // of every point (a grid map: of the image)
   // A grid map (map_server YAML + image, grid_map.hpp): its walls are grid_outline(*grid), its
   // cabinets, doors and start area come from the side file. The cabinets are drawn in the image,
   // so they are not added to the walls again (static_segments).

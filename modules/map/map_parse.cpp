@@ -4,10 +4,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "core/input_file.hpp"
 #include "map/grid_map.hpp"
@@ -52,8 +51,7 @@ class Parser {
     for (const auto& item : root_.items()) {
       const std::string& k = item.key();
       if (k != "points" && k != "walls" && k != "cabinets" && k != "doors" && k != "start_area") {
-        return fail(source_, k,
-                    "unknown key (a map has points, walls, cabinets, doors, start_area)");
+        return fail(source_, k, "unknown key (a map has points, walls, cabinets, doors, start_area)");
       }
     }
     Map map;
@@ -91,7 +89,8 @@ class Parser {
   std::optional<Error> parse_points(Map& map) {
     if (!root_.contains("points")) return fail(source_, "points", "missing (a map needs points and walls)");
     const json& list = root_["points"];
-    if (!list.is_array()) return fail(source_, "points", "must be an array of {\"x\": .., \"y\": ..}, not " + type_name(list));
+    if (!list.is_array())
+      return fail(source_, "points", "must be an array of {\"x\": .., \"y\": ..}, not " + type_name(list));
     if (list.empty()) return fail(source_, "points", "is empty");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string key = "points[" + std::to_string(i) + "]";
@@ -110,8 +109,8 @@ class Parser {
         const double d = c.get<double>();
         if (!std::isfinite(d)) return fail(source_, key + "." + axis, "must be finite, not " + fmt(d));
         if (std::abs(d) > kMaxMapCoordinate) {
-          return fail(source_, key + "." + axis, fmt(d) + " is outside the map extent (|" + axis +
-                                                     "| <= " + fmt(kMaxMapCoordinate) + " m)");
+          return fail(source_, key + "." + axis,
+                      fmt(d) + " is outside the map extent (|" + axis + "| <= " + fmt(kMaxMapCoordinate) + " m)");
         }
         (axis[0] == 'x' ? v.x : v.y) = d;
       }
@@ -131,7 +130,8 @@ class Parser {
   std::optional<Error> parse_walls(Map& map) {
     if (!root_.contains("walls")) return fail(source_, "walls", "missing (a map needs points and walls)");
     const json& list = root_["walls"];
-    if (!list.is_array()) return fail(source_, "walls", "must be an array of [a, b] point index pairs, not " + type_name(list));
+    if (!list.is_array())
+      return fail(source_, "walls", "must be an array of [a, b] point index pairs, not " + type_name(list));
     for (std::size_t i = 0; i < list.size(); ++i) {
       IndexPair pair;
       if (auto e = parse_pair(list[i], "walls[" + std::to_string(i) + "]", map.points, pair)) return *e;
@@ -143,29 +143,31 @@ class Parser {
   std::optional<Error> parse_pair(const json& s, const std::string& key, const std::vector<Vec2>& points,
                                   IndexPair& out) {
     if (!s.is_array() || s.size() != 2) {
-      return fail(source_, key, "must be a pair [a, b] of point indices, not " +
-                                    (s.is_array() ? "an array of " + std::to_string(s.size()) : type_name(s)));
+      return fail(source_, key,
+                  "must be a pair [a, b] of point indices, not " +
+                      (s.is_array() ? "an array of " + std::to_string(s.size()) : type_name(s)));
     }
     int idx[2];
     for (int k = 0; k < 2; ++k) {
       const std::string sub = key + "[" + std::to_string(k) + "]";
       const json& v = s[static_cast<std::size_t>(k)];
       if (!v.is_number_integer()) {
-        return fail(source_, sub, "must be an integer point index, not " +
-                                      (v.is_number() ? "the number " + v.dump() : type_name(v)));
+        return fail(source_, sub,
+                    "must be an integer point index, not " + (v.is_number() ? "the number " + v.dump() : type_name(v)));
       }
       // Compared unsigned first: a huge unsigned index would wrap in a signed read.
       const bool too_big = v.is_number_unsigned() && v.get<unsigned long long>() >= points.size();
       const long long n = too_big ? -1 : v.get<long long>();
       if (too_big || n < 0 || n >= static_cast<long long>(points.size())) {
-        return fail(source_, sub, "point " + v.dump() + " does not exist (points has 0.." +
-                                      std::to_string(points.size() - 1) + ")");
+        return fail(source_, sub,
+                    "point " + v.dump() + " does not exist (points has 0.." + std::to_string(points.size() - 1) + ")");
       }
       idx[k] = static_cast<int>(n);
     }
     if (norm(points[idx[1]] - points[idx[0]]) < kSamePointTolerance) {
-      return fail(source_, key, "zero-length segment (points " + std::to_string(idx[0]) + " and " +
-                                    std::to_string(idx[1]) + " are both at " + at(points[idx[0]]) + ")");
+      return fail(source_, key,
+                  "zero-length segment (points " + std::to_string(idx[0]) + " and " + std::to_string(idx[1]) +
+                      " are both at " + at(points[idx[0]]) + ")");
     }
     out = {idx[0], idx[1]};
     return std::nullopt;
@@ -188,8 +190,10 @@ class Parser {
       if (same(pairs[0].a, pairs[1].a) || same(pairs[0].a, pairs[1].b)) {
         std::swap(pairs[0].a, pairs[0].b);
       } else {
-        return fail(source_, key + "[1]", "does not touch " + key + "[0]: a polygon's segments must chain, "
-                                          "each starting where the previous one ends");
+        return fail(source_, key + "[1]",
+                    "does not touch " + key +
+                        "[0]: a polygon's segments must chain, "
+                        "each starting where the previous one ends");
       }
     }
     for (std::size_t i = 1; i < pairs.size(); ++i) {
@@ -198,14 +202,14 @@ class Parser {
       if (!same(end, pairs[i].a)) {
         return fail(source_, key + "[" + std::to_string(i) + "]",
                     "does not start where " + key + "[" + std::to_string(i - 1) + "] ends (point " +
-                        std::to_string(end) + " at " + at(points[end]) +
-                        "): a polygon's segments must chain");
+                        std::to_string(end) + " at " + at(points[end]) + "): a polygon's segments must chain");
       }
     }
     if (!same(pairs.back().b, pairs.front().a)) {
-      return fail(source_, key, "polygon not closed: the last segment ends at point " + std::to_string(pairs.back().b) +
-                                    " " + at(points[pairs.back().b]) + ", the first starts at point " +
-                                    std::to_string(pairs.front().a) + " " + at(points[pairs.front().a]));
+      return fail(source_, key,
+                  "polygon not closed: the last segment ends at point " + std::to_string(pairs.back().b) + " " +
+                      at(points[pairs.back().b]) + ", the first starts at point " + std::to_string(pairs.front().a) +
+                      " " + at(points[pairs.front().a]));
     }
     out.sides.clear();
     for (const IndexPair& p : pairs) out.sides.push_back({points[p.a], points[p.b]});

@@ -1,10 +1,9 @@
 // Writes a Map back in the course's JSON format, one point or segment per line so that a generated
 // map stays readable and diffable. Numbers use the shortest text that reads back to the same double.
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <utility>
-
-#include <nlohmann/json.hpp>
 
 #include "map/map.hpp"
 

@@ -14,9 +14,12 @@ CellState OccupancyGrid::state_at(Vec2 p) const noexcept {
 
 const char* mode_name(GridMode mode) {
   switch (mode) {
-    case GridMode::trinary: return "trinary";
-    case GridMode::scale: return "scale";
-    case GridMode::raw: return "raw";
+    case GridMode::trinary:
+      return "trinary";
+    case GridMode::scale:
+      return "scale";
+    case GridMode::raw:
+      return "raw";
   }
   return "trinary";
 }

@@ -19,9 +19,9 @@ enum class CellState : uint8_t { free = 0, occupied = 1, unknown = 2 };
 enum class GridMode { trinary, scale, raw };
 
 struct OccupancyGrid {
-  std::string image;             // the image file, as resolved (for messages and `map show`)
-  double resolution = 0.025;     // m per cell
-  Pose2 origin;                  // the lower-left corner of the image, map frame (x, y, yaw)
+  std::string image;          // the image file, as resolved (for messages and `map show`)
+  double resolution = 0.025;  // m per cell
+  Pose2 origin;               // the lower-left corner of the image, map frame (x, y, yaw)
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;
   bool negate = false;

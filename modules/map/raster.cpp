@@ -47,7 +47,8 @@ void rasterize_segment(Raster& raster, const Segment& s) {
   }
   auto mark = [&raster](int r, int c) {
     if (r >= 0 && r < raster.rows && c >= 0 && c < raster.cols) {
-      raster.cells[static_cast<std::size_t>(r) * static_cast<std::size_t>(raster.cols) + static_cast<std::size_t>(c)] = 1;
+      raster.cells[static_cast<std::size_t>(r) * static_cast<std::size_t>(raster.cols) + static_cast<std::size_t>(c)] =
+          1;
     }
   };
   mark(row, col);

@@ -1,9 +1,9 @@
 // The side file of a grid map: what an occupancy image cannot say (which blob is cabinet 3 and
 // where its front is, where the doors and the start area are), checked against the image so that a
 // cabinet that is not drawn, a door drawn as wall or a start area off the map is refused at load.
-#include <cmath>
-
 #include <yaml-cpp/yaml.h>
+
+#include <cmath>
 
 #include "core/input_file.hpp"
 #include "map/grid_map.hpp"
@@ -57,7 +57,8 @@ class SideParser {
         const Polygon p = polygon(corners_of(doors[i], key), key + ".corners");
         const Vec2 c = mean_corner(p);
         if (map_.grid->state_at(c) == CellState::occupied)
-          fail(key, "its centre " + at(c) + " is an occupied cell: draw the doorway free, the simulator closes the door");
+          fail(key,
+               "its centre " + at(c) + " is an occupied cell: draw the doorway free, the simulator closes the door");
         map_.doors.push_back(p);
       }
     }
@@ -78,7 +79,8 @@ class SideParser {
   YAML::Node corners_of(const YAML::Node& n, const std::string& key) const {
     if (!n.IsMap() || !n["corners"]) fail(key, "must be {corners: [[x, y], ...]}");
     for (const auto& kv : n)
-      if (kv.first.as<std::string>() != "corners") fail(key + "." + kv.first.as<std::string>(), "unknown key (only corners)");
+      if (kv.first.as<std::string>() != "corners")
+        fail(key + "." + kv.first.as<std::string>(), "unknown key (only corners)");
     return n["corners"];
   }
 
@@ -102,7 +104,8 @@ class SideParser {
     for (std::size_t k = 0; k < pts.size(); ++k) {
       const Segment s{pts[k], pts[(k + 1) % pts.size()]};
       if (length(s) < 1e-9)
-        fail(key + "[" + std::to_string((k + 1) % pts.size()) + "]", "repeats the previous corner (a zero-length side)");
+        fail(key + "[" + std::to_string((k + 1) % pts.size()) + "]",
+             "repeats the previous corner (a zero-length side)");
       poly.sides.push_back(s);
     }
     if (std::abs(signed_area(poly)) < 1e-9) fail(key, "polygon has zero area");

@@ -2,11 +2,11 @@
 // key and read a number, so that both files word their errors alike ("<file>: key 'k': ...").
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <sstream>
 #include <string>
-
-#include <yaml-cpp/yaml.h>
 
 namespace pp::map::detail {
 

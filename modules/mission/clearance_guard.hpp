@@ -5,8 +5,8 @@
 #pragma once
 
 #include "core/geometry.hpp"
-#include "sensing/scan_points.hpp"
 #include "mission/twist.hpp"
+#include "sensing/scan_points.hpp"
 
 namespace pp::mission {
 

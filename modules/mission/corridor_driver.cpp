@@ -23,16 +23,13 @@ void CorridorDriver::start(Vec2 entrance_mid, Vec2 direction, double width, doub
   finished_ = false;
 }
 
-double CorridorDriver::heading_offset_for(double width, double corridor_heading,
-                                          double robot_heading) const noexcept {
+double CorridorDriver::heading_offset_for(double width, double corridor_heading, double robot_heading) const noexcept {
   if (width >= p_.sideways_below_width) return 0.0;
   // Sideways: whichever side needs the smaller turn from where the robot points now.
   return wrap_angle(robot_heading - corridor_heading) >= 0.0 ? kPi / 2 : -kPi / 2;
 }
 
-Pose2 CorridorDriver::axis() const noexcept {
-  return {origin_.x, origin_.y, std::atan2(dir_.y, dir_.x)};
-}
+Pose2 CorridorDriver::axis() const noexcept { return {origin_.x, origin_.y, std::atan2(dir_.y, dir_.x)}; }
 
 namespace {
 
@@ -41,13 +38,12 @@ constexpr int kMinFitPoints = 30;  // per side wall, for a correction of the cen
 // Nearest scan point ahead of the footprint in its lane (corridor frame `to_corridor`), measured
 // from the footprint's front; 1e9 when the lane is clear. The side walls (|t| near hw) are not
 // ahead, even while the robot is off the centre line (just after a bend).
-double lane_ahead(const sensing::ScanPoints& scan, const Pose2& to_corridor, double s, double t,
-                  double half_len, double half_across, double hw) noexcept {
+double lane_ahead(const sensing::ScanPoints& scan, const Pose2& to_corridor, double s, double t, double half_len,
+                  double half_across, double hw) noexcept {
   double ahead = 1e9;
   for (uint32_t i = 0; i < scan.count; ++i) {
     const Vec2 p = transform(to_corridor, scan.items[i].p);
-    if (p.x < s + half_len - 0.02 || std::fabs(p.y - t) > half_across + 0.05 || std::fabs(p.y) > hw - 0.04)
-      continue;
+    if (p.x < s + half_len - 0.02 || std::fabs(p.y - t) > half_across + 0.05 || std::fabs(p.y) > hw - 0.04) continue;
     ahead = std::min(ahead, p.x - s - half_len);
   }
   return ahead;
@@ -93,8 +89,10 @@ bool CorridorDriver::take_bend(const sensing::ScanPoints& scan, const Pose2& odo
   } else {
     for (int k = 0; k < 2; ++k) {
       if (!visible[k]) continue;
-      if (clear[k]) open = k;
-      else if (wall[k]) open = 1 - k;
+      if (clear[k])
+        open = k;
+      else if (wall[k])
+        open = 1 - k;
     }
   }
   if (open < 0) return false;
@@ -117,8 +115,7 @@ bool CorridorDriver::take_bend(const sensing::ScanPoints& scan, const Pose2& odo
 
 // Corrects the believed centre line (origin_, dir_) and width from the side walls seen now,
 // fitted up to a corridor width short of wall_s (a wall across the way: a bend).
-void CorridorDriver::correct_centre_line(const sensing::ScanPoints& scan, const Pose2& odom,
-                                         double wall_s) noexcept {
+void CorridorDriver::correct_centre_line(const sensing::ScanPoints& scan, const Pose2& odom, double wall_s) noexcept {
   const double hw = 0.5 * width_;
   const Pose2 ax = axis();
   const Pose2 corridor_in_robot = compose(inverse(odom), ax);
@@ -210,7 +207,7 @@ Twist CorridorDriver::step(const sensing::ScanPoints& scan, const Pose2& odom) n
   t_ = q.y;
 
   bool sideways = std::fabs(heading_offset_) > 0.1;
-  double half_len = sideways ? 0.20 : 0.10;    // footprint extent along the corridor
+  double half_len = sideways ? 0.20 : 0.10;  // footprint extent along the corridor
   double half_across = sideways ? 0.10 : 0.20;
   // Nearest thing straight ahead in the robot's lane.
   double ahead = lane_ahead(scan, q, s_, t_, half_len, half_across, hw);

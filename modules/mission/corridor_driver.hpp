@@ -11,26 +11,25 @@
 #pragma once
 
 #include "core/geometry.hpp"
-#include "sensing/scan_points.hpp"
 #include "mission/twist.hpp"
+#include "sensing/scan_points.hpp"
 
 namespace pp::mission {
 
 struct CorridorParams {
-  double speed = 0.30;            // m/s along the corridor
-  double lateral_gain = 1.5;      // 1/s on the offset from the centre line
-  double max_lateral = 0.20;      // m/s
-  double heading_gain = 1.5;      // 1/s
-  double max_turn = 1.0;          // rad/s
+  double speed = 0.30;                 // m/s along the corridor
+  double lateral_gain = 1.5;           // 1/s on the offset from the centre line
+  double max_lateral = 0.20;           // m/s
+  double heading_gain = 1.5;           // 1/s
+  double max_turn = 1.0;               // rad/s
   double sideways_below_width = 0.60;  // m: narrower corridors are passed sideways (head-on: 10 cm a side at 0.6 m)
   // m past the entrance where the robot stops: its rear (0.2 m behind the centre at most) is then
   // 3.3 m in, and corridors are at least 3.5 m long, so the walls are still in sight.
   double stop_travel = 3.5;
-  double min_travel = 3.3;        // m: something ahead this far in ends the drive early
-  double correction_gain = 0.3;   // share of each scan's wall evidence applied to the centre line
-  double front_stop = 0.30;       // m: something this close ahead stops forward motion
+  double min_travel = 3.3;       // m: something ahead this far in ends the drive early
+  double correction_gain = 0.3;  // share of each scan's wall evidence applied to the centre line
+  double front_stop = 0.30;      // m: something this close ahead stops forward motion
 };
-
 
 class CorridorDriver {
  public:
@@ -48,9 +47,9 @@ class CorridorDriver {
   double progress() const noexcept { return travel_ + s_; }  // m along the centre line since the entrance
   int bends() const noexcept { return bends_; }
   bool sideways() const noexcept { return heading_offset_ != 0.0; }
-  double offset() const noexcept { return t_; }         // m left of the centre line
+  double offset() const noexcept { return t_; }  // m left of the centre line
   double width() const noexcept { return width_; }
-  Pose2 axis() const noexcept;                            // odometry frame
+  Pose2 axis() const noexcept;  // odometry frame
   const CorridorParams& params() const noexcept { return p_; }
 
  private:
@@ -68,8 +67,8 @@ class CorridorDriver {
   double heading_offset_ = 0.0;
   double s_ = 0.0;
   double t_ = 0.0;
-  double travel_ = 0.0;   // m along earlier legs
-  double fit_from_ = 0.1; // m into the leg where side walls may be fitted (past the bend's corner)
+  double travel_ = 0.0;    // m along earlier legs
+  double fit_from_ = 0.1;  // m into the leg where side walls may be fitted (past the bend's corner)
   int bends_ = 0;
   bool turning_ = false;  // the quarter turn in a bend's square
   bool finished_ = false;

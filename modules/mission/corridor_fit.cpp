@@ -52,7 +52,8 @@ SideFit fit_side(const sensing::ScanPoints& scan, const Pose2& to_corridor, cons
 
 }  // namespace
 
-CorridorFit fit_corridor(const sensing::ScanPoints& scan, const Pose2& corridor, const CorridorWindow& window) noexcept {
+CorridorFit fit_corridor(const sensing::ScanPoints& scan, const Pose2& corridor,
+                         const CorridorWindow& window) noexcept {
   const Pose2 to_corridor = inverse(corridor);
   CorridorFit out;
   const SideFit l = fit_side(scan, to_corridor, window, 1.0);

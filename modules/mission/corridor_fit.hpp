@@ -13,7 +13,7 @@ struct CorridorWindow {
   double band = 0.25;       // m: points within this of a believed wall line count as that wall
   double s_min = 0.10;      // m: only points this far into the corridor (not the room's wall)
   double s_max = 2.0;
-  double s_ref = 0.0;       // where to evaluate the wall offsets (normally the robot's s)
+  double s_ref = 0.0;  // where to evaluate the wall offsets (normally the robot's s)
 };
 
 struct CorridorFit {

@@ -52,19 +52,24 @@ Result<EscapeStrategy> parse_escape_strategy(const std::string& name) {
   return Error{"--strategy: unknown value '" + name + "' (allowed: gap, wall-follow)"};
 }
 
-const char* to_string(EscapeStrategy s) noexcept {
-  return s == EscapeStrategy::gap ? "gap" : "wall-follow";
-}
+const char* to_string(EscapeStrategy s) noexcept { return s == EscapeStrategy::gap ? "gap" : "wall-follow"; }
 
 const char* to_string(EscapePhase p) noexcept {
   switch (p) {
-    case EscapePhase::waiting_for_scan: return "waiting_for_scan";
-    case EscapePhase::searching: return "searching";
-    case EscapePhase::relocating: return "relocating";
-    case EscapePhase::approaching: return "approaching";
-    case EscapePhase::corridor: return "corridor";
-    case EscapePhase::wall_follow: return "wall_follow";
-    case EscapePhase::done: return "done";
+    case EscapePhase::waiting_for_scan:
+      return "waiting_for_scan";
+    case EscapePhase::searching:
+      return "searching";
+    case EscapePhase::relocating:
+      return "relocating";
+    case EscapePhase::approaching:
+      return "approaching";
+    case EscapePhase::corridor:
+      return "corridor";
+    case EscapePhase::wall_follow:
+      return "wall_follow";
+    case EscapePhase::done:
+      return "done";
   }
   return "?";
 }
@@ -122,8 +127,7 @@ const EscapeOutput& EscapeMission::step(int64_t now_ns, const sensing::ScanPoint
     if (no_scan_since_ < 0.0 || now_ - last_no_scan_report_ >= 10.0) {
       if (no_scan_since_ < 0.0) no_scan_since_ = now_;
       last_no_scan_report_ = now_;
-      emit(MissionEventKind::state, "[escape] no laser data for %.0f s: holding still",
-           now_ - no_scan_since_);
+      emit(MissionEventKind::state, "[escape] no laser data for %.0f s: holding still", now_ - no_scan_since_);
     }
     cmd = {};  // without a scan nothing may move
   } else {
@@ -160,8 +164,10 @@ void EscapeMission::start_search(const Pose2& odom) noexcept {
   enter(EscapePhase::searching);
   rotated_ = 0.0;
   last_theta_ = odom.theta;
-  emit(MissionEventKind::state, "[escape] searching: looking for a gap in the wall, turning in place "
-       "(at most %.0f deg)", cfg_.search_angle * 180.0 / kPi);
+  emit(MissionEventKind::state,
+       "[escape] searching: looking for a gap in the wall, turning in place "
+       "(at most %.0f deg)",
+       cfg_.search_angle * 180.0 / kPi);
 }
 
 void EscapeMission::start_relocate(const Pose2& odom) noexcept {
@@ -301,11 +307,16 @@ void EscapeMission::accumulate(const sensing::ScanPoints& scan, const Pose2& odo
 
 Twist EscapeMission::step_phase(const sensing::ScanPoints& scan, const Pose2& odom) noexcept {
   switch (phase_) {
-    case EscapePhase::searching: return search(scan, odom);
-    case EscapePhase::relocating: return relocate(scan, odom);
-    case EscapePhase::approaching: return approach(scan, odom);
-    case EscapePhase::corridor: return drive_corridor(scan, odom);
-    case EscapePhase::wall_follow: return follow_wall(scan, odom);
+    case EscapePhase::searching:
+      return search(scan, odom);
+    case EscapePhase::relocating:
+      return relocate(scan, odom);
+    case EscapePhase::approaching:
+      return approach(scan, odom);
+    case EscapePhase::corridor:
+      return drive_corridor(scan, odom);
+    case EscapePhase::wall_follow:
+      return follow_wall(scan, odom);
     case EscapePhase::waiting_for_scan:
     case EscapePhase::done:
       return {};
@@ -412,9 +423,8 @@ Twist EscapeMission::drive_corridor(const sensing::ScanPoints& scan, const Pose2
   }
   if (driver_.finished()) {
     enter(EscapePhase::done);
-    emit(MissionEventKind::success,
-         "[escape] escaped: %.2f m along the corridor (%d bend%s), stopped after %.1f s", driver_.progress(),
-         driver_.bends(), driver_.bends() == 1 ? "" : "s", now_ - start_time_);
+    emit(MissionEventKind::success, "[escape] escaped: %.2f m along the corridor (%d bend%s), stopped after %.1f s",
+         driver_.progress(), driver_.bends(), driver_.bends() == 1 ? "" : "s", now_ - start_time_);
     return {};
   }
   return t;
@@ -425,8 +435,10 @@ Twist EscapeMission::follow_wall(const sensing::ScanPoints& scan, const Pose2& o
   const Twist t = wall_follower_.step(scan, odom, now_, now_ns_, event_seq_, out_.events);
   if (wall_follower_.phase() == WallFollowPhase::done) {
     enter(EscapePhase::done);
-    emit(MissionEventKind::success, "[escape] escaped (wall-follow): %.2f m into the corridor, "
-         "stopped after %.1f s", wall_follower_.driver().progress(), now_ - start_time_);
+    emit(MissionEventKind::success,
+         "[escape] escaped (wall-follow): %.2f m into the corridor, "
+         "stopped after %.1f s",
+         wall_follower_.driver().progress(), now_ - start_time_);
     return {};
   }
   if (wall_follower_.phase() == WallFollowPhase::gave_up) {
@@ -448,8 +460,7 @@ Twist EscapeMission::idle_guard(Twist cmd, const Pose2& odom) noexcept {
   if (now_ - still_since_ < cfg_.idle_limit_s) return cmd;
   // Back along the last translation (the way just travelled is free), else a slow turn.
   const double v = std::hypot(last_motion_.vx, last_motion_.vy);
-  idle_move_ = v > 0.01 ? Twist{-0.08 * last_motion_.vx / v, -0.08 * last_motion_.vy / v, 0.0}
-                        : Twist{0.0, 0.0, 0.3};
+  idle_move_ = v > 0.01 ? Twist{-0.08 * last_motion_.vx / v, -0.08 * last_motion_.vy / v, 0.0} : Twist{0.0, 0.0, 0.3};
   idle_move_until_ = now_ + 1.0;
   emit(MissionEventKind::state, "[escape] no motion for %.0f s: small safe move", now_ - still_since_);
   still_since_ = now_;

@@ -4,8 +4,8 @@
 // goes to a point in front of the best one, on its centre line, and looks through it: a wall within
 // exit_depth behind the entrance is a dead end (an alcove), remembered, and the robot moves on to the
 // next candidate; otherwise it drives the corridor on its centre line, bends included, and stops
-// once the whole robot is through. It goes round boxes on the way (free_direction.hpp). Alternative "wall-follow": the seed's bounded wall follower,
-// which falls back to the gap strategy if it finds no exit in time.
+// once the whole robot is through. It goes round boxes on the way (free_direction.hpp). Alternative "wall-follow": the
+// seed's bounded wall follower, which falls back to the gap strategy if it finds no exit in time.
 #pragma once
 
 #include <cstdint>
@@ -50,20 +50,20 @@ const char* to_string(EscapePhase p) noexcept;
 
 struct EscapeConfig {
   EscapeStrategy strategy = EscapeStrategy::gap;
-  double max_speed = 0.40;           // m/s (robot limit 0.5)
-  double max_turn = 1.0;             // rad/s (robot limit 1.2)
-  double search_turn_rate = 0.8;     // rad/s
+  double max_speed = 0.40;                // m/s (robot limit 0.5)
+  double max_turn = 1.0;                  // rad/s (robot limit 1.2)
+  double search_turn_rate = 0.8;          // rad/s
   double search_angle = 2.0 * kPi + 0.3;  // rad: one full look around, then move
   double search_timeout_s = 15.0;
-  double relocate_speed = 0.30;      // m/s
+  double relocate_speed = 0.30;  // m/s
   double relocate_timeout_s = 15.0;
-  double approach_speed = 0.35;      // m/s
-  double pre_entrance = 0.50;        // m before the entrance line, on the centre line
-  double approach_tolerance = 0.08;  // m
+  double approach_speed = 0.35;              // m/s
+  double pre_entrance = 0.50;                // m before the entrance line, on the centre line
+  double approach_tolerance = 0.08;          // m
   double approach_heading_tolerance = 0.08;  // rad
   double approach_timeout_s = 40.0;
-  double idle_limit_s = 10.0;        // no motion this long: small safe move (rule: 25 s)
-  OpeningParams openings;            // exit_depth, confirm_detections
+  double idle_limit_s = 10.0;  // no motion this long: small safe move (rule: 25 s)
+  OpeningParams openings;      // exit_depth, confirm_detections
   GapParams gap;
   FreeDirectionParams free_direction;
   CorridorParams corridor;
@@ -72,8 +72,8 @@ struct EscapeConfig {
 };
 
 struct EscapeOutput {
-  Twist twist;                 // robot frame, already limited
-  msgs::BaseCommand command;   // the same, as the message for the safety monitor (source mission)
+  Twist twist;                // robot frame, already limited
+  msgs::BaseCommand command;  // the same, as the message for the safety monitor (source mission)
   EventList events;
   MissionStatus status = MissionStatus::running;
 };

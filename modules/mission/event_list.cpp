@@ -5,8 +5,8 @@
 
 namespace pp::mission {
 
-bool EventList::add(msgs::MissionEventKind kind, int cabinet, int64_t stamp_ns, uint64_t seq,
-                    const char* fmt, ...) noexcept {
+bool EventList::add(msgs::MissionEventKind kind, int cabinet, int64_t stamp_ns, uint64_t seq, const char* fmt,
+                    ...) noexcept {
   va_list args;
   va_start(args, fmt);
   const bool ok = add_v(kind, cabinet, stamp_ns, seq, fmt, args);
@@ -14,8 +14,8 @@ bool EventList::add(msgs::MissionEventKind kind, int cabinet, int64_t stamp_ns, 
   return ok;
 }
 
-bool EventList::add_v(msgs::MissionEventKind kind, int cabinet, int64_t stamp_ns, uint64_t seq,
-                      const char* fmt, va_list args) noexcept {
+bool EventList::add_v(msgs::MissionEventKind kind, int cabinet, int64_t stamp_ns, uint64_t seq, const char* fmt,
+                      va_list args) noexcept {
   if (count_ >= kCapacity) {
     ++dropped_;
     return false;

@@ -25,8 +25,8 @@ class EventList {
 
   void clear() noexcept { count_ = 0; }
   // Appends an event with printf-style text (truncated to the message's buffer).
-  bool add(msgs::MissionEventKind kind, int cabinet, int64_t stamp_ns, uint64_t seq, const char* fmt,
-           ...) noexcept __attribute__((format(printf, 6, 7)));
+  bool add(msgs::MissionEventKind kind, int cabinet, int64_t stamp_ns, uint64_t seq, const char* fmt, ...) noexcept
+      __attribute__((format(printf, 6, 7)));
   bool add_v(msgs::MissionEventKind kind, int cabinet, int64_t stamp_ns, uint64_t seq, const char* fmt,
              va_list args) noexcept;
 

@@ -11,8 +11,8 @@
 namespace pp::mission {
 
 struct FreeDirectionParams {
-  double radius = 0.30;       // m: the disc (footprint half-diagonal 0.224 plus margin)
-  double lookahead = 0.8;     // m checked ahead at most
+  double radius = 0.30;    // m: the disc (footprint half-diagonal 0.224 plus margin)
+  double lookahead = 0.8;  // m checked ahead at most
 };
 
 // Clear distance (m) along the unit robot-frame direction u before the disc meets a scan point.

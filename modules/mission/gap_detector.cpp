@@ -44,8 +44,8 @@ Coverage coverage_of(const sensing::ScanPoints& scan) noexcept {
 // line (enough of them well behind it), missing ones (no return) are free by definition, and no
 // piece of wall may lie on the line inside the opening (that is a wall with a gap next to it, not
 // an opening of this width).
-bool evaluate(const sensing::ScanPoints& scan, const Coverage& cov, Vec2 e1, Vec2 e2,
-              const GapParams& params, Gap& g) noexcept {
+bool evaluate(const sensing::ScanPoints& scan, const Coverage& cov, Vec2 e1, Vec2 e2, const GapParams& params,
+              Gap& g) noexcept {
   const double width = norm(e2 - e1);
   if (width < params.min_width || width > params.max_width) return false;
   const double a1 = std::atan2(e1.y, e1.x), a2 = std::atan2(e2.y, e2.x);
@@ -128,8 +128,8 @@ double reach_behind(const sensing::ScanPoints& scan, Vec2 e1, Vec2 e2, double ma
   return reach;
 }
 
-int find_gaps(const sensing::ScanPoints& scan, const sensing::Lines& lines, const GapParams& params,
-              Gap* out, int max_out) noexcept {
+int find_gaps(const sensing::ScanPoints& scan, const sensing::Lines& lines, const GapParams& params, Gap* out,
+              int max_out) noexcept {
   const Coverage cov = coverage_of(scan);
   if (!cov.ok) return 0;
   const int n_lines = static_cast<int>(lines.count);

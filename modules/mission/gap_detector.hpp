@@ -13,17 +13,17 @@
 namespace pp::mission {
 
 struct Gap {
-  Vec2 a;            // entrance edge on the left of `direction` (robot frame)
-  Vec2 b;            // entrance edge on the right
+  Vec2 a;  // entrance edge on the left of `direction` (robot frame)
+  Vec2 b;  // entrance edge on the right
   Vec2 mid;
-  Vec2 direction;    // unit, perpendicular to the wall line, pointing away from the robot
+  Vec2 direction;  // unit, perpendicular to the wall line, pointing away from the robot
   double width = 0.0;
-  double depth = 0.0;     // m: deepest free evidence behind the line (10 m for no return)
+  double depth = 0.0;  // m: deepest free evidence behind the line (10 m for no return)
   // m: how far behind the entrance line (perpendicular) the beams through the opening's middle
   // reach (10 m for no return): an alcove shows its back wall, an exit more than a body length.
   double reach = 0.0;
-  int free_beams = 0;     // beams through the gap that show free space behind the line
-  int beams = 0;          // beams between the two edges
+  int free_beams = 0;  // beams through the gap that show free space behind the line
+  int beams = 0;       // beams between the two edges
 };
 
 // Line extraction tuned for exits: never merge across a break as wide as the narrowest exit.
@@ -34,20 +34,20 @@ inline sensing::LineParams gap_line_params() noexcept {
 }
 
 struct GapParams {
-  double min_width = 0.40;        // m (rules: 0.5-1.5 m, with margin)
+  double min_width = 0.40;  // m (rules: 0.5-1.5 m, with margin)
   double max_width = 1.80;
-  double collinear_angle = 0.10;  // rad between the two wall pieces
-  double collinear_offset = 0.10; // m of each piece's ends from the other's line
-  double min_depth = 0.40;        // m behind the line for a beam to count as free
+  double collinear_angle = 0.10;   // rad between the two wall pieces
+  double collinear_offset = 0.10;  // m of each piece's ends from the other's line
+  double min_depth = 0.40;         // m behind the line for a beam to count as free
   int min_free_beams = 3;
   double min_free_fraction = 0.2;
-  double occlusion_tolerance = 0.08;  // m: a point this far in front of the line blocks the gap
-  double min_piece_length = 0.25;     // m: each side of the gap must be a real piece of wall
-  double corner_piece_length = 0.60;  // m: in the corner case, the room wall's piece (a box's face is 0.4 m)
+  double occlusion_tolerance = 0.08;      // m: a point this far in front of the line blocks the gap
+  double min_piece_length = 0.25;         // m: each side of the gap must be a real piece of wall
+  double corner_piece_length = 0.60;      // m: in the corner case, the room wall's piece (a box's face is 0.4 m)
   double perpendicular_tolerance = 0.15;  // rad: the corner case's side wall is this square
-  double on_line_tolerance = 0.05;    // m: a point this close to the line inside the opening ...
-  double edge_margin = 0.10;          // m: ... and this far from both edges is wall, not opening
-  double side_margin = 0.15;          // m: the crossing may lie this far beyond the side wall's seen end
+  double on_line_tolerance = 0.05;        // m: a point this close to the line inside the opening ...
+  double edge_margin = 0.10;              // m: ... and this far from both edges is wall, not opening
+  double side_margin = 0.15;              // m: the crossing may lie this far beyond the side wall's seen end
   sensing::LineParams lines = gap_line_params();
 };
 
@@ -57,8 +57,8 @@ struct GapParams {
 double reach_behind(const sensing::ScanPoints& scan, Vec2 e1, Vec2 e2, double margin) noexcept;
 
 // Finds the gaps between collinear pieces of `lines` (extracted from `scan`), up to max_out.
-int find_gaps(const sensing::ScanPoints& scan, const sensing::Lines& lines, const GapParams& params,
-              Gap* out, int max_out) noexcept;
+int find_gaps(const sensing::ScanPoints& scan, const sensing::Lines& lines, const GapParams& params, Gap* out,
+              int max_out) noexcept;
 
 // A reusable detector holding its scratch space; find_exit picks the best gap (most free beams).
 class GapDetector {

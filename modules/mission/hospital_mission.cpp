@@ -14,14 +14,22 @@ using msgs::NavState;
 
 const char* to_string(HospitalState s) noexcept {
   switch (s) {
-    case HospitalState::localizing: return "localizing";
-    case HospitalState::navigating: return "navigating";
-    case HospitalState::waiting_for_route: return "waiting_for_route";
-    case HospitalState::aligning: return "aligning";
-    case HospitalState::nudging: return "nudging";
-    case HospitalState::announcing: return "announcing";
-    case HospitalState::relocalizing: return "relocalizing";
-    case HospitalState::done: return "done";
+    case HospitalState::localizing:
+      return "localizing";
+    case HospitalState::navigating:
+      return "navigating";
+    case HospitalState::waiting_for_route:
+      return "waiting_for_route";
+    case HospitalState::aligning:
+      return "aligning";
+    case HospitalState::nudging:
+      return "nudging";
+    case HospitalState::announcing:
+      return "announcing";
+    case HospitalState::relocalizing:
+      return "relocalizing";
+    case HospitalState::done:
+      return "done";
   }
   return "?";
 }
@@ -30,10 +38,14 @@ namespace {
 
 const char* safety_name(msgs::SafetyState s) noexcept {
   switch (s) {
-    case msgs::SafetyState::ok: return "ok";
-    case msgs::SafetyState::limiting: return "limiting";
-    case msgs::SafetyState::stopping: return "stopping";
-    case msgs::SafetyState::stopped: return "stopped";
+    case msgs::SafetyState::ok:
+      return "ok";
+    case msgs::SafetyState::limiting:
+      return "limiting";
+    case msgs::SafetyState::stopping:
+      return "stopping";
+    case msgs::SafetyState::stopped:
+      return "stopped";
   }
   return "?";
 }
@@ -55,8 +67,7 @@ Result<HospitalMission> HospitalMission::create(const map::Map& map, const std::
                    " does not exist (cabinets are 0-" + std::to_string(n - 1) + ")"};
     const map::Cabinet& cab = map.cabinets[c];
     if (!map::in_visit_square(cab, position(cab.target)))
-      return Error{where + ": cabinets[" + std::to_string(c) +
-                   "].target is outside the cabinet's visit square"};
+      return Error{where + ": cabinets[" + std::to_string(c) + "].target is outside the cabinet's visit square"};
     const double facing = std::atan2(-cab.outward.y, -cab.outward.x);
     if (std::fabs(wrap_angle(cab.target.theta - facing)) > 0.01)
       return Error{where + ": cabinets[" + std::to_string(c) + "].target does not face the cabinet"};
@@ -85,8 +96,8 @@ void HospitalMission::emit_state(const char* fmt, ...) noexcept {
   va_end(args);
   const int k = static_cast<int>(order_.size());
   if (index_ < k && state_ != HospitalState::localizing)
-    emit(MissionEventKind::state, order_[index_], "[hospital] cabinet %d (%d/%d): %s", order_[index_],
-         index_ + 1, k, body);
+    emit(MissionEventKind::state, order_[index_], "[hospital] cabinet %d (%d/%d): %s", order_[index_], index_ + 1, k,
+         body);
   else
     emit(MissionEventKind::state, -1, "[hospital] %s", body);
 }
@@ -139,8 +150,7 @@ void HospitalMission::start_cabinet(const char* why) noexcept {
   emit_state("navigating to (%.2f, %.2f, %.2f)%s", goal_.x, goal_.y, goal_.theta, why);
 }
 
-bool HospitalMission::in_square_and_facing(const msgs::PoseEstimate& pose,
-                                           double* heading_error) const noexcept {
+bool HospitalMission::in_square_and_facing(const msgs::PoseEstimate& pose, double* heading_error) const noexcept {
   const map::Cabinet& cab = cabinets_[index_];
   const double err = wrap_angle(pose.theta - cab.target.theta);
   if (heading_error) *heading_error = err;
@@ -149,8 +159,7 @@ bool HospitalMission::in_square_and_facing(const msgs::PoseEstimate& pose,
 
 bool HospitalMission::check_lost() noexcept {
   if (unconverged_since_ < 0.0 || now_ - unconverged_since_ < cfg_.lost_debounce_s) return false;
-  emit_state("localization lost (not converged for %.1f s): stopping to relocalize",
-             now_ - unconverged_since_);
+  emit_state("localization lost (not converged for %.1f s): stopping to relocalize", now_ - unconverged_since_);
   new_hold_goal();
   enter(HospitalState::relocalizing);
   command(0.0);
@@ -197,14 +206,29 @@ const HospitalOutput& HospitalMission::step(const HospitalInput& in) noexcept {
   }
 
   switch (state_) {
-    case HospitalState::localizing: step_localizing(in); break;
-    case HospitalState::navigating: step_navigating(in); break;
-    case HospitalState::waiting_for_route: step_waiting_for_route(in); break;
-    case HospitalState::aligning: step_aligning(in); break;
-    case HospitalState::nudging: step_nudging(in); break;
-    case HospitalState::announcing: step_announcing(in); break;
-    case HospitalState::relocalizing: step_relocalizing(in); break;
-    case HospitalState::done: break;
+    case HospitalState::localizing:
+      step_localizing(in);
+      break;
+    case HospitalState::navigating:
+      step_navigating(in);
+      break;
+    case HospitalState::waiting_for_route:
+      step_waiting_for_route(in);
+      break;
+    case HospitalState::aligning:
+      step_aligning(in);
+      break;
+    case HospitalState::nudging:
+      step_nudging(in);
+      break;
+    case HospitalState::announcing:
+      step_announcing(in);
+      break;
+    case HospitalState::relocalizing:
+      step_relocalizing(in);
+      break;
+    case HospitalState::done:
+      break;
   }
   track_idle(in);
 
@@ -218,8 +242,7 @@ const HospitalOutput& HospitalMission::step(const HospitalInput& in) noexcept {
 void HospitalMission::step_localizing(const HospitalInput& in) noexcept {
   const bool converged = converged_since_ >= 0.0;
   if (converged && now_ - converged_since_ >= cfg_.converge_hold_s) {
-    emit_state("localized at (%.2f, %.2f, %.2f) after %.1f s", in.pose.x, in.pose.y, in.pose.theta,
-               now_ - start_time_);
+    emit_state("localized at (%.2f, %.2f, %.2f) after %.1f s", in.pose.x, in.pose.y, in.pose.theta, now_ - start_time_);
     start_cabinet("");
     return;
   }
@@ -231,8 +254,7 @@ void HospitalMission::step_localizing(const HospitalInput& in) noexcept {
   }
   if (now_ - last_localize_report_ >= cfg_.localize_report_s) {
     last_localize_report_ = now_;
-    emit_state("still localizing after %.0f s: turning in place to help the filter converge",
-               now_ - state_since_);
+    emit_state("still localizing after %.0f s: turning in place to help the filter converge", now_ - state_since_);
   }
 }
 
@@ -241,8 +263,8 @@ void HospitalMission::step_relocalizing(const HospitalInput& in) noexcept {
   if (converged && now_ - converged_since_ >= cfg_.converge_hold_s) {
     new_target_goal();
     enter(HospitalState::navigating);
-    emit_state("relocalized at (%.2f, %.2f, %.2f): resuming, navigating to (%.2f, %.2f, %.2f)",
-               in.pose.x, in.pose.y, in.pose.theta, goal_.x, goal_.y, goal_.theta);
+    emit_state("relocalized at (%.2f, %.2f, %.2f): resuming, navigating to (%.2f, %.2f, %.2f)", in.pose.x, in.pose.y,
+               in.pose.theta, goal_.x, goal_.y, goal_.theta);
     return;
   }
   if (converged) {
@@ -258,8 +280,8 @@ void HospitalMission::step_navigating(const HospitalInput& in) noexcept {
   if (now_ - goal_since_ >= cfg_.nav_timeout_s) {
     const double waited = now_ - goal_since_;
     new_target_goal();
-    emit_state("no arrival after %.0f s: replanning, navigating to (%.2f, %.2f, %.2f)", waited, goal_.x,
-               goal_.y, goal_.theta);
+    emit_state("no arrival after %.0f s: replanning, navigating to (%.2f, %.2f, %.2f)", waited, goal_.x, goal_.y,
+               goal_.theta);
     return;
   }
   if (in.nav.goal_id != goal_.id) return;  // navigation has not taken this goal up yet
@@ -281,19 +303,19 @@ void HospitalMission::step_navigating(const HospitalInput& in) noexcept {
       ++route_attempts_;
       new_hold_goal();
       enter(HospitalState::waiting_for_route);
-      emit_state("no route (attempt %d): the planner finds no path (door closed?); retrying in %.1f s",
-                 route_attempts_, cfg_.route_retry_s);
+      emit_state("no route (attempt %d): the planner finds no path (door closed?); retrying in %.1f s", route_attempts_,
+                 cfg_.route_retry_s);
       return;
     case NavState::blocked:
       if (changed) {
         blocked_since_ = now_;
-        emit_state("blocked %.2f m from the goal: control is recovering (%u recoveries)",
-                   in.nav.distance_to_goal, in.nav.recoveries);
+        emit_state("blocked %.2f m from the goal: control is recovering (%u recoveries)", in.nav.distance_to_goal,
+                   in.nav.recoveries);
       } else if (blocked_since_ >= 0.0 && now_ - blocked_since_ >= cfg_.blocked_replan_s) {
         const double held = now_ - blocked_since_;
         new_target_goal();
-        emit_state("blocked for %.0f s: replanning, navigating to (%.2f, %.2f, %.2f)", held, goal_.x,
-                   goal_.y, goal_.theta);
+        emit_state("blocked for %.0f s: replanning, navigating to (%.2f, %.2f, %.2f)", held, goal_.x, goal_.y,
+                   goal_.theta);
       }
       return;
     case NavState::recovering:
@@ -316,8 +338,8 @@ void HospitalMission::step_waiting_for_route(const HospitalInput& /*in*/) noexce
   if (now_ - state_since_ < cfg_.route_retry_s) return;
   new_target_goal();
   enter(HospitalState::navigating);
-  emit_state("replanning (attempt %d), navigating to (%.2f, %.2f, %.2f)", route_attempts_ + 1, goal_.x,
-             goal_.y, goal_.theta);
+  emit_state("replanning (attempt %d), navigating to (%.2f, %.2f, %.2f)", route_attempts_ + 1, goal_.x, goal_.y,
+             goal_.theta);
 }
 
 void HospitalMission::announce() noexcept {
@@ -384,9 +406,10 @@ void HospitalMission::step_aligning(const HospitalInput& in) noexcept {
   }
   if (now_ - window_start_ < cfg_.front_window_s) return;
   if (nudges_exhausted_ || cfg_.max_nudges <= 0) {
-    emit_state("front check failed after %d nudges; the pose estimate says in the square and facing "
-               "(%.2f rad): announcing",
-               nudges_done_, herr);
+    emit_state(
+        "front check failed after %d nudges; the pose estimate says in the square and facing "
+        "(%.2f rad): announcing",
+        nudges_done_, herr);
     announce();
     return;
   }
@@ -414,8 +437,8 @@ void HospitalMission::step_nudging(const HospitalInput& in) noexcept {
       nudges_exhausted_ = true;
       new_target_goal();
       enter(HospitalState::navigating);
-      emit_state("front check still failing after %d nudges: back to the target pose (%.2f, %.2f, %.2f)",
-                 n, goal_.x, goal_.y, goal_.theta);
+      emit_state("front check still failing after %d nudges: back to the target pose (%.2f, %.2f, %.2f)", n, goal_.x,
+                 goal_.y, goal_.theta);
       return;
     }
     nudge_start_ = now_;

@@ -34,42 +34,42 @@ enum class HospitalState : uint8_t {
 const char* to_string(HospitalState s) noexcept;
 
 struct HospitalConfig {
-  double converge_hold_s = 1.0;     // converged continuously this long before the first goal
-  double localize_turn_rate = 0.4;  // rad/s while not converged
-  double localize_sweep_s = 15.0;   // reverse the turn direction after this long
-  double localize_report_s = 30.0;  // "still localizing" event period
-  double lost_debounce_s = 0.5;     // not converged this long mid-run = lost
-  double goal_tolerance_xy = 0.08;  // m (at most a quarter of the cabinet's front length)
+  double converge_hold_s = 1.0;        // converged continuously this long before the first goal
+  double localize_turn_rate = 0.4;     // rad/s while not converged
+  double localize_sweep_s = 15.0;      // reverse the turn direction after this long
+  double localize_report_s = 30.0;     // "still localizing" event period
+  double lost_debounce_s = 0.5;        // not converged this long mid-run = lost
+  double goal_tolerance_xy = 0.08;     // m (at most a quarter of the cabinet's front length)
   double goal_tolerance_theta = 0.05;  // rad
-  double facing_tolerance = 0.12;   // rad: "facing" by the pose estimate (rule: 10 deg)
-  double settle_s = 2.0;            // after arrived: time to be in the square and facing
-  int turn_after_repositions = 2;   // in the square but off the heading after this many: turn
-  double turn_gain = 1.0;           // 1/s on the heading error while turning to face
-  double turn_rate = 0.3;           // rad/s at most
-  double turn_timeout_s = 6.0;      // then reposition again
-  int front_confirm_steps = 3;      // consecutive front checks needed
-  double front_window_s = 1.5;      // time for the front check before a nudge
-  int max_nudges = 3;               // nudge pattern +a, -2a, +a (ends where it began)
-  double nudge_turn_rate = 0.15;    // rad/s
-  double nudge_s = 0.4;             // one unit of nudge rotation (a = rate * nudge_s)
-  double nudge_pause_s = 0.6;       // still time after each nudge to look again
+  double facing_tolerance = 0.12;      // rad: "facing" by the pose estimate (rule: 10 deg)
+  double settle_s = 2.0;               // after arrived: time to be in the square and facing
+  int turn_after_repositions = 2;      // in the square but off the heading after this many: turn
+  double turn_gain = 1.0;              // 1/s on the heading error while turning to face
+  double turn_rate = 0.3;              // rad/s at most
+  double turn_timeout_s = 6.0;         // then reposition again
+  int front_confirm_steps = 3;         // consecutive front checks needed
+  double front_window_s = 1.5;         // time for the front check before a nudge
+  int max_nudges = 3;                  // nudge pattern +a, -2a, +a (ends where it began)
+  double nudge_turn_rate = 0.15;       // rad/s
+  double nudge_s = 0.4;                // one unit of nudge rotation (a = rate * nudge_s)
+  double nudge_pause_s = 0.6;          // still time after each nudge to look again
   double announce_hold_s = 1.0;
-  double route_retry_s = 3.0;       // wait after no_route before asking again
-  double blocked_replan_s = 10.0;   // blocked this long: re-issue the goal (replan)
-  double nav_timeout_s = 180.0;     // no arrival this long: re-issue the goal
-  double idle_limit_s = 20.0;       // standing still this long: small safe move (rule: 25 s)
+  double route_retry_s = 3.0;      // wait after no_route before asking again
+  double blocked_replan_s = 10.0;  // blocked this long: re-issue the goal (replan)
+  double nav_timeout_s = 180.0;    // no arrival this long: re-issue the goal
+  double idle_limit_s = 20.0;      // standing still this long: small safe move (rule: 25 s)
   double idle_move_s = 1.5;
-  double idle_turn_rate = 0.3;      // rad/s
-  double still_distance = 0.05;     // m: moving less than this ...
-  double still_angle = 0.10;        // rad: ... and turning less than this counts as still
+  double idle_turn_rate = 0.3;   // rad/s
+  double still_distance = 0.05;  // m: moving less than this ...
+  double still_angle = 0.10;     // rad: ... and turning less than this counts as still
 };
 
 struct HospitalInput {
   int64_t now_ns = 0;
-  bool pose_valid = false;          // a PoseEstimate has been received
-  msgs::PoseEstimate pose;          // map frame, with its converged flag
-  msgs::NavStatus nav;              // only heeded when nav.goal_id is the current goal's id
-  bool front_check = false;         // sensing: a straight line ahead, perpendicular to x
+  bool pose_valid = false;   // a PoseEstimate has been received
+  msgs::PoseEstimate pose;   // map frame, with its converged flag
+  msgs::NavStatus nav;       // only heeded when nav.goal_id is the current goal's id
+  bool front_check = false;  // sensing: a straight line ahead, perpendicular to x
   msgs::SafetyState safety = msgs::SafetyState::ok;
 };
 

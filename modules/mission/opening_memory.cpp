@@ -35,9 +35,12 @@ void blend(Opening& x, const Opening& y, double alpha) noexcept {
 
 const char* to_string(OpeningState s) noexcept {
   switch (s) {
-    case OpeningState::candidate: return "candidate";
-    case OpeningState::dead_end: return "dead end";
-    case OpeningState::exit: return "exit";
+    case OpeningState::candidate:
+      return "candidate";
+    case OpeningState::dead_end:
+      return "dead end";
+    case OpeningState::exit:
+      return "exit";
   }
   return "?";
 }
@@ -53,8 +56,8 @@ int OpeningMemory::observe(const Gap& g, const Pose2& odom) noexcept {
   m.sightings = 1;
   for (int i = 0; i < count_; ++i) {
     // A dead end seen again from elsewhere may show its back corner as an edge: near is enough.
-    const bool same = items_[i].state == OpeningState::dead_end ? norm(items_[i].mid - m.mid) < 0.6
-                                                                : matches(items_[i], m);
+    const bool same =
+        items_[i].state == OpeningState::dead_end ? norm(items_[i].mid - m.mid) < 0.6 : matches(items_[i], m);
     if (!same) continue;
     // A judged opening keeps its place: a dead end stays where it was judged.
     if (items_[i].state == OpeningState::candidate) {

@@ -15,14 +15,14 @@ enum class OpeningState : uint8_t { candidate, dead_end, exit };
 const char* to_string(OpeningState s) noexcept;
 
 struct Opening {
-  Vec2 a;          // entrance edge left of `direction`
-  Vec2 b;          // entrance edge right of it
+  Vec2 a;  // entrance edge left of `direction`
+  Vec2 b;  // entrance edge right of it
   Vec2 mid;
   Vec2 direction;  // unit, into the opening
   double width = 0.0;
   double reach = 0.0;  // m: deepest view behind the entrance line so far
   int sightings = 0;
-  int failures = 0;    // approaches that did not get there
+  int failures = 0;  // approaches that did not get there
   OpeningState state = OpeningState::candidate;
 };
 

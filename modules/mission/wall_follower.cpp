@@ -11,16 +11,26 @@ namespace pp::mission {
 
 const char* to_string(WallFollowPhase p) noexcept {
   switch (p) {
-    case WallFollowPhase::find_wall: return "1 find wall";
-    case WallFollowPhase::align_wall: return "2 align with the wall";
-    case WallFollowPhase::follow_wall: return "3 follow the wall";
-    case WallFollowPhase::turn_corner: return "3 turn at the corner";
-    case WallFollowPhase::pass_exit: return "4 pass the opening";
-    case WallFollowPhase::centre_exit: return "4 centre on the opening";
-    case WallFollowPhase::align_exit: return "4 align with the exit";
-    case WallFollowPhase::corridor: return "5 drive the corridor";
-    case WallFollowPhase::done: return "6 stopped past the corridor";
-    case WallFollowPhase::gave_up: return "no exit found";
+    case WallFollowPhase::find_wall:
+      return "1 find wall";
+    case WallFollowPhase::align_wall:
+      return "2 align with the wall";
+    case WallFollowPhase::follow_wall:
+      return "3 follow the wall";
+    case WallFollowPhase::turn_corner:
+      return "3 turn at the corner";
+    case WallFollowPhase::pass_exit:
+      return "4 pass the opening";
+    case WallFollowPhase::centre_exit:
+      return "4 centre on the opening";
+    case WallFollowPhase::align_exit:
+      return "4 align with the exit";
+    case WallFollowPhase::corridor:
+      return "5 drive the corridor";
+    case WallFollowPhase::done:
+      return "6 stopped past the corridor";
+    case WallFollowPhase::gave_up:
+      return "no exit found";
   }
   return "?";
 }
@@ -92,9 +102,9 @@ void WallFollower::enter(WallFollowPhase p, const Pose2& odom, double now_s) noe
   facing_middle_ = false;
 }
 
-bool WallFollower::enter_corridor_if_in_one(const sensing::ScanPoints& scan, const Pose2& odom,
-                                            double right, double angle, double now_s, int64_t now_ns,
-                                            uint64_t& seq, EventList& events) noexcept {
+bool WallFollower::enter_corridor_if_in_one(const sensing::ScanPoints& scan, const Pose2& odom, double right,
+                                            double angle, double now_s, int64_t now_ns, uint64_t& seq,
+                                            EventList& events) noexcept {
   // Walls close on both sides, the way ahead open, and both walls going on ahead (looking back into
   // the room from inside the corridor they end): this is the corridor. A corridor flush with the
   // room's corner continues the followed wall, and driving straight may enter one head-on.
@@ -137,20 +147,28 @@ Twist WallFollower::step(const sensing::ScanPoints& scan, const Pose2& odom, dou
   if (phase_ == WallFollowPhase::align_wall || phase_ == WallFollowPhase::turn_corner ||
       phase_ == WallFollowPhase::align_exit)
     max_rotation_ = std::max(max_rotation_, rotated_);
-  if (phase_ != WallFollowPhase::corridor && phase_ != WallFollowPhase::done &&
-      phase_ != WallFollowPhase::gave_up && now_s - follow_since_ > p_.follow_timeout_s) {
+  if (phase_ != WallFollowPhase::corridor && phase_ != WallFollowPhase::done && phase_ != WallFollowPhase::gave_up &&
+      now_s - follow_since_ > p_.follow_timeout_s) {
     say(c, WallFollowPhase::gave_up, "no exit found in time, falling back");
     return {};
   }
   switch (phase_) {
-    case WallFollowPhase::find_wall: return find_wall(c);
-    case WallFollowPhase::align_wall: return align_wall(c);
-    case WallFollowPhase::follow_wall: return follow_wall(c);
-    case WallFollowPhase::turn_corner: return turn_corner(c);
-    case WallFollowPhase::pass_exit: return pass_exit(c);
-    case WallFollowPhase::centre_exit: return centre_exit(c);
-    case WallFollowPhase::align_exit: return align_exit(c);
-    case WallFollowPhase::corridor: return corridor(c);
+    case WallFollowPhase::find_wall:
+      return find_wall(c);
+    case WallFollowPhase::align_wall:
+      return align_wall(c);
+    case WallFollowPhase::follow_wall:
+      return follow_wall(c);
+    case WallFollowPhase::turn_corner:
+      return turn_corner(c);
+    case WallFollowPhase::pass_exit:
+      return pass_exit(c);
+    case WallFollowPhase::centre_exit:
+      return centre_exit(c);
+    case WallFollowPhase::align_exit:
+      return align_exit(c);
+    case WallFollowPhase::corridor:
+      return corridor(c);
     case WallFollowPhase::done:
     case WallFollowPhase::gave_up:
       return {};
@@ -208,10 +226,10 @@ Twist WallFollower::follow_wall(Step& c) noexcept {
   double dist = 0.0, angle = 0.0;
   const bool wall = right_wall(lines_, dist, angle);
   if (wall) last_wall_distance_ = dist;
-  if (c.in_phase > 0.5 && enter_corridor_if_in_one(c.scan, c.odom, wall ? dist : -1.0, angle, c.now_s, c.now_ns, c.seq, c.events))
-    return {};
   if (c.in_phase > 0.5 &&
-      min_range_in(c.scan, -kPi / 2, p_.side_half_cone) > p_.wall_distance + p_.exit_free_extra) {
+      enter_corridor_if_in_one(c.scan, c.odom, wall ? dist : -1.0, angle, c.now_s, c.now_ns, c.seq, c.events))
+    return {};
+  if (c.in_phase > 0.5 && min_range_in(c.scan, -kPi / 2, p_.side_half_cone) > p_.wall_distance + p_.exit_free_extra) {
     hold_heading_ = c.odom.theta;
     say(c, WallFollowPhase::pass_exit, "no wall on the right: an opening");
     return {};
@@ -242,7 +260,8 @@ Twist WallFollower::turn_corner(Step& c) noexcept {
 // Straight past an opening on the right, measuring its width.
 Twist WallFollower::pass_exit(Step& c) noexcept {
   Twist cmd;
-  const double travel = dot(position(c.odom) - position(phase_pose_), Vec2{std::cos(hold_heading_), std::sin(hold_heading_)});
+  const double travel =
+      dot(position(c.odom) - position(phase_pose_), Vec2{std::cos(hold_heading_), std::sin(hold_heading_)});
   const bool wall_again = min_range_in(c.scan, -kPi / 2, p_.side_half_cone) < p_.wall_distance + 0.5;
   const bool blocked = min_range_in(c.scan, 0.0, p_.front_half_cone) < p_.detect_distance;
   if (wall_again || blocked) {
@@ -265,7 +284,8 @@ Twist WallFollower::pass_exit(Step& c) noexcept {
 // Back to the opening's middle.
 Twist WallFollower::centre_exit(Step& c) noexcept {
   Twist cmd;
-  const double back = -dot(position(c.odom) - position(phase_pose_), Vec2{std::cos(hold_heading_), std::sin(hold_heading_)});
+  const double back =
+      -dot(position(c.odom) - position(phase_pose_), Vec2{std::cos(hold_heading_), std::sin(hold_heading_)});
   if (back >= 0.5 * pass_travel_ || c.in_phase > 15.0) {
     say(c, WallFollowPhase::align_exit, "turning right into the exit (narrow cone, bounded)");
     return {};

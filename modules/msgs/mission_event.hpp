@@ -11,7 +11,7 @@ enum class MissionEventKind : uint8_t { state, announcement, success, failure, e
 struct MissionEvent {
   Header header;
   MissionEventKind kind = MissionEventKind::state;
-  int32_t cabinet = -1;   // for announcements: the cabinet the robot says it is at
+  int32_t cabinet = -1;  // for announcements: the cabinet the robot says it is at
   char text[128] = {};
 };
 

@@ -8,7 +8,7 @@ namespace pp::msgs {
 struct ThreadHealth {
   Header header;
   char name[32] = {};
-  bool realtime = false;     // SCHED_FIFO granted; false: degraded to SCHED_OTHER
+  bool realtime = false;  // SCHED_FIFO granted; false: degraded to SCHED_OTHER
   uint64_t cycles = 0;
   uint64_t deadline_misses = 0;
   uint64_t skipped_cycles = 0;

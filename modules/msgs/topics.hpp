@@ -31,12 +31,12 @@ struct Topic {
 namespace pp::topics {
 
 using namespace pp::msgs;
-constexpr Topic<LaserScan> kBaseScan{"base/scan"};            // raw from the base
-constexpr Topic<Odometry> kBaseOdom{"base/odom"};             // raw from the base
-constexpr Topic<BaseCommand> kBaseCommand{"base/cmd"};        // safety -> base, the only writer
-constexpr Topic<GroundTruth> kGroundTruth{"sim/truth"};       // simulator -> referee, pictures
-constexpr Topic<LaserScan> kSensingScan{"sensing/scan"};      // validated scan
-constexpr Topic<Odometry> kSensingOdom{"sensing/odom"};       // validated odometry
+constexpr Topic<LaserScan> kBaseScan{"base/scan"};        // raw from the base
+constexpr Topic<Odometry> kBaseOdom{"base/odom"};         // raw from the base
+constexpr Topic<BaseCommand> kBaseCommand{"base/cmd"};    // safety -> base, the only writer
+constexpr Topic<GroundTruth> kGroundTruth{"sim/truth"};   // simulator -> referee, pictures
+constexpr Topic<LaserScan> kSensingScan{"sensing/scan"};  // validated scan
+constexpr Topic<Odometry> kSensingOdom{"sensing/odom"};   // validated odometry
 constexpr Topic<PoseEstimate> kPose{"localization/pose"};
 constexpr Topic<Obstacles> kObstacles{"world/obstacles"};
 constexpr Topic<NavGoal> kGoal{"mission/goal"};
@@ -45,8 +45,8 @@ constexpr Topic<NavStatus> kNavStatus{"control/status"};
 constexpr Topic<BaseCommand> kCommandRequest{"control/cmd"};  // controller -> safety
 constexpr Topic<BaseCommand> kMissionCommand{"mission/cmd"};  // mission -> control (turns in place)
 constexpr Topic<SafetyStatus> kSafetyStatus{"safety/status"};
-constexpr Topic<MissionEvent> kMissionEvent{"mission/event"}; // queued
-constexpr Topic<ThreadHealth> kHealth{"health/thread"};       // queued
+constexpr Topic<MissionEvent> kMissionEvent{"mission/event"};        // queued
+constexpr Topic<ThreadHealth> kHealth{"health/thread"};              // queued
 constexpr Topic<OpenDoorRequest> kOpenDoorRequest{"sim/open_door"};  // queued, program -> simulator
 constexpr Topic<MissionEvent> kSimRun{"sim/run"};  // queued, `picopilot sim` -> program: run started/ended
 

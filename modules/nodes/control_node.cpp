@@ -8,9 +8,9 @@
 // goal) it requests zero, which also keeps the safety monitor's request watchdog satisfied.
 #include "nodes/control_node.hpp"
 
-#include "sensing/blind_points.hpp"
 #include "control/scan_points.hpp"
 #include "msgs/topics.hpp"
+#include "sensing/blind_points.hpp"
 
 namespace pp::nodes {
 
@@ -18,19 +18,23 @@ namespace {
 
 msgs::NavState nav_state(control::LocalStatus s) {
   switch (s) {
-    case control::LocalStatus::idle: return msgs::NavState::idle;
-    case control::LocalStatus::following: return msgs::NavState::driving;
-    case control::LocalStatus::final_approach: return msgs::NavState::final_approach;
-    case control::LocalStatus::arrived: return msgs::NavState::arrived;
-    case control::LocalStatus::blocked: return msgs::NavState::blocked;
+    case control::LocalStatus::idle:
+      return msgs::NavState::idle;
+    case control::LocalStatus::following:
+      return msgs::NavState::driving;
+    case control::LocalStatus::final_approach:
+      return msgs::NavState::final_approach;
+    case control::LocalStatus::arrived:
+      return msgs::NavState::arrived;
+    case control::LocalStatus::blocked:
+      return msgs::NavState::blocked;
   }
   return msgs::NavState::idle;
 }
 
 }  // namespace
 
-ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
-                         const ControlNodeConfig& config)
+ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map, const ControlNodeConfig& config)
     : rt::Task(std::move(spec)),
       pose_(bus, topics::kPose),
       path_(bus, topics::kPath),
@@ -110,9 +114,8 @@ void ControlNode::step(rt::Nanos now) noexcept {
   }
   if (path == nullptr || path->goal_id != goal_id_ || path_count_ == 0) {
     // No route (yet): hold still and say so; the mission keeps asking.
-    status_.state = path != nullptr && path->goal_id == goal_id_ && path->count == 0
-                        ? msgs::NavState::no_route
-                        : msgs::NavState::idle;
+    status_.state = path != nullptr && path->goal_id == goal_id_ && path->count == 0 ? msgs::NavState::no_route
+                                                                                     : msgs::NavState::idle;
     publish(now, {}, msgs::CommandSource::control);
     return;
   }
@@ -129,9 +132,8 @@ void ControlNode::step(rt::Nanos now) noexcept {
   in.goal = Pose2{goal->x, goal->y, goal->theta};
   in.point_count = control::scan_to_points(scan, points_.data(), 1024);
   // Behind the robot the laser is blind: the map's walls and remembered returns stand in.
-  sensing::append_blind_points(robot, sensing::BlindSector{}, statics_.data(),
-                               static_cast<uint32_t>(statics_.size()), nullptr, 0, points_.data(),
-                               &in.point_count, static_cast<uint32_t>(points_.size()));
+  sensing::append_blind_points(robot, sensing::BlindSector{}, statics_.data(), static_cast<uint32_t>(statics_.size()),
+                               nullptr, 0, points_.data(), &in.point_count, static_cast<uint32_t>(points_.size()));
   memory_->append_blind(robot, sensing::BlindSector{}, points_.data(), &in.point_count,
                         static_cast<uint32_t>(points_.size()));
   in.points = points_.data();
@@ -150,10 +152,9 @@ void ControlNode::step(rt::Nanos now) noexcept {
   ri.point_count = in.point_count;
   const control::RecoveryOutput ro = recovery_->step(ri);
 
-  status_.state = ro.failed ? msgs::NavState::blocked
-                  : ro.level != control::RecoveryLevel::none && ro.override_command
-                      ? msgs::NavState::recovering
-                      : nav_state(out.status);
+  status_.state = ro.failed                                                         ? msgs::NavState::blocked
+                  : ro.level != control::RecoveryLevel::none && ro.override_command ? msgs::NavState::recovering
+                                                                                    : nav_state(out.status);
   status_.distance_to_goal = out.distance_to_goal;
   status_.heading_error = out.heading_error;
   status_.recoveries = ro.recoveries;

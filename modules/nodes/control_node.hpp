@@ -8,10 +8,10 @@
 
 #include "control/local_planner.hpp"
 #include "control/recovery_supervisor.hpp"
-#include "sensing/scan_memory.hpp"
 #include "map/map.hpp"
 #include "rt/bus.hpp"
 #include "rt/task.hpp"
+#include "sensing/scan_memory.hpp"
 
 namespace pp::nodes {
 
@@ -44,7 +44,7 @@ class ControlNode final : public rt::Task {
   std::unique_ptr<sensing::ScanMemory> memory_;  // what the laser saw behind the robot
   uint64_t remembered_seq_ = 0;
   std::vector<Vec2> points_;
-  control::Twist velocity_;       // the last request sent
+  control::Twist velocity_;  // the last request sent
   uint64_t goal_id_ = 0;
   uint64_t path_seq_ = 0;
   uint32_t path_count_ = 0;

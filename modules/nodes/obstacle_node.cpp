@@ -5,8 +5,7 @@
 
 namespace pp::nodes {
 
-ObstacleNode::ObstacleNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
-                           const sensing::ScanParams& scan_params,
+ObstacleNode::ObstacleNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map, const sensing::ScanParams& scan_params,
                            const obstacles::TrackerParams& params)
     : rt::Task(std::move(spec)),
       scan_(bus, topics::kSensingScan),

@@ -14,8 +14,8 @@ namespace pp::nodes {
 
 class ObstacleNode final : public rt::Task {
  public:
-  ObstacleNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
-               const sensing::ScanParams& scan_params, const obstacles::TrackerParams& params);
+  ObstacleNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map, const sensing::ScanParams& scan_params,
+               const obstacles::TrackerParams& params);
   void step(rt::Nanos now) noexcept override;
   // The tracker's belief of door `i` (for planning's door layer).
   const obstacles::ObstacleTracker& tracker() const noexcept { return *tracker_; }

@@ -9,8 +9,7 @@
 
 namespace pp::nodes {
 
-PlanningNode::PlanningNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
-                           const PlanningNodeConfig& config)
+PlanningNode::PlanningNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map, const PlanningNodeConfig& config)
     : rt::Task(std::move(spec)),
       scan_(bus, topics::kSensingScan),
       pose_(bus, topics::kPose),
@@ -19,8 +18,7 @@ PlanningNode::PlanningNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map,
       nav_(bus, topics::kNavStatus),
       path_pub_(bus, topics::kPath),
       config_(config),
-      costmap_(std::make_unique<planning::Costmap>(map::rasterize(map, config.resolution, 0.5, false),
-                                                   config.costmap)),
+      costmap_(std::make_unique<planning::Costmap>(map::rasterize(map, config.resolution, 0.5, false), config.costmap)),
       path_(std::make_unique<msgs::Path>()) {
   for (int d = 0; d < static_cast<int>(map.doors.size()); ++d) {
     costmap_->add_door(map::door_segments(map, d));
@@ -78,8 +76,7 @@ void PlanningNode::step(rt::Nanos now) noexcept {
   const bool blocked = path_->count == 0 || planning::path_blocked(*path_, *costmap_, from);
   if (!new_goal && !blocked && !alternative && t - last_plan_s_ < config_.replan_period_s) return;
 
-  const planning::PlanResult r =
-      planner_->plan(*costmap_, robot, Pose2{goal->x, goal->y, goal->theta}, *path_);
+  const planning::PlanResult r = planner_->plan(*costmap_, robot, Pose2{goal->x, goal->y, goal->theta}, *path_);
   if (r.status != planning::PlanStatus::ok && r.status != planning::PlanStatus::approach) path_->count = 0;
   path_->goal_id = goal->id;
   path_->header.stamp_ns = now;

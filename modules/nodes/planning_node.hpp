@@ -14,7 +14,7 @@
 namespace pp::nodes {
 
 struct PlanningNodeConfig {
-  double resolution = 0.05;    // m per costmap cell
+  double resolution = 0.05;  // m per costmap cell
   double replan_period_s = 3.0;
   planning::CostmapConfig costmap;
   planning::PlannerConfig planner;

@@ -71,15 +71,13 @@ void SafetyNode::note_refusals(rt::Nanos now) noexcept {
   status_.refused_scans = saturated(scan_.refused());
   status_.refused_odometry = saturated(odom_.refused());
   status_.refused_requests = saturated(request_owner_.refused());
-  const uint64_t refusals =
-      foreign_commands_ + scan_.refused() + odom_.refused() + request_owner_.refused();
+  const uint64_t refusals = foreign_commands_ + scan_.refused() + odom_.refused() + request_owner_.refused();
   if (refusals != refusals_reported_) {
     refusals_reported_ = refusals;
     foreign_until_ = now + kForeignHold;
     stats().refused.store(refusals, std::memory_order_relaxed);
   }
-  if (now < foreign_until_)
-    status_.active_faults |= safety::reason_bit(msgs::SafetyReason::foreign_publisher);
+  if (now < foreign_until_) status_.active_faults |= safety::reason_bit(msgs::SafetyReason::foreign_publisher);
 }
 
 }  // namespace pp::nodes

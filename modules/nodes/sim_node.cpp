@@ -12,8 +12,7 @@
 namespace pp::nodes {
 
 struct SimNode::Impl {
-  Impl(rt::Bus& bus, const map::Map& map, const scenario::Scenario& scenario, sim::World w,
-       SimNodeOptions opts)
+  Impl(rt::Bus& bus, const map::Map& map, const scenario::Scenario& scenario, sim::World w, SimNodeOptions opts)
       : options(std::move(opts)),
         world(std::move(w)),
         referee(map, scenario),
@@ -122,12 +121,24 @@ referee::ContactInfo contact_info(const sim::World& world) noexcept {
   referee::ContactInfo info;
   const sim::Nearest n = world.nearest();
   switch (n.kind) {
-    case sim::ObstacleKind::wall: info.object = "wall"; break;
-    case sim::ObstacleKind::door: info.object = "door"; break;
-    case sim::ObstacleKind::box: info.object = "box"; break;
-    case sim::ObstacleKind::actor: info.object = "actor"; break;
-    case sim::ObstacleKind::person: info.object = "person"; break;
-    case sim::ObstacleKind::none: info.object = "unknown"; break;
+    case sim::ObstacleKind::wall:
+      info.object = "wall";
+      break;
+    case sim::ObstacleKind::door:
+      info.object = "door";
+      break;
+    case sim::ObstacleKind::box:
+      info.object = "box";
+      break;
+    case sim::ObstacleKind::actor:
+      info.object = "actor";
+      break;
+    case sim::ObstacleKind::person:
+      info.object = "person";
+      break;
+    case sim::ObstacleKind::none:
+      info.object = "unknown";
+      break;
   }
   const Pose2 p = world.pose();
   const sim::Twist v = world.commanded();
@@ -151,8 +162,8 @@ void observe_world(sim::World& world, int64_t t, referee::Referee& referee, reco
   }
 }
 
-void announce_world(const sim::World& world, int64_t t, int cabinet, const std::string& text,
-                    referee::Referee& referee, record::Recorder* recorder) {
+void announce_world(const sim::World& world, int64_t t, int cabinet, const std::string& text, referee::Referee& referee,
+                    record::Recorder* recorder) {
   const std::size_t before = referee.claims();
   referee.announce(t, cabinet, world.pose(), text);
   if (recorder != nullptr && referee.claims() != before) {
@@ -168,8 +179,8 @@ record::Frame world_frame(const sim::World& world, double t, const std::optional
   f.truth = world.pose();
   f.estimate = estimate;
   if (scan != nullptr) {
-    record::scan_to_world(scan->ranges, scan->count, scan->angle_min, scan->angle_increment,
-                          scan->range_min, scan->range_max, f.truth, f.scan_world);
+    record::scan_to_world(scan->ranges, scan->count, scan->angle_min, scan->angle_increment, scan->range_min,
+                          scan->range_max, f.truth, f.scan_world);
   }
   for (int d = 0; d < world.door_count(); ++d) f.doors_closed.push_back(world.door_closed(d));
   for (const sim::BoxState& b : world.boxes()) {
@@ -190,8 +201,7 @@ namespace {
 class SimTask final : public rt::Task {
  public:
   using Body = void (SimNode::Impl::*)(rt::Nanos) noexcept;
-  SimTask(rt::TaskSpec spec, SimNode::Impl& impl, Body body)
-      : rt::Task(std::move(spec)), impl_(impl), body_(body) {}
+  SimTask(rt::TaskSpec spec, SimNode::Impl& impl, Body body) : rt::Task(std::move(spec)), impl_(impl), body_(body) {}
   void step(rt::Nanos now) noexcept override { (impl_.*body_)(now); }
 
  private:
@@ -201,8 +211,8 @@ class SimTask final : public rt::Task {
 
 }  // namespace
 
-SimNode::SimNode(rt::Bus& bus, const map::Map& map, const scenario::Scenario& scenario,
-                 sim::World world, SimNodeOptions options)
+SimNode::SimNode(rt::Bus& bus, const map::Map& map, const scenario::Scenario& scenario, sim::World world,
+                 SimNodeOptions options)
     : impl_(std::make_unique<Impl>(bus, map, scenario, std::move(world), std::move(options))) {
   base_ = std::make_unique<SimTask>(impl_->options.base, *impl_, &Impl::step_base);
   sensors_ = std::make_unique<SimTask>(impl_->options.sensors, *impl_, &Impl::step_sensors);

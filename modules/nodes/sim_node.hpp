@@ -1,6 +1,6 @@
 // The simulator as the robot's base on the bus: publishes base/scan, base/odom and sim/truth, obeys
-// the safety monitor alone (its command handed over in-process, never read from the bus), and lets the referee judge the run from ground truth
-// (announcements from mission/event, the belief from localization/pose, for statistics only).
+// the safety monitor alone (its command handed over in-process, never read from the bus), and lets the referee judge
+// the run from ground truth (announcements from mission/event, the belief from localization/pose, for statistics only).
 #pragma once
 
 #include <memory>
@@ -37,8 +37,8 @@ referee::ContactInfo contact_info(const sim::World& world) noexcept;
 void observe_world(sim::World& world, int64_t t, referee::Referee& referee, record::Recorder* recorder);
 // The referee hears `text` (naming `cabinet`, -1 for none) at world time t, with the true pose;
 // an arrival claim (not talk) is marked on the picture when recording.
-void announce_world(const sim::World& world, int64_t t, int cabinet, const std::string& text,
-                    referee::Referee& referee, record::Recorder* recorder);
+void announce_world(const sim::World& world, int64_t t, int cabinet, const std::string& text, referee::Referee& referee,
+                    record::Recorder* recorder);
 
 // One picture frame of the world at t (s): the truth, the estimate if any, `scan` drawn from the
 // true pose, and the doors, boxes, actors and people as they are now.

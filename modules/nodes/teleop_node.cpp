@@ -7,8 +7,7 @@
 
 namespace pp::nodes {
 
-TeleopCommand with_controller_faults(TeleopCommand command,
-                                     const std::vector<scenario::Fault>& faults) {
+TeleopCommand with_controller_faults(TeleopCommand command, const std::vector<scenario::Fault>& faults) {
   for (const scenario::Fault& f : faults) {
     if (f.kind == scenario::FaultKind::controller_stall) {
       command.stall_from_s = f.from_s;

@@ -45,8 +45,7 @@ struct TeleopCommand {
 // The command with the scenario's controller faults, which the simulator cannot inject, as its
 // fault windows: controller_stall [from_s, to_s) stops publishing; absurd_command [from_s, to_s)
 // requests vx = magnitude, or NaN when the magnitude is 0. The last fault of a kind wins.
-TeleopCommand with_controller_faults(TeleopCommand command,
-                                     const std::vector<scenario::Fault>& faults);
+TeleopCommand with_controller_faults(TeleopCommand command, const std::vector<scenario::Fault>& faults);
 
 class TeleopNode final : public rt::Task {
  public:

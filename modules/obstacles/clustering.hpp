@@ -13,7 +13,7 @@ struct Cluster {
   uint32_t first = 0;  // index range into the point buffer given to the clusterer
   uint32_t count = 0;
   double min_x = 0.0, max_x = 0.0, min_y = 0.0, max_y = 0.0;  // axis-aligned extent (map frame)
-  double nearest = 0.0;  // distance of the nearest point from the sensor (m)
+  double nearest = 0.0;                                       // distance of the nearest point from the sensor (m)
 
   Vec2 box_centre() const noexcept { return {0.5 * (min_x + max_x), 0.5 * (min_y + max_y)}; }
   double extent_x() const noexcept { return max_x - min_x; }

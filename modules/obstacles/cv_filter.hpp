@@ -5,8 +5,8 @@
 namespace pp::obstacles {
 
 struct CvFilter {
-  double p = 0.0;  // position (m)
-  double v = 0.0;  // velocity (m/s)
+  double p = 0.0;                          // position (m)
+  double v = 0.0;                          // velocity (m/s)
   double ppp = 0.0, ppv = 0.0, pvv = 0.0;  // covariance [[ppp, ppv], [ppv, pvv]]
 
   void init(double position, double position_var, double velocity_var) noexcept {

@@ -28,9 +28,11 @@ DistanceGrid::DistanceGrid(const std::vector<Segment>& segments, Vec2 lo, Vec2 h
   const double reach = cap + resolution;
   for (const Segment& s : segments) {
     const int c0 = std::max(0, static_cast<int>(std::floor((std::min(s.a.x, s.b.x) - reach - origin_.x) / resolution)));
-    const int c1 = std::min(cols_ - 1, static_cast<int>(std::ceil((std::max(s.a.x, s.b.x) + reach - origin_.x) / resolution)));
+    const int c1 =
+        std::min(cols_ - 1, static_cast<int>(std::ceil((std::max(s.a.x, s.b.x) + reach - origin_.x) / resolution)));
     const int r0 = std::max(0, static_cast<int>(std::floor((std::min(s.a.y, s.b.y) - reach - origin_.y) / resolution)));
-    const int r1 = std::min(rows_ - 1, static_cast<int>(std::ceil((std::max(s.a.y, s.b.y) + reach - origin_.y) / resolution)));
+    const int r1 =
+        std::min(rows_ - 1, static_cast<int>(std::ceil((std::max(s.a.y, s.b.y) + reach - origin_.y) / resolution)));
     for (int r = r0; r <= r1; ++r) {
       for (int c = c0; c <= c1; ++c) {
         const Vec2 centre{origin_.x + (c + 0.5) * resolution, origin_.y + (r + 0.5) * resolution};
@@ -55,10 +57,22 @@ double DistanceGrid::distance(Vec2 p, bool* inside) const noexcept {
   const double fx = (p.x - origin_.x) / resolution_ - 0.5, fy = (p.y - origin_.y) / resolution_ - 0.5;
   int c = static_cast<int>(std::floor(fx)), r = static_cast<int>(std::floor(fy));
   double tx = fx - c, ty = fy - r;
-  if (c < 0) { c = 0; tx = 0.0; }
-  if (r < 0) { r = 0; ty = 0.0; }
-  if (c >= cols_ - 1) { c = cols_ - 2 < 0 ? 0 : cols_ - 2; tx = cols_ > 1 ? 1.0 : 0.0; }
-  if (r >= rows_ - 1) { r = rows_ - 2 < 0 ? 0 : rows_ - 2; ty = rows_ > 1 ? 1.0 : 0.0; }
+  if (c < 0) {
+    c = 0;
+    tx = 0.0;
+  }
+  if (r < 0) {
+    r = 0;
+    ty = 0.0;
+  }
+  if (c >= cols_ - 1) {
+    c = cols_ - 2 < 0 ? 0 : cols_ - 2;
+    tx = cols_ > 1 ? 1.0 : 0.0;
+  }
+  if (r >= rows_ - 1) {
+    r = rows_ - 2 < 0 ? 0 : rows_ - 2;
+    ty = rows_ > 1 ? 1.0 : 0.0;
+  }
   const int c1 = cols_ > 1 ? c + 1 : c, r1 = rows_ > 1 ? r + 1 : r;
   const double d00 = at(r, c), d01 = at(r, c1), d10 = at(r1, c), d11 = at(r1, c1);
   return (1.0 - ty) * ((1.0 - tx) * d00 + tx * d01) + ty * ((1.0 - tx) * d10 + tx * d11);

@@ -32,7 +32,7 @@ class DistanceGrid {
  private:
   float at(int row, int col) const noexcept { return cells_[static_cast<std::size_t>(row) * cols_ + col]; }
 
-  Vec2 origin_;            // lower-left corner of cell (0, 0)
+  Vec2 origin_;  // lower-left corner of cell (0, 0)
   double resolution_ = 0.025;
   double cap_ = 0.0;
   int rows_ = 0;

@@ -24,8 +24,8 @@ struct DoorParams {
 struct DoorGeometry {
   std::vector<Segment> outline;
   Vec2 centre;
-  double radius = 0.0;       // of a circle around the outline (for cheap rejection)
-  Segment doorway;           // the outline's long axis through its centre, shortened by end_margin
+  double radius = 0.0;  // of a circle around the outline (for cheap rejection)
+  Segment doorway;      // the outline's long axis through its centre, shortened by end_margin
   double half_thickness = 0.0;
 };
 

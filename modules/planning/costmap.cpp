@@ -135,9 +135,7 @@ void Costmap::set_door_closed(int door, bool closed) noexcept {
   if (door >= 0 && door < door_count()) doors_[door].closed = closed;
 }
 
-bool Costmap::door_closed(int door) const noexcept {
-  return door >= 0 && door < door_count() && doors_[door].closed;
-}
+bool Costmap::door_closed(int door) const noexcept { return door >= 0 && door < door_count() && doors_[door].closed; }
 
 int Costmap::door_at(int row, int col) const noexcept {
   if (!in_grid(spec_, row, col)) return -1;
@@ -193,7 +191,8 @@ void Costmap::count_passes(Vec2 from, Vec2 to, int hit_door) noexcept {
 void Costmap::mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, double now_s,
                         const msgs::Obstacles* moving) noexcept {
   refresh_static();
-  const uint32_t n_moving = moving && !config_.mark_dynamic ? std::min<uint32_t>(moving->count, msgs::Obstacles::kMaxObstacles) : 0u;
+  const uint32_t n_moving =
+      moving && !config_.mark_dynamic ? std::min<uint32_t>(moving->count, msgs::Obstacles::kMaxObstacles) : 0u;
   const auto on_moving = [&](Vec2 p) noexcept {
     for (uint32_t k = 0; k < n_moving; ++k) {
       const msgs::Obstacle& o = moving->items[k];
@@ -230,8 +229,8 @@ void Costmap::mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, do
     const double clear_to = std::min<double>(range - margin, config_.clear_range);
     if (clear_to > 0.0) clear_ray(origin, origin + clear_to * dir, end_index);
     // Returns the map explains (walls, door jambs) are neither obstacles nor evidence of a closed door.
-    const bool explained = end_index < 0 || static_dist_[end_index] <= config_.static_explained_radius ||
-                           (n_moving > 0 && on_moving(end));
+    const bool explained =
+        end_index < 0 || static_dist_[end_index] <= config_.static_explained_radius || (n_moving > 0 && on_moving(end));
     const int hit_door = (!explained && range <= config_.mark_range) ? door_id_[end_index] : -1;
     if (doors) {
       if (hit_door >= 0) ++doors_[hit_door].hits;
@@ -248,8 +247,10 @@ void Costmap::mark_scan(const Pose2& laser_pose, const msgs::LaserScan& scan, do
   }
   if (!doors) return;
   for (Door& d : doors_) {
-    if (d.hits >= config_.door_min_beams && d.hits >= 2 * d.passes) d.closed = true;
-    else if (d.passes >= config_.door_min_beams && d.passes >= 2 * d.hits) d.closed = false;
+    if (d.hits >= config_.door_min_beams && d.hits >= 2 * d.passes)
+      d.closed = true;
+    else if (d.passes >= config_.door_min_beams && d.passes >= 2 * d.hits)
+      d.closed = false;
   }
 }
 
@@ -270,8 +271,7 @@ void Costmap::mark_obstacles(const msgs::Obstacles& obstacles, double now_s) noe
     const msgs::Obstacle& o = obstacles.items[i];
     if (o.dynamic && !config_.mark_dynamic) continue;
     if (!std::isfinite(o.x) || !std::isfinite(o.y)) continue;
-    mark_box(o.x, o.y, 0.5 * std::max(o.length, 0.0), 0.5 * std::max(o.width, 0.0),
-             now_s + config_.tracked_decay_s);
+    mark_box(o.x, o.y, 0.5 * std::max(o.length, 0.0), 0.5 * std::max(o.width, 0.0), now_s + config_.tracked_decay_s);
   }
 }
 

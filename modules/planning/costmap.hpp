@@ -39,8 +39,8 @@ struct CostmapConfig {
   // A laser mark neither re-observed nor seen through for this long fades. Cells in view are
   // cleared by ray tracing at once; this only forgets what is out of view (boxes behind the robot).
   double obstacle_decay_s = 30.0;
-  double tracked_decay_s = 2.0;    // marks from msgs::Obstacles (re-sent every cycle)
-  bool mark_dynamic = false;       // put dynamic tracked obstacles in the layer (the local planner avoids them anyway)
+  double tracked_decay_s = 2.0;  // marks from msgs::Obstacles (re-sent every cycle)
+  bool mark_dynamic = false;     // put dynamic tracked obstacles in the layer (the local planner avoids them anyway)
   // Without mark_dynamic, laser endpoints this far beyond a dynamic object's half-diagonal are that
   // object too: neither marked nor evidence of a closed door (a person walking through a doorway
   // would otherwise close it and leave a 30 s trail across the hallway that blocks every route).
@@ -114,9 +114,9 @@ class Costmap {
   struct Door {
     bool closed = false;
     int cells = 0;
-    int hits = 0;     // beams ending in the door during the current scan (not on its jambs)
-    int passes = 0;   // beams crossing its long axis
-    Segment axis;     // the doorway's long axis
+    int hits = 0;    // beams ending in the door during the current scan (not on its jambs)
+    int passes = 0;  // beams crossing its long axis
+    Segment axis;    // the doorway's long axis
   };
   void init();
   void refresh_static() noexcept;
@@ -128,13 +128,13 @@ class Costmap {
   GridSpec spec_;
   CostmapConfig config_;
   std::vector<uint8_t> static_;
-  std::vector<int16_t> door_id_;       // -1: no door
+  std::vector<int16_t> door_id_;  // -1: no door
   std::vector<Door> doors_;
-  std::vector<double> expiry_;         // obstacle layer: occupied while expiry > now
-  std::vector<float> static_dist_;     // m, to the nearest static cell (explains laser endpoints)
-  std::vector<uint8_t> occupied_;      // combined, as of the last update
-  std::vector<float> dist_sq_;         // EDT output (cells^2)
-  std::vector<float> clearance_;       // m
+  std::vector<double> expiry_;      // obstacle layer: occupied while expiry > now
+  std::vector<float> static_dist_;  // m, to the nearest static cell (explains laser endpoints)
+  std::vector<uint8_t> occupied_;   // combined, as of the last update
+  std::vector<float> dist_sq_;      // EDT output (cells^2)
+  std::vector<float> clearance_;    // m
   std::vector<uint8_t> cost_;
   int marks_[msgs::LaserScan::kMaxBeams];  // endpoint cells of the scan being marked
   DistanceTransform edt_;

@@ -9,8 +9,7 @@ namespace {
 constexpr float kFar = 1e20f;
 }
 
-DistanceTransform::DistanceTransform(int rows, int cols)
-    : rows_(rows), cols_(cols) {
+DistanceTransform::DistanceTransform(int rows, int cols) : rows_(rows), cols_(cols) {
   const int n = std::max(rows, cols) + 1;
   column_.assign(static_cast<size_t>(rows) * cols, kFar);
   f_.assign(n, kFar);
@@ -36,8 +35,7 @@ void DistanceTransform::transform_1d(const float* f, int n, float* d) noexcept {
     float s;
     for (;;) {
       const int p = v_[k];
-      s = ((f[q] + static_cast<float>(q) * q) - (f[p] + static_cast<float>(p) * p)) /
-          (2.0f * (q - p));
+      s = ((f[q] + static_cast<float>(q) * q) - (f[p] + static_cast<float>(p) * p)) / (2.0f * (q - p));
       if (s <= z_[k] && k > 0) {
         --k;
         continue;

@@ -20,11 +20,11 @@ class DistanceTransform {
 
   int rows_;
   int cols_;
-  std::vector<float> column_;   // squared distances along columns (first pass)
-  std::vector<float> f_;        // one line of input
-  std::vector<float> d_;        // one line of output
-  std::vector<int> v_;          // parabola vertices
-  std::vector<float> z_;        // parabola boundaries
+  std::vector<float> column_;  // squared distances along columns (first pass)
+  std::vector<float> f_;       // one line of input
+  std::vector<float> d_;       // one line of output
+  std::vector<int> v_;         // parabola vertices
+  std::vector<float> z_;       // parabola boundaries
 };
 
 }  // namespace pp::planning

@@ -14,11 +14,16 @@ constexpr double kSqrt2 = 1.4142135623730951;
 
 const char* to_string(PlanStatus status) noexcept {
   switch (status) {
-    case PlanStatus::ok: return "ok";
-    case PlanStatus::approach: return "approach";
-    case PlanStatus::no_route: return "no_route";
-    case PlanStatus::goal_blocked: return "goal_blocked";
-    case PlanStatus::invalid: return "invalid";
+    case PlanStatus::ok:
+      return "ok";
+    case PlanStatus::approach:
+      return "approach";
+    case PlanStatus::no_route:
+      return "no_route";
+    case PlanStatus::goal_blocked:
+      return "goal_blocked";
+    case PlanStatus::invalid:
+      return "invalid";
   }
   return "?";
 }
@@ -26,10 +31,13 @@ const char* to_string(PlanStatus status) noexcept {
 msgs::PathStatus to_path_status(PlanStatus status) noexcept {
   switch (status) {
     case PlanStatus::ok:
-    case PlanStatus::approach: return msgs::PathStatus::valid;
-    case PlanStatus::no_route: return msgs::PathStatus::no_route;
+    case PlanStatus::approach:
+      return msgs::PathStatus::valid;
+    case PlanStatus::no_route:
+      return msgs::PathStatus::no_route;
     case PlanStatus::goal_blocked:
-    case PlanStatus::invalid: return msgs::PathStatus::goal_unreachable;
+    case PlanStatus::invalid:
+      return msgs::PathStatus::goal_unreachable;
   }
   return msgs::PathStatus::none;
 }
@@ -248,9 +256,8 @@ PlanResult GlobalPlanner::plan(const Costmap& cm, const Pose2& start, const Pose
   uint32_t expansions = 0;
   // The search exhausted everything reachable: every closed cell has its optimal cost, so the
   // nearest reachable acceptable cell of the goal region can be read off directly.
-  const int end = search(cm, start_index, target, expansions)
-                      ? target
-                      : search_target(cm, gc, position(goal), goal_index, true);
+  const int end =
+      search(cm, start_index, target, expansions) ? target : search_target(cm, gc, position(goal), goal_index, true);
   result.expansions = expansions;
   if (end < 0) {
     result.status = PlanStatus::no_route;

@@ -24,11 +24,11 @@ struct PlannerConfig {
 };
 
 enum class PlanStatus : uint8_t {
-  ok,           // path ends at the goal
-  approach,     // path ends at the approach point (goal too close to something, or unreachable cell)
-  no_route,     // nothing reachable near the goal: keep trying (doors may open, people move)
-  goal_blocked, // no free cell within the goal region at all
-  invalid,      // start or goal outside the grid or not finite
+  ok,            // path ends at the goal
+  approach,      // path ends at the approach point (goal too close to something, or unreachable cell)
+  no_route,      // nothing reachable near the goal: keep trying (doors may open, people move)
+  goal_blocked,  // no free cell within the goal region at all
+  invalid,       // start or goal outside the grid or not finite
 };
 
 const char* to_string(PlanStatus status) noexcept;
@@ -36,11 +36,11 @@ msgs::PathStatus to_path_status(PlanStatus status) noexcept;
 
 struct PlanResult {
   PlanStatus status = PlanStatus::invalid;
-  Pose2 end;                 // last pose of the path: the goal, or the approach point (goal heading)
-  double grid_cost = 0.0;    // cost of the raw A* path (m, weighted by Traversal::cost_of)
-  double length = 0.0;       // m, of the smoothed path
-  uint32_t grid_cells = 0;   // cells in the raw A* path
-  uint32_t expansions = 0;   // cells expanded by A*
+  Pose2 end;                // last pose of the path: the goal, or the approach point (goal heading)
+  double grid_cost = 0.0;   // cost of the raw A* path (m, weighted by Traversal::cost_of)
+  double length = 0.0;      // m, of the smoothed path
+  uint32_t grid_cells = 0;  // cells in the raw A* path
+  uint32_t expansions = 0;  // cells expanded by A*
 };
 
 class GlobalPlanner {
@@ -90,7 +90,7 @@ class GlobalPlanner {
   std::vector<int> heap_pos_;
   int heap_size_ = 0;
   uint32_t generation_ = 0;
-  std::vector<Offset> region_;    // goal-region offsets, nearest first
+  std::vector<Offset> region_;  // goal-region offsets, nearest first
   std::vector<int> path_cells_;
   uint32_t path_size_ = 0;
   std::vector<Vec2> raw_points_;

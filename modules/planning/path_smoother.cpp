@@ -100,8 +100,10 @@ uint32_t PathSmoother::smooth(const Costmap& cm, const Traversal& rule, const Ve
       const int here = cm.cost(c.row, c.col);
       Vec2 q = p + config_.smooth_weight * (out[i - 1] + out[i + 1] - 2.0 * p);
       if (here > 0 && here < kLethal) {
-        const double gx = (static_cast<double>(cm.cost(c.row, c.col + 1)) - cm.cost(c.row, c.col - 1)) / (2.0 * kMaxInflated);
-        const double gy = (static_cast<double>(cm.cost(c.row + 1, c.col)) - cm.cost(c.row - 1, c.col)) / (2.0 * kMaxInflated);
+        const double gx =
+            (static_cast<double>(cm.cost(c.row, c.col + 1)) - cm.cost(c.row, c.col - 1)) / (2.0 * kMaxInflated);
+        const double gy =
+            (static_cast<double>(cm.cost(c.row + 1, c.col)) - cm.cost(c.row - 1, c.col)) / (2.0 * kMaxInflated);
         q = q - (config_.cost_weight * g.resolution) * Vec2{std::clamp(gx, -1.0, 1.0), std::clamp(gy, -1.0, 1.0)};
       }
       const Cell qc = world_to_cell(g, q);

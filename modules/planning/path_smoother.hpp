@@ -14,11 +14,11 @@
 namespace pp::planning {
 
 struct SmootherConfig {
-  double spacing = 0.10;        // m between output points (grown when the path would exceed the cap)
+  double spacing = 0.10;  // m between output points (grown when the path would exceed the cap)
   int iterations = 12;
-  double smooth_weight = 0.3;   // Laplacian step
-  double cost_weight = 0.5;     // step down the cost gradient, in cells per unit normalised gradient
-  int cost_slack = 8;           // a moved point may be at most this much costlier than before
+  double smooth_weight = 0.3;  // Laplacian step
+  double cost_weight = 0.5;    // step down the cost gradient, in cells per unit normalised gradient
+  int cost_slack = 8;          // a moved point may be at most this much costlier than before
 };
 
 class PathSmoother {
@@ -27,8 +27,8 @@ class PathSmoother {
 
   // points[0..n) with cumulative traversal cost costs[i] from points[0]; writes at most max_output
   // points (first and last kept exactly) and returns how many.
-  uint32_t smooth(const Costmap& cm, const Traversal& rule, const Vec2* points, const double* costs,
-                  uint32_t n, Vec2* out) noexcept;
+  uint32_t smooth(const Costmap& cm, const Traversal& rule, const Vec2* points, const double* costs, uint32_t n,
+                  Vec2* out) noexcept;
 
   // True when the straight line a-b crosses only passable cells; adds its traversal cost to *cost.
   static bool line_ok(const Costmap& cm, const Traversal& rule, Vec2 a, Vec2 b, double* cost) noexcept;

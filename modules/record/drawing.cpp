@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-
 #include <opencv2/imgproc.hpp>
 
 namespace pp::record::detail {
@@ -13,7 +12,9 @@ namespace {
 constexpr int kShift = 4;
 constexpr double kScale = 1 << kShift;
 
-cv::Point fixed(cv::Point2d p) { return {static_cast<int>(std::lround(p.x * kScale)), static_cast<int>(std::lround(p.y * kScale))}; }
+cv::Point fixed(cv::Point2d p) {
+  return {static_cast<int>(std::lround(p.x * kScale)), static_cast<int>(std::lround(p.y * kScale))};
+}
 
 std::vector<cv::Point> fixed_polygon(const std::vector<Vec2>& pts, const View& v) {
   std::vector<cv::Point> out;
@@ -152,7 +153,8 @@ void draw_objects(cv::Mat& img, const Frame& f, const View& v) {
 }
 
 void draw_scan(cv::Mat& img, const std::vector<Vec2>& points, const View& v) {
-  for (const Vec2& p : points) cv::circle(img, fixed(v.px(p)), static_cast<int>(1.5 * kScale), colour::kScan, cv::FILLED, cv::LINE_AA, kShift);
+  for (const Vec2& p : points)
+    cv::circle(img, fixed(v.px(p)), static_cast<int>(1.5 * kScale), colour::kScan, cv::FILLED, cv::LINE_AA, kShift);
 }
 
 void draw_robot(cv::Mat& img, const Pose2& pose, const cv::Scalar& c, bool dashed_outline, const View& v) {
@@ -242,8 +244,8 @@ void draw_legend(cv::Mat& img, int left) {
   cv::circle(img, cv::Point(x + 12, y), 6, colour::kPerson, cv::FILLED, cv::LINE_AA), entry("person");
   sample_line(colour::kTruth, 2, false), entry("true path, robot");
   sample_line(colour::kEstimate, 1, false), entry("estimated path");
-  cv::circle(img, cv::Point(x + 6, y), 2, colour::kScan, cv::FILLED), cv::circle(img, cv::Point(x + 18, y), 2, colour::kScan, cv::FILLED),
-      entry("last scan");
+  cv::circle(img, cv::Point(x + 6, y), 2, colour::kScan, cv::FILLED),
+      cv::circle(img, cv::Point(x + 18, y), 2, colour::kScan, cv::FILLED), entry("last scan");
   cv::circle(img, cv::Point(x + 12, y), 6, colour::kVisitOk, 2, cv::LINE_AA), entry("visit ok");
   line(img, cv::Point2d(x + 6, y - 6), cv::Point2d(x + 18, y + 6), colour::kVisitBad, 2),
       line(img, cv::Point2d(x + 6, y + 6), cv::Point2d(x + 18, y - 6), colour::kVisitBad, 2), entry("visit failed");

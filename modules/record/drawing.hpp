@@ -2,10 +2,9 @@
 // kept apart from the Recorder's bookkeeping of trajectories, video and window.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "record/recorder.hpp"
 

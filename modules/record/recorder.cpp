@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -113,7 +112,7 @@ Recorder::Recorder(const map::Map& map, Options options) : impl_(std::make_uniqu
 
   if (!m.options.video_path.empty()) {
     const int fourcc = ends_with(m.options.video_path, ".mp4") ? cv::VideoWriter::fourcc('m', 'p', '4', 'v')
-                                                                : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+                                                               : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
     try {
       m.video.open(m.options.video_path, fourcc, m.options.video_fps, cv::Size(m.width, m.height), true);
     } catch (const cv::Exception& e) {

@@ -16,7 +16,7 @@
 
 namespace pp::record {
 
-struct BoxShape {   // a rectangle centred on pose: length along the pose's x, width along its y
+struct BoxShape {  // a rectangle centred on pose: length along the pose's x, width along its y
   Pose2 pose;
   double length = 0.4;
   double width = 0.4;
@@ -29,13 +29,13 @@ struct DiscShape {  // a walking person
 
 // The world at one step. Everything in the map frame.
 struct Frame {
-  double t = 0.0;                     // simulated time, s
-  Pose2 truth;                        // the robot's true pose
-  std::optional<Pose2> estimate;      // the controller's belief, when it has one
-  std::vector<Vec2> scan_world;       // laser hit points (see scan_to_world)
-  std::vector<bool> doors_closed;     // per map door; missing entries count as open
-  std::vector<BoxShape> boxes;        // unknown static obstacles
-  std::vector<BoxShape> actors;       // moving rectangles (the original simulator's objects)
+  double t = 0.0;                  // simulated time, s
+  Pose2 truth;                     // the robot's true pose
+  std::optional<Pose2> estimate;   // the controller's belief, when it has one
+  std::vector<Vec2> scan_world;    // laser hit points (see scan_to_world)
+  std::vector<bool> doors_closed;  // per map door; missing entries count as open
+  std::vector<BoxShape> boxes;     // unknown static obstacles
+  std::vector<BoxShape> actors;    // moving rectangles (the original simulator's objects)
   std::vector<DiscShape> people;
 };
 
@@ -70,7 +70,7 @@ struct Options {
   std::string video_path;              // empty: no video; written as MJPG (use .avi)
   int video_every_n = 3;               // one video frame per this many add_frame calls
   double video_fps = 10.0;
-  bool view = false;                   // live window, only when $DISPLAY or $WAYLAND_DISPLAY is set
+  bool view = false;  // live window, only when $DISPLAY or $WAYLAND_DISPLAY is set
 };
 
 // Picture layout: a title bar on top, the map below it, the legend in a column on the right.
@@ -118,7 +118,7 @@ class Recorder {
 // Appends the hit points of a scan (robot-frame beams, laser at the base centre) in the map frame,
 // given the pose the scan was taken from. Readings outside [range_min, range_max] or not finite
 // are "no return" and skipped.
-void scan_to_world(const float* ranges, std::size_t count, double angle_min, double angle_increment,
-                   double range_min, double range_max, const Pose2& pose, std::vector<Vec2>& out);
+void scan_to_world(const float* ranges, std::size_t count, double angle_min, double angle_increment, double range_min,
+                   double range_max, const Pose2& pose, std::vector<Vec2>& out);
 
 }  // namespace pp::record

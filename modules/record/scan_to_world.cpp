@@ -6,8 +6,8 @@
 
 namespace pp::record {
 
-void scan_to_world(const float* ranges, std::size_t count, double angle_min, double angle_increment,
-                   double range_min, double range_max, const Pose2& pose, std::vector<Vec2>& out) {
+void scan_to_world(const float* ranges, std::size_t count, double angle_min, double angle_increment, double range_min,
+                   double range_max, const Pose2& pose, std::vector<Vec2>& out) {
   for (std::size_t i = 0; i < count; ++i) {
     const double r = ranges[i];
     if (!std::isfinite(r) || r < range_min || r > range_max) continue;

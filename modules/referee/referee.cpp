@@ -16,9 +16,12 @@ double seconds(int64_t t_ns) noexcept { return static_cast<double>(t_ns) * 1e-9;
 
 const char* mission_label(scenario::Mission m) noexcept {
   switch (m) {
-    case scenario::Mission::hospital: return "hospital";
-    case scenario::Mission::escape: return "escape";
-    case scenario::Mission::drive: return "drive";
+    case scenario::Mission::hospital:
+      return "hospital";
+    case scenario::Mission::escape:
+      return "escape";
+    case scenario::Mission::drive:
+      return "drive";
   }
   return "unknown";
 }
@@ -68,8 +71,10 @@ Referee::Referee(const map::Map& map, const scenario::Scenario& scenario)
 bool Referee::escaped(const Pose2& truth) const noexcept {
   const Vec2 d = finish_.b - finish_.a;
   using namespace robot;
-  const Vec2 corners[4] = {{kFootprintXMin, kFootprintYMin}, {kFootprintXMax, kFootprintYMin},
-                           {kFootprintXMax, kFootprintYMax}, {kFootprintXMin, kFootprintYMax}};
+  const Vec2 corners[4] = {{kFootprintXMin, kFootprintYMin},
+                           {kFootprintXMax, kFootprintYMin},
+                           {kFootprintXMax, kFootprintYMax},
+                           {kFootprintXMin, kFootprintYMax}};
   for (const Vec2& c : corners)
     if (cross(d, transform(truth, c) - finish_.a) * start_side_ >= 0.0) return false;
   return true;
@@ -124,8 +129,7 @@ void Referee::observe(int64_t t_ns, const Pose2& truth, double vx, double vy, do
     idle_ = idle;
   }
 
-  if (mission_ == scenario::Mission::escape && has_finish_ && !mission_done() && escaped(truth))
-    mission_done_t_ = t;
+  if (mission_ == scenario::Mission::escape && has_finish_ && !mission_done() && escaped(truth)) mission_done_t_ = t;
 }
 
 void Referee::announce(int64_t t_ns, int cabinet, const Pose2& truth, const std::string& text) {
@@ -223,8 +227,10 @@ Report Referee::report() const {
   if (mission_ != scenario::Mission::drive && longest_idle_ > kMaxIdleS)
     f.push_back("no sensible movement for " + fmt(longest_idle_) + " s (> " + fmt(kMaxIdleS, 0) + " s)");
   if (mission_ == scenario::Mission::escape) {
-    if (!has_finish_) f.push_back("escape scenario without finish_line");
-    else if (!mission_done()) f.push_back("the footprint never got entirely past the finish line");
+    if (!has_finish_)
+      f.push_back("escape scenario without finish_line");
+    else if (!mission_done())
+      f.push_back("the footprint never got entirely past the finish line");
     else if (mission_done_t_ > time_limit_s_)
       f.push_back("escaped at " + fmt(mission_done_t_) + " s, after the time limit " + fmt(time_limit_s_, 1) + " s");
   }
@@ -232,9 +238,10 @@ Report Referee::report() const {
     for (size_t i = 0; i < visits_.size(); ++i) {
       const Visit& v = visits_[i];
       if (v.accepted) continue;
-      std::string why = "claim " + std::to_string(i) + " (cabinet " + std::to_string(v.cabinet) + " at " +
-                        fmt(v.t) + " s):";
-      if (v.cabinet < 0 || v.cabinet >= static_cast<int>(cabinets_.size())) why += " no such cabinet";
+      std::string why =
+          "claim " + std::to_string(i) + " (cabinet " + std::to_string(v.cabinet) + " at " + fmt(v.t) + " s):";
+      if (v.cabinet < 0 || v.cabinet >= static_cast<int>(cabinets_.size()))
+        why += " no such cabinet";
       else {
         if (!v.in_square) why += " not in the square";
         if (!v.facing) why += " not facing it (" + fmt(v.heading_err_rad * 180.0 / kPi, 1) + " deg)";
@@ -242,8 +249,10 @@ Report Referee::report() const {
       // Which cabinet was due when this announcement was made: count the accepted ones before it.
       size_t due = 0;
       for (size_t k = 0; k < i; ++k) due += visits_[k].accepted ? 1 : 0;
-      if (due >= requested_.size()) why += " after every requested cabinet was visited";
-      else if (requested_[due] != v.cabinet) why += " out of order (cabinet " + std::to_string(requested_[due]) + " was due)";
+      if (due >= requested_.size())
+        why += " after every requested cabinet was visited";
+      else if (requested_[due] != v.cabinet)
+        why += " out of order (cabinet " + std::to_string(requested_[due]) + " was due)";
       f.push_back(why);
     }
     if (next_cabinet_ < requested_.size())

@@ -33,10 +33,10 @@
 
 namespace pp::referee {
 
-constexpr double kIdleSpeed = 0.02;        // m/s
-constexpr double kIdleTurnRate = 0.05;     // rad/s
-constexpr double kMaxIdleS = 30.0;         // course rule
-constexpr double kLostError = 0.10;        // m: an estimate further off than this is lost
+constexpr double kIdleSpeed = 0.02;     // m/s
+constexpr double kIdleTurnRate = 0.05;  // rad/s
+constexpr double kMaxIdleS = 30.0;      // course rule
+constexpr double kLostError = 0.10;     // m: an estimate further off than this is lost
 constexpr double kFacingToleranceRad = 10.0 * kPi / 180.0;
 
 constexpr std::size_t kMaxContacts = 256;  // contacts listed in the report (all are counted)
@@ -58,8 +58,8 @@ class Referee {
   // One sample of the truth: pose (map frame), twist (robot frame), the footprint's minimum
   // clearance and whether it touched anything since the previous sample. No allocation.
   // `contact` describes a contact onset (collision true after a sample without).
-  void observe(int64_t t_ns, const Pose2& truth, double vx, double vy, double w, double clearance_m,
-               bool collision, const ContactInfo& contact = {}) noexcept;
+  void observe(int64_t t_ns, const Pose2& truth, double vx, double vy, double w, double clearance_m, bool collision,
+               const ContactInfo& contact = {}) noexcept;
   // The robot said `text`, which names `cabinet` (-1 when it names none); truth = true pose at
   // that moment. A claim becomes a Visit, anything else Talk (rules above).
   void announce(int64_t t_ns, int cabinet, const Pose2& truth, const std::string& text);

@@ -14,14 +14,14 @@
 namespace pp::referee {
 
 struct Visit {
-  int cabinet = -1;             // as announced
-  double t = 0.0;               // s, simulated
-  bool in_square = false;       // robot centre inside the cabinet's visit square
+  int cabinet = -1;              // as announced
+  double t = 0.0;                // s, simulated
+  bool in_square = false;        // robot centre inside the cabinet's visit square
   double heading_err_rad = NAN;  // robot heading minus the heading facing the cabinet, wrapped
   // Extras beyond the list:
-  bool facing = false;     // |heading_err_rad| <= 10 degrees
-  bool accepted = false;   // the next requested cabinet, in its square and facing it
-  std::string text;        // what the robot said
+  bool facing = false;    // |heading_err_rad| <= 10 degrees
+  bool accepted = false;  // the next requested cabinet, in its square and facing it
+  std::string text;       // what the robot said
 };
 
 // Something the robot said that claims no arrival (e.g. "Pico ready", "Next cabinet 1"): recorded,
@@ -34,15 +34,15 @@ struct Talk {
 // One contact onset. kind: "robot" when the robot was moving towards what it touched, "struck"
 // when it stood still or was moving away (something ran into it).
 struct Contact {
-  double t = 0.0;               // s, simulated
-  std::string object;           // wall (cabinets included), door, box, actor, person, or unknown
+  double t = 0.0;                // s, simulated
+  std::string object;            // wall (cabinets included), door, box, actor, person, or unknown
   double robot_speed_mps = 0.0;  // the robot's true speed then
   std::string kind;
-  Pose2 pose;                   // the robot's true pose then
+  Pose2 pose;  // the robot's true pose then
 };
 
 struct LocalizationStats {
-  uint64_t samples = 0;          // estimates compared (those from the first converged one on)
+  uint64_t samples = 0;  // estimates compared (those from the first converged one on)
   bool converged = false;
   double convergence_time_s = NAN;
   double rmse_m = NAN;
@@ -69,13 +69,13 @@ struct Report {
   double min_clearance_m = NAN;
   double max_speed_mps = 0.0;
   double max_turn_rps = 0.0;
-  double longest_idle_s = 0.0;        // longest time without sensible movement (until the mission was done)
+  double longest_idle_s = 0.0;  // longest time without sensible movement (until the mission was done)
   LocalizationStats localization;
   // Extras beyond the list:
-  double first_collision_t = NAN;     // s
-  double min_clearance_t = NAN;       // s: when the clearance was smallest
-  Pose2 min_clearance_pose;           // the true pose then
-  double mission_done_t = NAN;        // s: escape crossed / last requested cabinet accepted
+  double first_collision_t = NAN;  // s
+  double min_clearance_t = NAN;    // s: when the clearance was smallest
+  Pose2 min_clearance_pose;        // the true pose then
+  double mission_done_t = NAN;     // s: escape crossed / last requested cabinet accepted
   double time_limit_s = NAN;
   std::vector<std::string> failures;  // why success is false, one line each
 };

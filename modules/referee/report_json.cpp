@@ -94,25 +94,27 @@ std::string summary(const Report& r) {
   s += "  collisions " + std::to_string(r.collisions);
   if (r.collisions > 0)
     s += " (robot " + std::to_string(r.collisions_robot) + ", struck " + std::to_string(r.collisions_struck) + ")";
-  s += ", min clearance " + fmt(r.min_clearance_m, 3) +
-       " m, max speed " + fmt(r.max_speed_mps, 3) + " m/s, max turn " + fmt(r.max_turn_rps, 3) +
-       " rad/s, longest idle " + fmt(r.longest_idle_s, 1) + " s\n";
+  s += ", min clearance " + fmt(r.min_clearance_m, 3) + " m, max speed " + fmt(r.max_speed_mps, 3) + " m/s, max turn " +
+       fmt(r.max_turn_rps, 3) + " rad/s, longest idle " + fmt(r.longest_idle_s, 1) + " s\n";
   if (r.mission == "hospital") {
     s += "  cabinets requested [";
-    for (size_t i = 0; i < r.cabinets_requested.size(); ++i) s += (i ? " " : "") + std::to_string(r.cabinets_requested[i]);
+    for (size_t i = 0; i < r.cabinets_requested.size(); ++i)
+      s += (i ? " " : "") + std::to_string(r.cabinets_requested[i]);
     s += "], arrival claims:\n";
     for (const Visit& v : r.visits)
-      s += "    " + fmt(v.t, 1) + " s cabinet " + std::to_string(v.cabinet) + (v.in_square ? " in square" : " NOT in square") +
-           ", heading error " + fmt(v.heading_err_rad * 180.0 / 3.14159265358979323846, 1) + " deg" +
+      s += "    " + fmt(v.t, 1) + " s cabinet " + std::to_string(v.cabinet) +
+           (v.in_square ? " in square" : " NOT in square") + ", heading error " +
+           fmt(v.heading_err_rad * 180.0 / 3.14159265358979323846, 1) + " deg" +
            (v.accepted ? " - accepted" : " - rejected") + "\n";
-    if (!r.talk.empty()) s += "  talk (not judged): " + std::to_string(r.talk.size()) + " line(s), first \"" + r.talk[0].text + "\"\n";
+    if (!r.talk.empty())
+      s += "  talk (not judged): " + std::to_string(r.talk.size()) + " line(s), first \"" + r.talk[0].text + "\"\n";
   }
   if (!std::isnan(r.mission_done_t)) s += "  mission done at " + fmt(r.mission_done_t, 1) + " s\n";
   if (r.localization.samples > 0)
     s += "  localization: converged at " + fmt(r.localization.convergence_time_s, 1) + " s, rmse " +
          fmt(r.localization.rmse_m, 3) + " m, max " + fmt(r.localization.max_err_m, 3) + " m, heading rmse " +
-         fmt(r.localization.rmse_heading_rad, 3) + " rad, longest lost " +
-         fmt(r.localization.longest_lost_s, 1) + " s\n";
+         fmt(r.localization.rmse_heading_rad, 3) + " rad, longest lost " + fmt(r.localization.longest_lost_s, 1) +
+         " s\n";
   for (const std::string& f : r.failures) s += "  failed: " + f + "\n";
   return s;
 }

@@ -65,11 +65,12 @@ Result<RobotProfile> load_robot_profile(const std::string& path) {
   const auto same = [](double a, double b) { return std::fabs(a - b) < 1e-9; };
   if (!same(p->footprint_x_min, robot::kFootprintXMin) || !same(p->footprint_x_max, robot::kFootprintXMax) ||
       !same(p->footprint_y_min, robot::kFootprintYMin) || !same(p->footprint_y_max, robot::kFootprintYMax)) {
-    return Error{path + ": key 'footprint': picopilot is built for PICO's footprint x [-0.10, 0.10], "
+    return Error{path +
+                 ": key 'footprint': picopilot is built for PICO's footprint x [-0.10, 0.10], "
                  "y [-0.20, 0.20] m; another robot's footprint is not supported"};
   }
-  for (const std::string* topic : {&p->topics.laser, &p->topics.odom, &p->topics.cmd_vel,
-                                   &p->topics.open_door, &p->topics.speak, &p->watch_prefix}) {
+  for (const std::string* topic : {&p->topics.laser, &p->topics.odom, &p->topics.cmd_vel, &p->topics.open_door,
+                                   &p->topics.speak, &p->watch_prefix}) {
     if (topic->empty() || (*topic)[0] != '/')
       return Error{path + ": topic '" + *topic + "': expected an absolute ROS name (starting with /)"};
   }

@@ -3,10 +3,6 @@
 // whether it is still there; the link task (real time) only reads atomics.
 #include "ros_link/ros_base.hpp"
 
-#include <chrono>
-#include <cmath>
-#include <thread>
-
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
@@ -14,6 +10,10 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/String.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
 
 #include "msgs/topics.hpp"
 #include "ros_link/ros_session.hpp"
@@ -24,11 +24,16 @@ namespace pp::ros_link {
 
 const char* to_string(LinkState s) noexcept {
   switch (s) {
-    case LinkState::waiting: return "waiting for the robot";
-    case LinkState::ok: return "ok";
-    case LinkState::no_laser: return "lost: no laser";
-    case LinkState::no_odometry: return "lost: no odometry";
-    case LinkState::no_master: return "lost: no ROS master";
+    case LinkState::waiting:
+      return "waiting for the robot";
+    case LinkState::ok:
+      return "ok";
+    case LinkState::no_laser:
+      return "lost: no laser";
+    case LinkState::no_odometry:
+      return "lost: no odometry";
+    case LinkState::no_master:
+      return "lost: no ROS master";
   }
   return "?";
 }
@@ -45,8 +50,7 @@ StampLimits limits_of(const RobotProfile& p) {
 
 // Counters written by one thread, read by any.
 struct AtomicCounters {
-  std::atomic<uint64_t> scans{0}, odometry{0}, unstamped{0}, reanchored{0}, twists{0},
-      zero_twists{0}, lost{0};
+  std::atomic<uint64_t> scans{0}, odometry{0}, unstamped{0}, reanchored{0}, twists{0}, zero_twists{0}, lost{0};
   std::array<std::atomic<uint64_t>, kRefusalKinds> refused{};
 };
 
@@ -63,8 +67,8 @@ struct RosBase::Impl {
   void subscribe();  // the robot's sensors (watcher thread, or before the threads start)
   void advertise();  // what goes to the robot (sender thread, or before the threads start)
   void refuse(Refusal why, const char* topic);
-  bool admit(Refusal why, StampMapper& stamps, const ros::Time& stamp, rt::Nanos receipt,
-             const std::string& topic, int64_t& stamp_ns);
+  bool admit(Refusal why, StampMapper& stamps, const ros::Time& stamp, rt::Nanos receipt, const std::string& topic,
+             int64_t& stamp_ns);
   void send_loop();
   void master_loop();
   void publish_twist(const geometry_msgs::Twist& t, bool own_zero);
@@ -92,7 +96,7 @@ struct RosBase::Impl {
   std::atomic<bool> master_ok{true};
   std::atomic<LinkState> state{LinkState::waiting};
   std::atomic<bool> stop{false};
-  rt::LatestValue<msgs::BaseCommand> command;  // the safety monitor's, written in-process
+  rt::LatestValue<msgs::BaseCommand> command;               // the safety monitor's, written in-process
   std::array<rt::Nanos, kRefusalKinds> last_refusal_log{};  // spinner thread only
   std::unique_ptr<rt::Task> task;
   std::thread sender, watcher;
@@ -108,7 +112,8 @@ class LinkTask final : public rt::Task {
     const LinkState after = impl_.judge(now);
     if (after == before) return;
     impl_.state.store(after);
-    if (after == LinkState::ok) rt::log_info("robot link: ok (%s)", impl_.profile.name.c_str());
+    if (after == LinkState::ok)
+      rt::log_info("robot link: ok (%s)", impl_.profile.name.c_str());
     else if (after != LinkState::waiting) {
       if (before == LinkState::ok || before == LinkState::waiting) impl_.counters.lost.fetch_add(1);
       rt::log_error("robot link: %s: stopping the base", to_string(after));
@@ -333,10 +338,9 @@ std::string RosBase::summary() const {
     kinds += (kinds.empty() ? "" : ", ") + std::string(to_string(static_cast<Refusal>(k))) + " " +
              std::to_string(c.refused[k]);
   }
-  std::string s = "robot link (" + impl_->profile.name + " on " + master_uri() + "): laser " +
-                  std::to_string(c.scans) + ", odometry " + std::to_string(c.odometry) +
-                  ", references sent " + std::to_string(c.twists) + " (own zeros " +
-                  std::to_string(c.zero_twists) + "), lost " + std::to_string(c.lost) +
+  std::string s = "robot link (" + impl_->profile.name + " on " + master_uri() + "): laser " + std::to_string(c.scans) +
+                  ", odometry " + std::to_string(c.odometry) + ", references sent " + std::to_string(c.twists) +
+                  " (own zeros " + std::to_string(c.zero_twists) + "), lost " + std::to_string(c.lost) +
                   " times, refused " + std::to_string(refused);
   if (!kinds.empty()) s += " (" + kinds + ")";
   if (c.unstamped) s += ", unstamped " + std::to_string(c.unstamped);

@@ -16,11 +16,11 @@
 #include <memory>
 #include <string>
 
+#include "ros_link/robot_profile.hpp"
+#include "ros_link/ros_convert.hpp"
 #include "rt/bus.hpp"
 #include "rt/latest_value.hpp"
 #include "rt/task.hpp"
-#include "ros_link/robot_profile.hpp"
-#include "ros_link/ros_convert.hpp"
 
 namespace pp::ros_link {
 
@@ -28,13 +28,13 @@ enum class LinkState : uint8_t { waiting, ok, no_laser, no_odometry, no_master }
 const char* to_string(LinkState s) noexcept;
 
 struct LinkCounters {
-  uint64_t scans = 0;         // accepted and published on base/scan
+  uint64_t scans = 0;  // accepted and published on base/scan
   uint64_t odometry = 0;
-  uint64_t unstamped = 0;     // stamp 0: receipt time used
-  uint64_t reanchored = 0;    // the robot's clock jumped and the offset followed
-  uint64_t twists = 0;        // base references sent
-  uint64_t zero_twists = 0;   // of those, zeros sent by the link itself (no command, no master)
-  uint64_t lost = 0;          // times the robot went away
+  uint64_t unstamped = 0;                         // stamp 0: receipt time used
+  uint64_t reanchored = 0;                        // the robot's clock jumped and the offset followed
+  uint64_t twists = 0;                            // base references sent
+  uint64_t zero_twists = 0;                       // of those, zeros sent by the link itself (no command, no master)
+  uint64_t lost = 0;                              // times the robot went away
   std::array<uint64_t, kRefusalKinds> refused{};  // by Refusal
 };
 

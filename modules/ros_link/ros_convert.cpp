@@ -10,21 +10,29 @@ namespace pp::ros_link {
 
 const char* to_string(Refusal r) noexcept {
   switch (r) {
-    case Refusal::none: return "none";
-    case Refusal::too_many_beams: return "too many beams";
-    case Refusal::too_few_beams: return "too few beams";
-    case Refusal::bad_geometry: return "bad scan geometry";
-    case Refusal::nan_ranges: return "NaN ranges";
-    case Refusal::non_finite_pose: return "non-finite pose";
-    case Refusal::non_finite_twist: return "non-finite twist";
-    case Refusal::stale_stamp: return "stamp in the past";
-    case Refusal::future_stamp: return "stamp in the future";
+    case Refusal::none:
+      return "none";
+    case Refusal::too_many_beams:
+      return "too many beams";
+    case Refusal::too_few_beams:
+      return "too few beams";
+    case Refusal::bad_geometry:
+      return "bad scan geometry";
+    case Refusal::nan_ranges:
+      return "NaN ranges";
+    case Refusal::non_finite_pose:
+      return "non-finite pose";
+    case Refusal::non_finite_twist:
+      return "non-finite twist";
+    case Refusal::stale_stamp:
+      return "stamp in the past";
+    case Refusal::future_stamp:
+      return "stamp in the future";
   }
   return "?";
 }
 
-Refusal to_bus_scan(const sensor_msgs::LaserScan& in, const RobotProfile& profile,
-                    msgs::LaserScan& out) noexcept {
+Refusal to_bus_scan(const sensor_msgs::LaserScan& in, const RobotProfile& profile, msgs::LaserScan& out) noexcept {
   const std::size_t n = in.ranges.size();
   if (n > msgs::LaserScan::kMaxBeams) return Refusal::too_many_beams;
   if (n < static_cast<std::size_t>(profile.laser_min_beams)) return Refusal::too_few_beams;

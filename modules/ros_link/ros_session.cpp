@@ -1,14 +1,14 @@
 // roscpp start-up and shutdown for the whole process.
 #include "ros_link/ros_session.hpp"
 
+#include <ros/master.h>
+#include <ros/ros.h>
+
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <mutex>
 #include <thread>
-
-#include <ros/master.h>
-#include <ros/ros.h>
 
 namespace pp::ros_link {
 namespace {

@@ -4,14 +4,6 @@
 // a scan and an odometry sample go out, stamped with the wall clock as the course simulator did.
 #include "ros_link/ros_sim.hpp"
 
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <mutex>
-#include <thread>
-#include <vector>
-
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
@@ -19,6 +11,14 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/String.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 #include "core/robot.hpp"
 #include "emc/convert.hpp"
@@ -30,9 +30,11 @@
 namespace pp::ros_link {
 
 struct RosSim::Impl {
-  Impl(const map::Map& map, const scenario::Scenario& scenario, sim::World w,
-       const RobotProfile& p, RosSimOptions opts)
-      : profile(p), options(std::move(opts)), world(std::move(w)), referee(map, scenario),
+  Impl(const map::Map& map, const scenario::Scenario& scenario, sim::World w, const RobotProfile& p, RosSimOptions opts)
+      : profile(p),
+        options(std::move(opts)),
+        world(std::move(w)),
+        referee(map, scenario),
         time_limit_s(scenario.time_limit_s) {
     if (options.record) recorder = std::make_unique<record::Recorder>(map, *options.record);
     ros::NodeHandle nh;
@@ -53,9 +55,7 @@ struct RosSim::Impl {
     door_sub = nh.subscribe(profile.topics.open_door, 8, &Impl::on_door, this);
   }
 
-  int64_t world_now() const {
-    return started ? rt::monotonic_now() - origin : 0;
-  }
+  int64_t world_now() const { return started ? rt::monotonic_now() - origin : 0; }
 
   ~Impl() { cmd_spinner->stop(); }
 
@@ -169,8 +169,8 @@ struct RosSim::Impl {
   bool have_scan = false;
 };
 
-RosSim::RosSim(const map::Map& map, const scenario::Scenario& scenario, sim::World world,
-               const RobotProfile& profile, RosSimOptions options)
+RosSim::RosSim(const map::Map& map, const scenario::Scenario& scenario, sim::World world, const RobotProfile& profile,
+               RosSimOptions options)
     : impl_(std::make_unique<Impl>(map, scenario, std::move(world), profile, std::move(options))) {}
 
 RosSim::~RosSim() {
@@ -220,8 +220,7 @@ referee::Report RosSim::run(const std::atomic<bool>& stop) {
     if (ts >= s.time_limit_s) break;
   }
   if (!s.options.latency_path.empty()) s.write_latencies();
-  s.referee.set_wall_time_s(
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+  s.referee.set_wall_time_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   return s.referee.report();
 }
 

@@ -22,7 +22,7 @@ namespace pp::ros_link {
 
 struct RosSimOptions {
   std::optional<record::Options> record;  // pictures of the run
-  bool quiet = false;                      // no progress lines
+  bool quiet = false;                     // no progress lines
   double progress_period_s = 5.0;
   double settle_s = 3.0;  // keeps running this long after the referee judged the mission done
   // For picopilot-bench e2e --base ros: writes, per scan, the time from its publication to the
@@ -33,8 +33,8 @@ struct RosSimOptions {
 class RosSim {
  public:
   // Needs start_ros() first.
-  RosSim(const map::Map& map, const scenario::Scenario& scenario, sim::World world,
-         const RobotProfile& profile, RosSimOptions options);
+  RosSim(const map::Map& map, const scenario::Scenario& scenario, sim::World world, const RobotProfile& profile,
+         RosSimOptions options);
   ~RosSim();
 
   // Runs on the real clock until the mission is done (and settle_s more), the scenario's time

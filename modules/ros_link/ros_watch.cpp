@@ -2,11 +2,6 @@
 // publishes them for rviz. Bus stamps (monotonic) become ROS time by their age at publication.
 #include "ros_link/ros_watch.hpp"
 
-#include <atomic>
-#include <chrono>
-#include <cstdio>
-#include <thread>
-
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
@@ -14,6 +9,11 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <thread>
 
 #include "msgs/topics.hpp"
 #include "ros_link/ros_convert.hpp"
@@ -40,12 +40,10 @@ nav_msgs::OccupancyGrid occupancy_grid(const map::Map& map, const std::string& f
   return g;
 }
 
-std::string tf_name(const std::string& frame) {
-  return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame;
-}
+std::string tf_name(const std::string& frame) { return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame; }
 
-geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child,
-                                          const Pose2& p, const ros::Time& stamp) {
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, const Pose2& p,
+                                          const ros::Time& stamp) {
   geometry_msgs::TransformStamped t;
   t.header.frame_id = tf_name(parent);
   t.header.stamp = stamp;
@@ -125,8 +123,8 @@ struct RosWatch::Impl {
         if (const msgs::PoseEstimate* e = pose_sub.latest()) {
           // map -> odom such that map -> odom -> base_link is the estimate.
           const Pose2 estimate{e->x, e->y, e->theta};
-          tf.transforms.push_back(transform(profile.frames.map, profile.frames.odom,
-                                            compose(estimate, inverse(odom_pose)), stamp));
+          tf.transforms.push_back(
+              transform(profile.frames.map, profile.frames.odom, compose(estimate, inverse(odom_pose)), stamp));
           geometry_msgs::PoseWithCovarianceStamped p;
           p.header.frame_id = profile.frames.map;
           p.header.stamp = ros_time_of(e->header.stamp_ns, mono, now);
@@ -166,8 +164,8 @@ struct RosWatch::Impl {
       if (safety_sub.update()) {
         const msgs::SafetyStatus& s = *safety_sub.latest();
         char text[160];
-        std::snprintf(text, sizeof text, "%s (%s) clearance %.2f m command %.2f %.2f %.2f",
-                      msgs::to_string(s.state), msgs::to_string(s.reason), s.min_clearance, s.vx, s.vy, s.w);
+        std::snprintf(text, sizeof text, "%s (%s) clearance %.2f m command %.2f %.2f %.2f", msgs::to_string(s.state),
+                      msgs::to_string(s.reason), s.min_clearance, s.vx, s.vy, s.w);
         std_msgs::String m;
         m.data = text;
         safety_pub.publish(m);
@@ -182,7 +180,7 @@ struct RosWatch::Impl {
   rt::Subscriber<msgs::LaserScan> scan_sub;
   rt::Subscriber<msgs::SafetyStatus> safety_sub;
   ros::Publisher pose_pub, path_pub, safety_pub, tf_pub, map_pub, scan_pub;
-  sensor_msgs::LaserScan scan;  // reused: its ranges keep their capacity
+  sensor_msgs::LaserScan scan;                  // reused: its ranges keep their capacity
   std::optional<nav_msgs::OccupancyGrid> grid;  // the known map, when there is one
   std::atomic<bool> stop{false};
   std::thread thread;

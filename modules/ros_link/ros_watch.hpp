@@ -11,8 +11,8 @@
 #include <optional>
 
 #include "map/map.hpp"
-#include "rt/bus.hpp"
 #include "ros_link/robot_profile.hpp"
+#include "rt/bus.hpp"
 
 namespace pp::ros_link {
 

@@ -20,8 +20,7 @@ MappedStamp StampMapper::map(int64_t robot_ns, int64_t receipt_ns) noexcept {
     const int64_t lag = sample - offset_ns();  // > 0: older than the fastest delivery
     if (lag > limits_.max_lag_ns || lag < -limits_.max_lead_ns) {
       // Refused, unless every message has shown the same shift for reanchor_ns: a clock jump.
-      if (!shifting_ || sample - shift_offset_ > limits_.max_lag_ns ||
-          shift_offset_ - sample > limits_.max_lead_ns) {
+      if (!shifting_ || sample - shift_offset_ > limits_.max_lag_ns || shift_offset_ - sample > limits_.max_lead_ns) {
         shifting_ = true;
         shift_since_ns_ = receipt_ns;
         shift_offset_ = sample;

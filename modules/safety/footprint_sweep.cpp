@@ -10,8 +10,8 @@ namespace pp::safety {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kMaxSamples = 1024;  // bounds the work of one sweep whatever the inputs
-constexpr int kBisections = 14;    // refines the first violation to 1/16384 of a sample step
+constexpr int kMaxSamples = 1024;         // bounds the work of one sweep whatever the inputs
+constexpr int kBisections = 14;           // refines the first violation to 1/16384 of a sample step
 constexpr double kThresholdSlack = 1e-9;  // m: rounding, so the start pose itself is always clear
 
 // A pose prepared for mapping many points into its frame.
@@ -62,17 +62,15 @@ Pose2 pose_after(const Twist& t, double time) noexcept {
   return {t.vx * a - t.vy * b, t.vx * b + t.vy * a, th};
 }
 
-double footprint_clearance(const Footprint& fp, const Pose2& pose, const Vec2* points,
-                           std::size_t n) noexcept {
+double footprint_clearance(const Footprint& fp, const Pose2& pose, const Vec2* points, std::size_t n) noexcept {
   const Frame frame(pose);
   double best = kInf;
   for (std::size_t i = 0; i < n; ++i) best = std::min(best, signed_distance(fp, frame.local(points[i])));
   return best;
 }
 
-double safe_travel(const Footprint& fp, const Pose2& start, const Twist& twist, double u_max,
-                   const Vec2* points, const double* thresholds, std::size_t n,
-                   double resolution) noexcept {
+double safe_travel(const Footprint& fp, const Pose2& start, const Twist& twist, double u_max, const Vec2* points,
+                   const double* thresholds, std::size_t n, double resolution) noexcept {
   if (!(u_max > 0.0)) return 0.0;
   if (n == 0) return u_max;
   const double speed = std::hypot(twist.vx, twist.vy);
@@ -85,8 +83,7 @@ double safe_travel(const Footprint& fp, const Pose2& start, const Twist& twist, 
   const double relative_speed = speed + turn * (r_max + speed * u_max);
   if (!(relative_speed > 0.0)) return u_max;
   const double res = resolution > 0.0 ? resolution : 0.002;
-  const int samples =
-      static_cast<int>(std::min<double>(kMaxSamples, std::ceil(u_max * relative_speed / res)));
+  const int samples = static_cast<int>(std::min<double>(kMaxSamples, std::ceil(u_max * relative_speed / res)));
   const double du = u_max / std::max(samples, 1);
   double last_clear = 0.0;
   for (int k = 1; k <= std::max(samples, 1); ++k) {
@@ -104,8 +101,8 @@ double safe_travel(const Footprint& fp, const Pose2& start, const Twist& twist, 
   return u_max;
 }
 
-double escape_thresholds(const Footprint& fp, const Pose2& start, double min_clearance,
-                         const Vec2* points, std::size_t n, double* thresholds) noexcept {
+double escape_thresholds(const Footprint& fp, const Pose2& start, double min_clearance, const Vec2* points,
+                         std::size_t n, double* thresholds) noexcept {
   const Frame frame(start);
   double clearance = kInf;
   for (std::size_t i = 0; i < n; ++i) {
@@ -137,9 +134,9 @@ double scale_for_travel(const Twist& t, double u, const StopModel& stop) noexcep
   return std::clamp(s, 0.0, 1.0);
 }
 
-SafeScale largest_safe_scale(const Footprint& fp, const Pose2& start, const Twist& twist,
-                             const StopModel& stop, double min_clearance, const Vec2* points,
-                             std::size_t n, double resolution, const SweepScratch& scratch) noexcept {
+SafeScale largest_safe_scale(const Footprint& fp, const Pose2& start, const Twist& twist, const StopModel& stop,
+                             double min_clearance, const Vec2* points, std::size_t n, double resolution,
+                             const SweepScratch& scratch) noexcept {
   SafeScale out;
   if (scratch.capacity < n || scratch.points == nullptr || scratch.thresholds == nullptr) {
     out.scale = 0.0;
@@ -151,8 +148,8 @@ SafeScale largest_safe_scale(const Footprint& fp, const Pose2& start, const Twis
   if (!(u_max > 0.0)) return out;  // no motion
   // The swept footprint stays within the circumradius of the centre's path, which is at most
   // |v| * u_max long: nothing farther (plus the margin) can matter.
-  const double reach = circumradius(fp) + std::hypot(twist.vx, twist.vy) * u_max +
-                       std::max(min_clearance, 0.0) + resolution;
+  const double reach =
+      circumradius(fp) + std::hypot(twist.vx, twist.vy) * u_max + std::max(min_clearance, 0.0) + resolution;
   const double reach2 = reach * reach;
   std::size_t m = 0;
   for (std::size_t i = 0; i < n; ++i) {

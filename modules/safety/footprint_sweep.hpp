@@ -36,8 +36,7 @@ Pose2 pose_after(const Twist& twist, double t) noexcept;
 
 // The smallest signed distance between the footprint placed at `pose` and any of the points
 // (points and pose in the same frame). +infinity when n == 0.
-double footprint_clearance(const Footprint& footprint, const Pose2& pose, const Vec2* points,
-                           std::size_t n) noexcept;
+double footprint_clearance(const Footprint& footprint, const Pose2& pose, const Vec2* points, std::size_t n) noexcept;
 
 // How far along a sweep the footprint stays clear. The footprint starts at `start` and follows
 // start ⊕ pose_after(twist, u) for u in [0, u_max]. Point i must keep a signed distance of at least
@@ -45,9 +44,8 @@ double footprint_clearance(const Footprint& footprint, const Pose2& pose, const 
 // whole sweep is clear), refined by bisection between the last clear and the first violating sample.
 // `resolution` (m) bounds how far any footprint point near the points moves between two samples; the
 // minimum between two samples can be missed by at most about half of it.
-double safe_travel(const Footprint& footprint, const Pose2& start, const Twist& twist, double u_max,
-                   const Vec2* points, const double* thresholds, std::size_t n,
-                   double resolution) noexcept;
+double safe_travel(const Footprint& footprint, const Pose2& start, const Twist& twist, double u_max, const Vec2* points,
+                   const double* thresholds, std::size_t n, double resolution) noexcept;
 
 // Per-point thresholds for the "never trap the robot" rule, written to thresholds[0..n).
 // T = clamp(min(min_clearance, current clearance), 0, min_clearance); point i gets min(d_i, T), where d_i
@@ -55,14 +53,14 @@ double safe_travel(const Footprint& footprint, const Pose2& start, const Twist& 
 // min_clearance away; once something is inside the margin, no point may come closer than the nearest one
 // already is (motion away or along stays allowed, motion toward is not); a point already touching or
 // inside may not go deeper. Returns the current clearance (min d_i, +infinity when n == 0).
-double escape_thresholds(const Footprint& footprint, const Pose2& start, double min_clearance,
-                         const Vec2* points, std::size_t n, double* thresholds) noexcept;
+double escape_thresholds(const Footprint& footprint, const Pose2& start, double min_clearance, const Vec2* points,
+                         std::size_t n, double* thresholds) noexcept;
 
 // How the base comes to a stop after a command: it keeps the command for reaction_time, then brakes
 // along the same path (the whole twist scaled down uniformly) within both decelerations.
 struct StopModel {
-  double reaction_time = 0.0;  // s
-  double brake_decel = 1.0;    // m/s^2
+  double reaction_time = 0.0;        // s
+  double brake_decel = 1.0;          // m/s^2
   double angular_brake_decel = 3.0;  // rad/s^2
 };
 
@@ -88,8 +86,8 @@ struct SweepScratch {
 // The largest scale s in [0, 1] such that the footprint, swept from `start` along s * twist until it has
 // stopped (stop_travel), keeps the escape thresholds (see escape_thresholds). Points beyond the reach of
 // the sweep are skipped. Fails safe: scale 0 when scratch.capacity < n.
-SafeScale largest_safe_scale(const Footprint& footprint, const Pose2& start, const Twist& twist,
-                             const StopModel& stop, double min_clearance, const Vec2* points,
-                             std::size_t n, double resolution, const SweepScratch& scratch) noexcept;
+SafeScale largest_safe_scale(const Footprint& footprint, const Pose2& start, const Twist& twist, const StopModel& stop,
+                             double min_clearance, const Vec2* points, std::size_t n, double resolution,
+                             const SweepScratch& scratch) noexcept;
 
 }  // namespace pp::safety

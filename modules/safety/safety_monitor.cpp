@@ -15,7 +15,7 @@ using msgs::SafetyReason;
 using msgs::SafetyState;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kZeroCommand = 1e-6;  // below this (m/s or rad/s) an output is exactly zero
+constexpr double kZeroCommand = 1e-6;          // below this (m/s or rad/s) an output is exactly zero
 constexpr std::size_t kMaxBlindPoints = 4096;  // remembered returns and unseen cells behind, per step
 constexpr double kMemoryCell = 0.02;           // m: the memory's cells (SeenSpaceConfig, ScanMemoryConfig)
 
@@ -50,8 +50,8 @@ bool backs_up(const Twist& t) noexcept { return t.vx < -std::sin(kBackingAngle) 
 
 // Faults stop the robot; listed most important first (a blind robot matters more than a silent one).
 constexpr SafetyReason kFaultPriority[] = {
-    SafetyReason::scan_stale,      SafetyReason::scan_invalid,     SafetyReason::odom_jump,
-    SafetyReason::odom_stale,      SafetyReason::command_invalid,  SafetyReason::heartbeat_missed,
+    SafetyReason::scan_stale,      SafetyReason::scan_invalid,    SafetyReason::odom_jump,
+    SafetyReason::odom_stale,      SafetyReason::command_invalid, SafetyReason::heartbeat_missed,
     SafetyReason::deadline_misses, SafetyReason::command_stale,
 };
 constexpr uint32_t fault_mask() noexcept {
@@ -76,7 +76,8 @@ SafetyMonitor::SafetyMonitor(const SafetyParams& params)
       scratch_points_(msgs::LaserScan::kMaxBeams + kMaxBlindPoints),
       scratch_thresholds_(msgs::LaserScan::kMaxBeams + kMaxBlindPoints) {
   watched_count_ = std::min(params_.watched_threads.size(), kMaxWatched);
-  for (std::size_t i = 0; i < watched_count_; ++i) msgs::copy_text(watched_[i].name, params_.watched_threads[i].c_str());
+  for (std::size_t i = 0; i < watched_count_; ++i)
+    msgs::copy_text(watched_[i].name, params_.watched_threads[i].c_str());
 }
 
 bool SafetyMonitor::fresh(int64_t stamp_ns, int64_t now_ns, double max_age) const noexcept {
@@ -121,8 +122,8 @@ void SafetyMonitor::on_odometry(const msgs::Odometry& odometry) noexcept {
   const int64_t stamp = odometry.header.stamp_ns;
   if (have_odometry_) {
     if (stamp <= odometry_stamp_ns_) return;
-    const OdometryJumpLimits limits{params_.odom_jump_speed, params_.odom_jump_distance,
-                                    params_.odom_jump_turn_rate, params_.odom_jump_angle};
+    const OdometryJumpLimits limits{params_.odom_jump_speed, params_.odom_jump_distance, params_.odom_jump_turn_rate,
+                                    params_.odom_jump_angle};
     if (is_odometry_jump(odometry_pose_, odometry_stamp_ns_, pose, stamp, limits)) {
       odometry_jump_pending_ = true;
       odometry_.clear();  // poses across the jump cannot be compared
@@ -179,8 +180,7 @@ uint32_t SafetyMonitor::evaluate_faults(int64_t now) noexcept {
   set(SafetyReason::odom_stale, !have_odometry_ || !fresh(odometry_stamp_ns_, now, params_.odom_max_age));
   set(SafetyReason::odom_jump, odometry_jump_pending_);
   odometry_jump_pending_ = false;
-  set(SafetyReason::command_stale,
-      !have_request_ || !fresh(request_.header.stamp_ns, now, params_.command_max_age));
+  set(SafetyReason::command_stale, !have_request_ || !fresh(request_.header.stamp_ns, now, params_.command_max_age));
   set(SafetyReason::command_invalid, have_request_ && !request_valid_);
   bool missed = false, misses = false;
   const int64_t window = to_ns(params_.deadline_window);
@@ -303,8 +303,7 @@ void SafetyMonitor::gather_obstacles(const Pose2& start, double reach) noexcept 
   memory_count_ = n;
 }
 
-Twist SafetyMonitor::limit_clearance(const Twist& command, int64_t now, uint32_t& limits,
-                                     double& clearance) noexcept {
+Twist SafetyMonitor::limit_clearance(const Twist& command, int64_t now, uint32_t& limits, double& clearance) noexcept {
   clearance = kInf;
   if (!have_points_) {
     // Never seen anything: no sight, no motion.
@@ -347,8 +346,7 @@ Twist SafetyMonitor::limit_clearance(const Twist& command, int64_t now, uint32_t
     for (const Twist& part : parts) {
       const double ps = sweep(part, start, stop).scale;
       if (ps < params_.min_scale) continue;
-      const double progress =
-          ps * std::max(speed_of(part) / params_.max_speed, std::fabs(part.w) / params_.max_turn);
+      const double progress = ps * std::max(speed_of(part) / params_.max_speed, std::fabs(part.w) / params_.max_turn);
       if (progress > best) {
         best = progress;
         out = scaled(part, ps);

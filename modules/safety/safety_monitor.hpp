@@ -1,8 +1,9 @@
 // The safety monitor: the only thing that decides what the base does. It takes the controller's request,
 // clips it to the limits, stops it short of anything the laser sees or has seen (the 5 cm stop, in every
 // direction: behind the robot, where the laser is blind, it remembers what it saw and moves only into
-// space it has seen), and stops the robot when an input goes stale or wrong. Plain C++: a node feeds the inputs as they arrive and calls step()
-// from the highest-priority thread. Every method is noexcept and allocation-free after construction.
+// space it has seen), and stops the robot when an input goes stale or wrong. Plain C++: a node feeds the inputs as they
+// arrive and calls step() from the highest-priority thread. Every method is noexcept and allocation-free after
+// construction.
 #pragma once
 
 #include <array>

@@ -34,30 +34,31 @@ struct SafetyParams {
   double absurd_factor = 10.0;       // a request beyond this times a limit is invalid, not clipped
 
   // The 5 cm stop.
-  Footprint footprint{};             // x [-0.1, 0.1], y [-0.2, 0.2]
-  double min_clearance = 0.05;       // m
-  double sweep_resolution = 0.002;   // m: max motion of a footprint point between two sweep samples
-  double min_scale = 0.01;           // a clearance scale below this stops the robot
-  double self_hit_depth = 0.02;      // m: beams ending deeper inside the footprint are not obstacles
-  bool compensate_motion = true;     // move the scan to the present with odometry (else: scan age as reaction)
-  double actuation_delay = 0.0;      // s: added to the reaction time (base latency)
-  bool rotate_when_blocked = true;   // blocked twist: try its rotation alone, then its translation alone
-  double max_sight_age = 0.5;        // s: points older than this allow no motion at all (a fault's stop
-                                     // ramp, after the scan went bad, must be over by then)
+  Footprint footprint{};            // x [-0.1, 0.1], y [-0.2, 0.2]
+  double min_clearance = 0.05;      // m
+  double sweep_resolution = 0.002;  // m: max motion of a footprint point between two sweep samples
+  double min_scale = 0.01;          // a clearance scale below this stops the robot
+  double self_hit_depth = 0.02;     // m: beams ending deeper inside the footprint are not obstacles
+  bool compensate_motion = true;    // move the scan to the present with odometry (else: scan age as reaction)
+  double actuation_delay = 0.0;     // s: added to the reaction time (base latency)
+  bool rotate_when_blocked = true;  // blocked twist: try its rotation alone, then its translation alone
+  double max_sight_age = 0.5;       // s: points older than this allow no motion at all (a fault's stop
+                                    // ramp, after the scan went bad, must be over by then)
   // Behind the robot (|bearing| beyond the laser's field of view) the footprint keeps min_clearance +
   // memory_margin from the returns it remembers there, and backs up only into space seen before (by the
   // laser or by the body itself), as far from the cells it has never seen: the memory holds one return
   // per 2 cm cell (half its diagonal: 1.4 cm) with the laser's noise (+-1 cm) in it, where a live scan
   // has dense beams. See start_turning_radius() for the one thing assumed at start-up.
-  double memory_margin = 0.02;       // m
+  double memory_margin = 0.02;  // m
 
   // Watchdogs (ages are against the message header stamps).
-  double cycle_period = 0.01;        // s, the monitor's timer period
-  double scan_max_age = 0.0667;      // s: 2 laser periods (and 33 us)
-  double odom_max_age = 0.1;         // s: 3 odometry periods
-  double command_max_age = 0.08;     // s: 2.4 scans, 2 of the controller's fallback periods; a stall is caught within 90 ms
-  double heartbeat_max_age = 0.25;   // s without a heartbeat, or without the thread's cycle count moving;
-                                     // must exceed the health publishing period plus the thread's period
+  double cycle_period = 0.01;    // s, the monitor's timer period
+  double scan_max_age = 0.0667;  // s: 2 laser periods (and 33 us)
+  double odom_max_age = 0.1;     // s: 3 odometry periods
+  double command_max_age =
+      0.08;  // s: 2.4 scans, 2 of the controller's fallback periods; a stall is caught within 90 ms
+  double heartbeat_max_age = 0.25;  // s without a heartbeat, or without the thread's cycle count moving;
+                                    // must exceed the health publishing period plus the thread's period
   std::vector<std::string> watched_threads{"control", "localization"};  // at most kMaxWatched
   uint32_t max_deadline_misses = 3;  // more than this many within deadline_window: fault (< 64)
   double deadline_window = 1.0;      // s
@@ -74,6 +75,5 @@ struct SafetyParams {
 
 constexpr std::size_t kMaxWatched = 8;
 constexpr std::size_t kThreadNameSize = 32;  // as msgs::ThreadHealth::name
-
 
 }  // namespace pp::safety

@@ -6,12 +6,10 @@
 
 namespace pp::safety {
 
-ScanPoints::ScanPoints()
-    : points_(msgs::LaserScan::kMaxBeams), directions_(msgs::LaserScan::kMaxBeams) {}
+ScanPoints::ScanPoints() : points_(msgs::LaserScan::kMaxBeams), directions_(msgs::LaserScan::kMaxBeams) {}
 
 void ScanPoints::update_directions(const msgs::LaserScan& scan) noexcept {
-  if (direction_count_ == scan.count && angle_min_ == scan.angle_min &&
-      angle_increment_ == scan.angle_increment) {
+  if (direction_count_ == scan.count && angle_min_ == scan.angle_min && angle_increment_ == scan.angle_increment) {
     return;
   }
   for (uint32_t i = 0; i < scan.count; ++i) {
@@ -30,9 +28,8 @@ ScanSummary ScanPoints::convert(const msgs::LaserScan& scan, const Footprint& fo
   stamp_ns_ = scan.header.stamp_ns;
   summary.beams = scan.count;
   const double rmin = scan.range_min, rmax = scan.range_max;
-  summary.well_formed = scan.count > 0 && scan.count <= msgs::LaserScan::kMaxBeams &&
-                        std::isfinite(scan.angle_min) && std::isfinite(scan.angle_increment) &&
-                        std::fabs(scan.angle_min) <= 2.0 * kPi &&
+  summary.well_formed = scan.count > 0 && scan.count <= msgs::LaserScan::kMaxBeams && std::isfinite(scan.angle_min) &&
+                        std::isfinite(scan.angle_increment) && std::fabs(scan.angle_min) <= 2.0 * kPi &&
                         std::fabs(scan.angle_increment) * (scan.count - 1.0) <= 2.0 * kPi + 1e-9 &&
                         std::isfinite(rmin) && std::isfinite(rmax) && rmin >= 0.0 && rmax > rmin;
   if (!summary.well_formed) return summary;

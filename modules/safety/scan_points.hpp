@@ -15,8 +15,8 @@ namespace pp::safety {
 struct ScanSummary {
   bool well_formed = false;  // count, angles and range limits make sense
   uint32_t beams = 0;
-  uint32_t finite = 0;       // beams with a finite reading: a return or a "no return" (0, beyond range)
-  uint32_t valid = 0;        // beams that returned an obstacle point
+  uint32_t finite = 0;  // beams with a finite reading: a return or a "no return" (0, beyond range)
+  uint32_t valid = 0;   // beams that returned an obstacle point
 };
 
 class ScanPoints {

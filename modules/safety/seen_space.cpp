@@ -10,7 +10,7 @@ namespace pp::safety {
 namespace {
 
 constexpr int32_t kNever = std::numeric_limits<int32_t>::min();  // a key no real cell has
-constexpr double kMaxIndex = 1e8;                                 // cells; beyond this, odometry is nonsense
+constexpr double kMaxIndex = 1e8;                                // cells; beyond this, odometry is nonsense
 
 }  // namespace
 
@@ -49,8 +49,7 @@ void SeenSpace::mark_scan(const Pose2& pose, const msgs::LaserScan& scan) noexce
   const double c = config_.cell;
   // Every beam marks the cell of its return; every stride-th beam also marks the cells on its way, which
   // with beams this dense leaves no cell between two traversed beams unmarked within ray_radius.
-  const uint32_t stride =
-      std::max<uint32_t>(1, static_cast<uint32_t>(c / (config_.ray_radius * scan.angle_increment)));
+  const uint32_t stride = std::max<uint32_t>(1, static_cast<uint32_t>(c / (config_.ray_radius * scan.angle_increment)));
   const double ox = pose.x, oy = pose.y;
   for (uint32_t i = 0; i < n; ++i) {
     const float range = scan.ranges[i];
@@ -99,8 +98,8 @@ void SeenSpace::mark_footprint(const Footprint& fp, const Pose2& pose) noexcept 
   }
 }
 
-uint32_t SeenSpace::append_unseen(const Pose2& pose, double radius, double min_bearing, Vec2* out,
-                                  uint32_t* count, uint32_t max) const noexcept {
+uint32_t SeenSpace::append_unseen(const Pose2& pose, double radius, double min_bearing, Vec2* out, uint32_t* count,
+                                  uint32_t max) const noexcept {
   const uint32_t start = *count;
   const double c = config_.cell, cs = std::cos(pose.theta), sn = std::sin(pose.theta);
   // Beyond min_bearing means q.x < 0 and |q.y| < -q.x tan(pi - min_bearing): no atan2 per cell.

@@ -17,9 +17,9 @@
 namespace pp::safety {
 
 struct SeenSpaceConfig {
-  double cell = 0.02;        // m
-  uint32_t side = 192;       // cells per side of the toroidal window (3.84 m at 0.02 m)
-  double ray_radius = 1.5;   // m: beams mark cells up to this far (the window must hold twice this)
+  double cell = 0.02;       // m
+  uint32_t side = 192;      // cells per side of the toroidal window (3.84 m at 0.02 m)
+  double ray_radius = 1.5;  // m: beams mark cells up to this far (the window must hold twice this)
 };
 
 class SeenSpace {

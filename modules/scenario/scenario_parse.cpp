@@ -1,13 +1,13 @@
 // Reads a scenario file and checks every key against the map it names, so that a run never starts
 // from a typo: the first problem is returned as "<file>: key '<key>': <what is wrong>".
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/input_file.hpp"
 #include "core/robot.hpp"
@@ -35,11 +35,16 @@ std::string fmt(double v) {
 
 std::string kind_of(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "empty";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "undefined";
+    case YAML::NodeType::Null:
+      return "empty";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "undefined";
   }
 }
 
@@ -72,7 +77,8 @@ YAML::Node sequence(const YAML::Node& n, const std::string& key) {
 bool plain_scalar(const YAML::Node& n) { return n.IsScalar() && n.Tag() != "!"; }
 
 double number(const YAML::Node& n, const std::string& key) {
-  if (!plain_scalar(n)) invalid(key, "must be a number, not " + (n.IsScalar() ? "the text \"" + n.Scalar() + "\"" : kind_of(n)));
+  if (!plain_scalar(n))
+    invalid(key, "must be a number, not " + (n.IsScalar() ? "the text \"" + n.Scalar() + "\"" : kind_of(n)));
   const std::string& s = n.Scalar();
   if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == ".inf" || s == "-.inf" || s == "+.inf" || s == ".Inf" ||
       s == "-.Inf" || s == ".INF" || s == "-.INF") {
@@ -122,9 +128,7 @@ double time_s(const YAML::Node& n, const std::string& key) { return ranged(n, ke
 double size_m(const YAML::Node& n, const std::string& key) { return ranged(n, key, 0.0, kMaxObjectSizeM, "m", true); }
 double speed(const YAML::Node& n, const std::string& key) { return ranged(n, key, 0.0, kMaxSpeedMps, "m/s", true); }
 double distance_m(const YAML::Node& n, const std::string& key) { return ranged(n, key, 0.0, kMaxDistanceM, "m"); }
-double angle(const YAML::Node& n, const std::string& key) {
-  return ranged(n, key, -kMaxAngleRad, kMaxAngleRad, "rad");
-}
+double angle(const YAML::Node& n, const std::string& key) { return ranged(n, key, -kMaxAngleRad, kMaxAngleRad, "rad"); }
 
 // [x, y] (or [x, y, theta] when with_theta).
 std::vector<double> tuple(const YAML::Node& n, const std::string& key, std::size_t size, const char* shape) {
@@ -193,8 +197,10 @@ bool footprint_hits(const Pose2& pose, const Segment& s) {
            p.y <= robot::kFootprintYMax;
   };
   if (inside(a) || inside(b)) return true;
-  const Vec2 c[4] = {{robot::kFootprintXMax, robot::kFootprintYMax}, {robot::kFootprintXMin, robot::kFootprintYMax},
-                     {robot::kFootprintXMin, robot::kFootprintYMin}, {robot::kFootprintXMax, robot::kFootprintYMin}};
+  const Vec2 c[4] = {{robot::kFootprintXMax, robot::kFootprintYMax},
+                     {robot::kFootprintXMin, robot::kFootprintYMax},
+                     {robot::kFootprintXMin, robot::kFootprintYMin},
+                     {robot::kFootprintXMax, robot::kFootprintYMin}};
   for (int k = 0; k < 4; ++k) {
     if (intersect({c[k], c[(k + 1) % 4]}, {a, b})) return true;
   }
@@ -211,8 +217,9 @@ class Parser {
     s.source = source;
     if (!root.IsMap()) invalid("", "a scenario must be a mapping of keys, not " + kind_of(root));
     refuse_duplicates(root, "");
-    require_keys(root, "", {"map", "map_side", "mission", "cabinets", "start", "finish_line", "time_limit_s", "seed", "boxes",
-                            "actors", "people", "doors", "faults"});
+    require_keys(root, "",
+                 {"map", "map_side", "mission", "cabinets", "start", "finish_line", "time_limit_s", "seed", "boxes",
+                  "actors", "people", "doors", "faults"});
     if (!root["map"]) invalid("map", "missing (the map file, e.g. map: hospital.json)");
     load_map(root["map"], root["map_side"], s);
     if (!root["mission"]) invalid("mission", "missing (hospital, escape or drive)");
@@ -463,7 +470,8 @@ class Parser {
       d.index = static_cast<int>(index);
       for (std::size_t k = 0; k < s.doors.size(); ++k) {
         if (s.doors[k].index == d.index) {
-          invalid(sub(key, "index"), "door " + std::to_string(index) + " already has an entry (" + item("doors", k) + ")");
+          invalid(sub(key, "index"),
+                  "door " + std::to_string(index) + " already has an entry (" + item("doors", k) + ")");
         }
       }
       if (n["closed_from_s"]) d.closed_from_s = time_s(n["closed_from_s"], sub(key, "closed_from_s"));
@@ -511,7 +519,8 @@ class Parser {
       f.from_s = time_s(n["from_s"], sub(key, "from_s"));
       f.to_s = n["to_s"] ? time_s(n["to_s"], sub(key, "to_s")) : f.from_s;
       if (f.to_s < f.from_s) invalid(sub(key, "to_s"), "must be >= from_s (" + fmt(f.from_s) + "), not " + fmt(f.to_s));
-      if (n["magnitude"]) f.magnitude = ranged(n["magnitude"], sub(key, "magnitude"), -kMaxMagnitude, kMaxMagnitude, "");
+      if (n["magnitude"])
+        f.magnitude = ranged(n["magnitude"], sub(key, "magnitude"), -kMaxMagnitude, kMaxMagnitude, "");
       s.faults.push_back(f);
     }
   }
@@ -533,9 +542,12 @@ std::optional<uint64_t> parse_seed(const std::string& v) {
 
 std::string mission_name(Mission m) {
   switch (m) {
-    case Mission::hospital: return "hospital";
-    case Mission::escape: return "escape";
-    case Mission::drive: return "drive";
+    case Mission::hospital:
+      return "hospital";
+    case Mission::escape:
+      return "escape";
+    case Mission::drive:
+      return "drive";
   }
   return "?";
 }
@@ -546,8 +558,8 @@ Result<Scenario> parse_scenario(const std::string& yaml_text, const std::string&
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    return Error{source + ": line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1) +
-                 ": not valid YAML: " + e.msg};
+    return Error{source + ": line " + std::to_string(e.mark.line + 1) + ", column " +
+                 std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg};
   }
   try {
     return Parser(scenario_dir, maps_dir).run(root, source);

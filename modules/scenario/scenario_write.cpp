@@ -32,25 +32,36 @@ std::string quoted(const std::string& s) {
 
 std::string fault_kind_name(FaultKind kind) {
   switch (kind) {
-    case FaultKind::laser_dropout: return "laser_dropout";
-    case FaultKind::frozen_scan: return "frozen_scan";
-    case FaultKind::bad_ranges: return "bad_ranges";
-    case FaultKind::odom_jump: return "odom_jump";
-    case FaultKind::wheel_slip: return "wheel_slip";
-    case FaultKind::controller_stall: return "controller_stall";
-    case FaultKind::controller_kill: return "controller_kill";
-    case FaultKind::absurd_command: return "absurd_command";
-    case FaultKind::person_in_front: return "person_in_front";
-    case FaultKind::box_in_path: return "box_in_path";
-    case FaultKind::clock_jump: return "clock_jump";
-    case FaultKind::kidnap: return "kidnap";
+    case FaultKind::laser_dropout:
+      return "laser_dropout";
+    case FaultKind::frozen_scan:
+      return "frozen_scan";
+    case FaultKind::bad_ranges:
+      return "bad_ranges";
+    case FaultKind::odom_jump:
+      return "odom_jump";
+    case FaultKind::wheel_slip:
+      return "wheel_slip";
+    case FaultKind::controller_stall:
+      return "controller_stall";
+    case FaultKind::controller_kill:
+      return "controller_kill";
+    case FaultKind::absurd_command:
+      return "absurd_command";
+    case FaultKind::person_in_front:
+      return "person_in_front";
+    case FaultKind::box_in_path:
+      return "box_in_path";
+    case FaultKind::clock_jump:
+      return "clock_jump";
+    case FaultKind::kidnap:
+      return "kidnap";
   }
   return "?";
 }
 
-Scenario escape_scenario(const std::string& source, const std::string& map_path,
-                         const Segment& finish_line, const Pose2& start, uint64_t seed,
-                         double time_limit_s) {
+Scenario escape_scenario(const std::string& source, const std::string& map_path, const Segment& finish_line,
+                         const Pose2& start, uint64_t seed, double time_limit_s) {
   Scenario s;
   s.source = source;
   s.map_path = map_path;

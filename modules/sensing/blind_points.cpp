@@ -6,9 +6,9 @@
 
 namespace pp::sensing {
 
-uint32_t append_blind_points(const Pose2& pose, const BlindSector& sector, const Segment* segments,
-                             uint32_t n_segments, const Vec2* map_points, uint32_t n_points, Vec2* out,
-                             uint32_t* count, uint32_t max) noexcept {
+uint32_t append_blind_points(const Pose2& pose, const BlindSector& sector, const Segment* segments, uint32_t n_segments,
+                             const Vec2* map_points, uint32_t n_points, Vec2* out, uint32_t* count,
+                             uint32_t max) noexcept {
   const uint32_t start = *count;
   const Vec2 c = position(pose);
   const double cs = std::cos(pose.theta), sn = std::sin(pose.theta);

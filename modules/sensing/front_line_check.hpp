@@ -9,8 +9,8 @@
 namespace pp::sensing {
 
 struct FrontLineParams {
-  double max_distance = 0.6;      // m along the x axis from the robot centre
-  double angle_tolerance = 0.1;   // rad between the line's normal and the x axis
+  double max_distance = 0.6;     // m along the x axis from the robot centre
+  double angle_tolerance = 0.1;  // rad between the line's normal and the x axis
   // The line must reach at least this far to each side of the x axis (m), so that the robot
   // squarely faces it and not just its end.
   double min_half_width = 0.0;
@@ -18,9 +18,9 @@ struct FrontLineParams {
 
 struct FrontLine {
   bool found = false;
-  int index = -1;           // into Lines::items
-  double distance = 0.0;    // m from the robot centre to the line along x
-  double angle_error = 0.0; // rad: the line's normal minus the x axis (positive: normal turned left)
+  int index = -1;            // into Lines::items
+  double distance = 0.0;     // m from the robot centre to the line along x
+  double angle_error = 0.0;  // rad: the line's normal minus the x axis (positive: normal turned left)
 };
 
 // The nearest line that crosses the robot's x axis ahead within max_distance, with its normal within

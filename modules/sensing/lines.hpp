@@ -8,14 +8,14 @@
 namespace pp::sensing {
 
 struct Line {
-  double r = 0.0;      // x cos(alpha) + y sin(alpha) = r, r >= 0 (robot frame, m)
-  double alpha = 0.0;  // normal direction (rad, (-pi, pi])
-  Vec2 a;              // endpoint: the first point (scan order) projected onto the line
-  Vec2 b;              // endpoint: the last point projected onto the line
-  uint32_t first = 0;  // index of the first point in the ScanPoints
-  uint32_t last = 0;   // index of the last point (inclusive)
-  uint32_t points = 0; // points the fit used (merged lines: of every part)
-  double rms = 0.0;    // fit residual (m)
+  double r = 0.0;       // x cos(alpha) + y sin(alpha) = r, r >= 0 (robot frame, m)
+  double alpha = 0.0;   // normal direction (rad, (-pi, pi])
+  Vec2 a;               // endpoint: the first point (scan order) projected onto the line
+  Vec2 b;               // endpoint: the last point projected onto the line
+  uint32_t first = 0;   // index of the first point in the ScanPoints
+  uint32_t last = 0;    // index of the last point (inclusive)
+  uint32_t points = 0;  // points the fit used (merged lines: of every part)
+  double rms = 0.0;     // fit residual (m)
 
   double length() const noexcept { return norm(b - a); }
   Segment segment() const noexcept { return {a, b}; }

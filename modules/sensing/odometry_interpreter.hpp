@@ -12,12 +12,12 @@
 namespace pp::sensing {
 
 struct OdometryParams {
-  double max_speed = robot::kMaxSpeed;     // m/s the base can reach
-  double max_turn = robot::kMaxTurnRate;   // rad/s
-  double margin = 2.0;                     // factor on both before a delta counts as a jump
+  double max_speed = robot::kMaxSpeed;    // m/s the base can reach
+  double max_turn = robot::kMaxTurnRate;  // rad/s
+  double margin = 2.0;                    // factor on both before a delta counts as a jump
   // Added to the allowed motion so timestamp jitter on a short period does not raise false jumps.
-  double position_slack = 0.005;           // m
-  double angle_slack = 0.005;              // rad
+  double position_slack = 0.005;  // m
+  double angle_slack = 0.005;     // rad
 };
 
 enum class OdometryStatus : uint8_t {
@@ -29,9 +29,9 @@ enum class OdometryStatus : uint8_t {
 
 struct OdometryStep {
   OdometryStatus status = OdometryStatus::kFirst;
-  Pose2 delta;       // motion in the previous reading's robot frame; theta wrapped to (-pi, pi]
-  double dt = 0.0;   // s since the reference reading
-  Pose2 clean;       // integrated odometry pose without jumps (odometry frame)
+  Pose2 delta;      // motion in the previous reading's robot frame; theta wrapped to (-pi, pi]
+  double dt = 0.0;  // s since the reference reading
+  Pose2 clean;      // integrated odometry pose without jumps (odometry frame)
   bool integrated() const noexcept { return status == OdometryStatus::kOk; }
 };
 

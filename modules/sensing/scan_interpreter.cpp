@@ -64,11 +64,21 @@ ScanCheck ScanInterpreter::interpret(const msgs::LaserScan& in, ScanPoints& out)
     const BeamClass cls = classify_beam(r, params_.range_min, params_.range_max);
     out.beam_class[i] = cls;
     switch (cls) {
-      case BeamClass::kValid: ++check.valid; break;
-      case BeamClass::kBelowMin: ++check.below_min; break;
-      case BeamClass::kAboveMax: ++check.above_max; break;
-      case BeamClass::kNan: ++check.nan; break;
-      case BeamClass::kInf: ++check.inf; break;
+      case BeamClass::kValid:
+        ++check.valid;
+        break;
+      case BeamClass::kBelowMin:
+        ++check.below_min;
+        break;
+      case BeamClass::kAboveMax:
+        ++check.above_max;
+        break;
+      case BeamClass::kNan:
+        ++check.nan;
+        break;
+      case BeamClass::kInf:
+        ++check.inf;
+        break;
     }
     if (cls != BeamClass::kValid || !angles_finite) continue;
     const double angle = in.angle_min + i * in.angle_increment;

@@ -19,11 +19,11 @@ struct ScanParams {
   double angle_increment = robot::kLaserAngleIncrement;
   double range_min = robot::kLaserRangeMin;
   double range_max = robot::kLaserRangeMax;
-  Pose2 sensor_pose;                 // sensor in the robot frame (PICO: at the base centre)
-  double min_valid_fraction = 0.1;   // of the scan's beams
+  Pose2 sensor_pose;                // sensor in the robot frame (PICO: at the base centre)
+  double min_valid_fraction = 0.1;  // of the scan's beams
   // Tolerances for metadata to count as matching the configured sensor.
-  double angle_tolerance = 1e-4;     // rad, on angle_min and on the last beam's angle
-  double increment_tolerance = 1e-6; // rad
+  double angle_tolerance = 1e-4;        // rad, on angle_min and on the last beam's angle
+  double increment_tolerance = 1e-6;    // rad
   double range_limit_tolerance = 1e-3;  // m, on range_min and range_max
   // Identical ranges in this many consecutive scans with new stamps flag the scan as frozen;
   // 0 disables the check (for a noise-free simulator with the robot standing still).

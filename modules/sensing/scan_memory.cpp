@@ -7,9 +7,7 @@
 namespace pp::sensing {
 
 namespace {
-bool valid_range(const msgs::LaserScan& s, float r) {
-  return std::isfinite(r) && r >= s.range_min && r <= s.range_max;
-}
+bool valid_range(const msgs::LaserScan& s, float r) { return std::isfinite(r) && r >= s.range_min && r <= s.range_max; }
 }  // namespace
 
 ScanMemory::ScanMemory(const ScanMemoryConfig& config) : config_(config) {

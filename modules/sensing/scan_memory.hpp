@@ -8,16 +8,16 @@
 #include <cstdint>
 #include <vector>
 
-#include "sensing/blind_points.hpp"
 #include "core/geometry.hpp"
 #include "msgs/laser_scan.hpp"
+#include "sensing/blind_points.hpp"
 
 namespace pp::sensing {
 
 struct ScanMemoryConfig {
-  uint32_t capacity = 4096;   // points
-  double cell = 0.02;         // m: one point per cell of this size
-  double radius = 3.0;        // m: points farther from the robot are dropped
+  uint32_t capacity = 4096;  // points
+  double cell = 0.02;        // m: one point per cell of this size
+  double radius = 3.0;       // m: points farther from the robot are dropped
   double max_age_s = 60.0;
   double free_margin = 0.04;  // m: a beam reaching this much farther than a point passed it
 };
@@ -43,8 +43,8 @@ class ScanMemory {
   uint32_t count_ = 0;
   std::vector<Vec2> pts_;
   std::vector<double> stamps_;
-  std::vector<int32_t> table_;      // open addressing: point index or -1
-  std::vector<uint32_t> table_gen_; // == gen_: slot valid in this update
+  std::vector<int32_t> table_;       // open addressing: point index or -1
+  std::vector<uint32_t> table_gen_;  // == gen_: slot valid in this update
   uint32_t gen_ = 0;
   uint32_t mask_ = 0;
 };

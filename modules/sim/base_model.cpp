@@ -77,8 +77,7 @@ Twist BaseModel::distort(Twist ideal) const noexcept {
   if (factors_[0] == 1.0 && factors_[1] == 1.0 && factors_[2] == 1.0) return ideal;
   double vx = 0.0, vy = 0.0, sum = 0.0;
   for (int i = 0; i < 3; ++i) {
-    const double s = (kWheelDir[i].x * ideal.vx + kWheelDir[i].y * ideal.vy - wheel_distance_ * ideal.w) *
-                     factors_[i];
+    const double s = (kWheelDir[i].x * ideal.vx + kWheelDir[i].y * ideal.vy - wheel_distance_ * ideal.w) * factors_[i];
     vx += kWheelDir[i].x * s;
     vy += kWheelDir[i].y * s;
     sum += s;

@@ -55,8 +55,7 @@ void ActorModel::step(Vec2 robot_centre, int64_t t_ns, double dt) noexcept {
 PersonModel::PersonModel(const scenario::Person& person) : person_(person) {
   cumulative_.push_back(0.0);
   const auto& w = person_.waypoints;
-  for (size_t i = 0; i < w.size(); ++i)
-    cumulative_.push_back(cumulative_.back() + norm(w[(i + 1) % w.size()] - w[i]));
+  for (size_t i = 0; i < w.size(); ++i) cumulative_.push_back(cumulative_.back() + norm(w[(i + 1) % w.size()] - w[i]));
 }
 
 Disc PersonModel::disc_at(int64_t t_ns) const noexcept {
@@ -82,8 +81,7 @@ DoorSchedule::DoorSchedule(const std::vector<scenario::DoorEvent>& events) {
     if (e.closed_from_s) events_.emplace_back(to_ns(*e.closed_from_s), true);
     if (e.open_from_s) events_.emplace_back(to_ns(*e.open_from_s), false);
   }
-  std::stable_sort(events_.begin(), events_.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(events_.begin(), events_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
 }
 
 bool DoorSchedule::closed_at(int64_t t_ns) const noexcept {

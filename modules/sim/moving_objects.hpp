@@ -66,6 +66,8 @@ class DoorSchedule {
 };
 
 // Seconds (scenario) to nanoseconds (simulated clock).
-inline int64_t to_ns(double seconds) noexcept { return static_cast<int64_t>(seconds * 1e9 + (seconds >= 0 ? 0.5 : -0.5)); }
+inline int64_t to_ns(double seconds) noexcept {
+  return static_cast<int64_t>(seconds * 1e9 + (seconds >= 0 ? 0.5 : -0.5));
+}
 
 }  // namespace pp::sim

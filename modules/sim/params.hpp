@@ -27,12 +27,12 @@ struct SimParams {
   int64_t substep_ns = 1'000'000;  // integration step of the base and of every moving object
 
   // Base. A limit <= 0 means unlimited (the original simulator applied commands instantly).
-  double max_speed = robot::kMaxSpeed;        // m/s, magnitude of (vx, vy) is clipped to this
+  double max_speed = robot::kMaxSpeed;         // m/s, magnitude of (vx, vy) is clipped to this
   double max_turn_rate = robot::kMaxTurnRate;  // rad/s, |w| is clipped to this
-  double max_linear_accel = 2.0;   // m/s^2, on the (vx, vy) vector in the robot frame
-  double max_angular_accel = 6.0;  // rad/s^2
-  double dead_man_s = 0.2;         // no command for longer than this -> decelerate to a stop
-  bool keep_last_command = false;  // original: apply the last command forever
+  double max_linear_accel = 2.0;               // m/s^2, on the (vx, vy) vector in the robot frame
+  double max_angular_accel = 6.0;              // rad/s^2
+  double dead_man_s = 0.2;                     // no command for longer than this -> decelerate to a stop
+  bool keep_last_command = false;              // original: apply the last command forever
 
   // Laser (at the base centre).
   int beams = robot::kLaserBeams;  // at most msgs::LaserScan::kMaxBeams
@@ -45,9 +45,9 @@ struct SimParams {
   double grid_cell_m = 0.25;  // ray casting acceleration grid
 
   // Odometry drift: three omni wheels whose speeds are off by 1 + U(-max, max), re-drawn every period.
-  double wheel_factor_max = 0.002;    // 0 disables the drift (odometry == truth relative to start)
+  double wheel_factor_max = 0.002;     // 0 disables the drift (odometry == truth relative to start)
   double wheel_factor_period_s = 6.0;  // the original re-drew them when the wall-clock second % 6 == 0
-  double wheel_distance_m = 0.1;      // wheel distance from the centre (as the original)
+  double wheel_distance_m = 0.1;       // wheel distance from the centre (as the original)
   // Extra random-walk noise on the reported odometry, added per reported sample:
   // sigma = coefficient * sqrt(distance or angle travelled since the previous sample).
   double odom_noise_xy = 0.0;     // m / sqrt(m)

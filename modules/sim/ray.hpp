@@ -18,9 +18,7 @@ inline double ray_segment(Vec2 o, Vec2 d, Vec2 a, Vec2 e /* b - a */) noexcept {
   return (t >= 0.0 && u >= 0.0 && u <= 1.0) ? t : INFINITY;
 }
 
-inline double ray_segment(Vec2 o, Vec2 d, const Segment& s) noexcept {
-  return ray_segment(o, d, s.a, s.b - s.a);
-}
+inline double ray_segment(Vec2 o, Vec2 d, const Segment& s) noexcept { return ray_segment(o, d, s.a, s.b - s.a); }
 
 // A ray starting inside the disc hits it at 0.
 inline double ray_disc(Vec2 o, Vec2 d, Vec2 c, double r) noexcept {

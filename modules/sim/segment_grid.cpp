@@ -96,10 +96,12 @@ double SegmentGrid::cast(Vec2 o, Vec2 d, double max_range) const noexcept {
   int col = clamp_col(p.x), row = clamp_row(p.y);
   const int step_c = d.x > 0.0 ? 1 : (d.x < 0.0 ? -1 : 0);
   const int step_r = d.y > 0.0 ? 1 : (d.y < 0.0 ? -1 : 0);
-  double t_next_c = step_c > 0 ? (x0_ + (col + 1) * cell_ - o.x) / d.x
-                  : step_c < 0 ? (x0_ + col * cell_ - o.x) / d.x : INFINITY;
-  double t_next_r = step_r > 0 ? (y0_ + (row + 1) * cell_ - o.y) / d.y
-                  : step_r < 0 ? (y0_ + row * cell_ - o.y) / d.y : INFINITY;
+  double t_next_c = step_c > 0   ? (x0_ + (col + 1) * cell_ - o.x) / d.x
+                    : step_c < 0 ? (x0_ + col * cell_ - o.x) / d.x
+                                 : INFINITY;
+  double t_next_r = step_r > 0   ? (y0_ + (row + 1) * cell_ - o.y) / d.y
+                    : step_r < 0 ? (y0_ + row * cell_ - o.y) / d.y
+                                 : INFINITY;
   const double dt_c = step_c != 0 ? cell_ / std::abs(d.x) : INFINITY;
   const double dt_r = step_r != 0 ? cell_ / std::abs(d.y) : INFINITY;
 

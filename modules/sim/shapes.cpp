@@ -66,15 +66,13 @@ bool quads_overlap(const std::array<Vec2, 4>& a, const std::array<Vec2, 4>& b) n
   return true;
 }
 
-LocalBox rect_box(const Rect& r) noexcept {
-  return {-0.5 * r.length, 0.5 * r.length, -0.5 * r.width, 0.5 * r.width};
-}
+LocalBox rect_box(const Rect& r) noexcept { return {-0.5 * r.length, 0.5 * r.length, -0.5 * r.width, 0.5 * r.width}; }
 
 }  // namespace
 
 std::array<Vec2, 4> corners(const Pose2& pose, const LocalBox& b) noexcept {
-  return {transform(pose, {b.min_x, b.min_y}), transform(pose, {b.max_x, b.min_y}),
-          transform(pose, {b.max_x, b.max_y}), transform(pose, {b.min_x, b.max_y})};
+  return {transform(pose, {b.min_x, b.min_y}), transform(pose, {b.max_x, b.min_y}), transform(pose, {b.max_x, b.max_y}),
+          transform(pose, {b.min_x, b.max_y})};
 }
 
 std::array<Vec2, 4> corners(const Rect& r) noexcept { return corners(r.pose, rect_box(r)); }

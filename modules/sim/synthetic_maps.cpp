@@ -5,9 +5,7 @@
 
 namespace pp::sim {
 
-map::Map square_room(double half) {
-  return MapBuilder().room(-half, -half, half, half).build("square_room");
-}
+map::Map square_room(double half) { return MapBuilder().room(-half, -half, half, half).build("square_room"); }
 
 map::Map hospital_like() {
   MapBuilder b;

@@ -3,8 +3,8 @@
 #include "sim/world.hpp"
 
 #include <algorithm>
-#include <sstream>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -50,7 +50,9 @@ bool inside(const map::Polygon& poly, Vec2 p) noexcept {
   return in;
 }
 
-std::string where(const scenario::Scenario& sc) { return "scenario " + (sc.source.empty() ? std::string("(text)") : sc.source); }
+std::string where(const scenario::Scenario& sc) {
+  return "scenario " + (sc.source.empty() ? std::string("(text)") : sc.source);
+}
 
 }  // namespace
 
@@ -63,7 +65,8 @@ Result<World> World::create(const map::Map& map, const scenario::Scenario& scena
   if (!(p.angle_max >= p.angle_min)) return Error{"sim params: need angle_min <= angle_max"};
   if (!(p.grid_cell_m > 0.0)) return Error{"sim params: grid_cell_m must be > 0"};
   if (!(p.dead_man_s >= 0.0)) return Error{"sim params: dead_man_s must be >= 0"};
-  if (!(p.wheel_factor_max >= 0.0 && p.wheel_factor_max < 0.5)) return Error{"sim params: wheel_factor_max must be in [0, 0.5)"};
+  if (!(p.wheel_factor_max >= 0.0 && p.wheel_factor_max < 0.5))
+    return Error{"sim params: wheel_factor_max must be in [0, 0.5)"};
   if (!(p.wheel_distance_m > 0.0)) return Error{"sim params: wheel_distance_m must be > 0"};
   if (!(p.range_noise_sigma >= 0.0) || !(p.odom_noise_xy >= 0.0) || !(p.odom_noise_theta >= 0.0))
     return Error{"sim params: noise sigmas must be >= 0"};
@@ -80,7 +83,8 @@ Result<World> World::create(const map::Map& map, const scenario::Scenario& scena
   for (size_t i = 0; i < scenario.actors.size(); ++i) {
     const auto& a = scenario.actors[i];
     if (!(a.length > 0.0 && a.width > 0.0 && a.velocity >= 0.0 && a.trigger_radius >= 0.0))
-      return Error{src + ": actors[" + std::to_string(i) + "]: length, width must be > 0, velocity and trigger_radius >= 0"};
+      return Error{src + ": actors[" + std::to_string(i) +
+                   "]: length, width must be > 0, velocity and trigger_radius >= 0"};
   }
   for (size_t i = 0; i < scenario.people.size(); ++i) {
     const auto& q = scenario.people[i];
@@ -311,8 +315,10 @@ void World::step(int64_t dt_ns) noexcept {
       double lo = 0.0, hi = 1.0;
       for (int k = 0; k < 16; ++k) {  // 2^-16 of a substep: well under a micrometre
         const double mid = 0.5 * (lo + hi);
-        if (blocked(pose_, integrate(pose_, truth, mid * dt))) hi = mid;
-        else lo = mid;
+        if (blocked(pose_, integrate(pose_, truth, mid * dt)))
+          hi = mid;
+        else
+          lo = mid;
       }
       fraction = lo;
       next = integrate(pose_, truth, lo * dt);
@@ -392,8 +398,10 @@ void World::fire_faults(int64_t t_ns) noexcept {
       f.fired = true;
     }
     if (f.fired && f.to_ns > f.from_ns && t_ns > f.to_ns) {
-      if (is_box) boxes_[static_cast<size_t>(f.object)].present = false;
-      else people_states_[static_cast<size_t>(f.object)].present = false;
+      if (is_box)
+        boxes_[static_cast<size_t>(f.object)].present = false;
+      else
+        people_states_[static_cast<size_t>(f.object)].present = false;
     }
   }
 }
@@ -493,7 +501,8 @@ Nearest World::nearest_at(const Pose2& pose) const noexcept {
       consider(box_segment_distance(placed, s), ObstacleKind::door, static_cast<int>(i));
   }
   for (size_t i = 0; i < boxes_.size(); ++i)
-    if (boxes_[i].present) consider(box_rect_distance(pose, fp, boxes_[i].rect), ObstacleKind::box, static_cast<int>(i));
+    if (boxes_[i].present)
+      consider(box_rect_distance(pose, fp, boxes_[i].rect), ObstacleKind::box, static_cast<int>(i));
   for (size_t i = 0; i < actor_states_.size(); ++i)
     consider(box_rect_distance(pose, fp, actor_states_[i].rect), ObstacleKind::actor, static_cast<int>(i));
   for (size_t i = 0; i < people_states_.size(); ++i)
@@ -529,7 +538,8 @@ void World::cast_scan(float* ranges) noexcept {
     if (b.present) add_rect(b.rect);
   for (const ActorState& a : actor_states_) add_rect(a.rect);
   for (size_t k = 0; k < dyn_objects_.size(); ++k) {
-    const uint32_t end = k + 1 < dyn_objects_.size() ? dyn_objects_[k + 1].first : static_cast<uint32_t>(dyn_segments_.size());
+    const uint32_t end =
+        k + 1 < dyn_objects_.size() ? dyn_objects_[k + 1].first : static_cast<uint32_t>(dyn_segments_.size());
     dyn_objects_[k].count = end - dyn_objects_[k].first;
   }
   for (const PersonState& q : people_states_)
@@ -541,9 +551,15 @@ void World::cast_scan(float* ranges) noexcept {
   const double sigma = params_.range_noise_sigma;
   float no_return = 0.0f;
   switch (params_.no_return) {
-    case NoReturn::zero: no_return = 0.0f; break;
-    case NoReturn::infinity: no_return = INFINITY; break;
-    case NoReturn::beyond_max: no_return = static_cast<float>(range_max + 1.0); break;
+    case NoReturn::zero:
+      no_return = 0.0f;
+      break;
+    case NoReturn::infinity:
+      no_return = INFINITY;
+      break;
+    case NoReturn::beyond_max:
+      no_return = static_cast<float>(range_max + 1.0);
+      break;
   }
   const size_t n = beam_dirs_.size();
   for (size_t i = 0; i < n; ++i) {

@@ -62,7 +62,7 @@ struct Nearest {
 
 struct BoxState {
   Rect rect;
-  bool present = true;   // injected boxes are absent outside their fault window
+  bool present = true;    // injected boxes are absent outside their fault window
   bool injected = false;  // from a box_in_path fault
 };
 
@@ -85,8 +85,7 @@ class World {
   // Fails (naming the scenario key) on a door index outside the map, a person without waypoints,
   // a non-positive size, `start: random` without a start_area or with no free pose in it, or
   // parameters out of range.
-  static Result<World> create(const map::Map& map, const scenario::Scenario& scenario,
-                              const SimParams& params = {});
+  static Result<World> create(const map::Map& map, const scenario::Scenario& scenario, const SimParams& params = {});
 
   // Integrates everything up to t_ns in substeps of params.substep_ns (the last one may be shorter).
   void advance_to(int64_t t_ns) noexcept;
@@ -107,9 +106,9 @@ class World {
   // --- ground truth, for the referee and the pictures only ---
   void ground_truth(msgs::GroundTruth& out) noexcept;  // stamp = now(), own seq
   int64_t now() const noexcept { return now_ns_; }
-  Pose2 pose() const noexcept { return pose_; }               // map frame
-  Twist twist() const noexcept { return true_twist_; }        // true, robot frame
-  Twist base_twist() const noexcept { return base_.ideal(); }  // ideal (what odometry integrates)
+  Pose2 pose() const noexcept { return pose_; }                      // map frame
+  Twist twist() const noexcept { return true_twist_; }               // true, robot frame
+  Twist base_twist() const noexcept { return base_.ideal(); }        // ideal (what odometry integrates)
   Twist commanded() const noexcept { return base_.last_command(); }  // the base's last command, clipped
   Pose2 start_pose() const noexcept { return start_; }
   const std::array<double, 3>& wheel_factors() const noexcept { return base_.wheel_factors(); }
@@ -184,7 +183,7 @@ class World {
   std::vector<BoxState> boxes_;
   std::vector<ActorModel> actors_;
   std::vector<ActorState> actor_states_;
-  std::vector<PersonModel> people_;   // scripted people; injected ones follow in people_states_
+  std::vector<PersonModel> people_;  // scripted people; injected ones follow in people_states_
   std::vector<PersonState> people_states_;
   std::vector<FaultWindow> faults_;
 
@@ -198,8 +197,8 @@ class World {
   Pose2 pose_;
   Twist true_twist_;
 
-  Pose2 odom_;               // odometry frame pose
-  double odom_dist_ = 0.0;   // travelled since the last odometry sample (for the noise)
+  Pose2 odom_;              // odometry frame pose
+  double odom_dist_ = 0.0;  // travelled since the last odometry sample (for the noise)
   double odom_turn_ = 0.0;
   uint64_t odom_seq_ = 0;
 
@@ -207,10 +206,14 @@ class World {
   std::vector<float> last_ranges_;
   bool has_last_scan_ = false;
   uint64_t scan_seq_ = 0;
-  std::vector<int> shuffle_;   // bad_ranges beam selection
+  std::vector<int> shuffle_;  // bad_ranges beam selection
   uint64_t truth_seq_ = 0;
   std::vector<Segment> dyn_segments_;  // scratch for scan(): sides of closed doors, boxes, actors
-  struct DynObject { Vec2 centre; double radius; uint32_t first, count; };
+  struct DynObject {
+    Vec2 centre;
+    double radius;
+    uint32_t first, count;
+  };
   std::vector<DynObject> dyn_objects_;
   std::vector<Disc> dyn_discs_;
 

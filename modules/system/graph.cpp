@@ -23,8 +23,7 @@ map::Polygon square_around(const Pose2& p, double h) {
 }
 
 // The simulated base with the scenario's world, and its recorder when the run is recorded.
-Result<std::unique_ptr<nodes::SimNode>> make_sim(rt::Bus& bus, const map::Map& map,
-                                                 const scenario::Scenario& scenario,
+Result<std::unique_ptr<nodes::SimNode>> make_sim(rt::Bus& bus, const map::Map& map, const scenario::Scenario& scenario,
                                                  const Parameters& parameters, const RunOptions& options) {
   auto world = sim::World::create(map, scenario, parameters.sim);
   if (!world) return Error{scenario.source + ": " + world.error()};
@@ -47,9 +46,9 @@ Result<std::unique_ptr<nodes::SimNode>> make_sim(rt::Bus& bus, const map::Map& m
 }
 
 // The simulator or the robot over ROS (which may lower the safety monitor's limits to the robot's).
-std::optional<Error> add_base(Graph& g, rt::Bus& bus, const scenario::Scenario& scenario,
-                              const map::Map& map, const Parameters& parameters,
-                              const RunOptions& options, safety::SafetyParams& safety_params) {
+std::optional<Error> add_base(Graph& g, rt::Bus& bus, const scenario::Scenario& scenario, const map::Map& map,
+                              const Parameters& parameters, const RunOptions& options,
+                              safety::SafetyParams& safety_params) {
   const TaskSpecs& specs = parameters.tasks;
   const bool ros_base = options.base == BaseKind::ros;
   if (ros_base) {
@@ -72,17 +71,14 @@ std::optional<Error> add_base(Graph& g, rt::Bus& bus, const scenario::Scenario& 
 // Sensing and what the mission needs: the escape from the laser alone, or localization and
 // obstacles (teleop, an outside program) and for the hospital planning, control and the mission.
 // Sets the threads the safety monitor watches.
-std::optional<Error> add_controller(Graph& g, rt::Bus& bus, const scenario::Scenario& scenario,
-                                    const map::Map& map, const Parameters& parameters,
-                                    const RunOptions& options, bool controller,
+std::optional<Error> add_controller(Graph& g, rt::Bus& bus, const scenario::Scenario& scenario, const map::Map& map,
+                                    const Parameters& parameters, const RunOptions& options, bool controller,
                                     safety::SafetyParams& safety_params) {
   const TaskSpecs& specs = parameters.tasks;
   if (controller) {
-    g.sensing = std::make_unique<nodes::SensingNode>(bus, specs.sensing, parameters.scan,
-                                                     parameters.odometry);
+    g.sensing = std::make_unique<nodes::SensingNode>(bus, specs.sensing, parameters.scan, parameters.odometry);
   }
-  if (!options.teleop && !options.external_controller &&
-      scenario.mission == scenario::Mission::escape) {
+  if (!options.teleop && !options.external_controller && scenario.mission == scenario::Mission::escape) {
     // The escape room is solved from the laser alone: no map, no localization, no obstacle
     // tracking (so the safety monitor holds the robot to the 0.3 m/s of "someone may be near").
     safety_params.watched_threads = {specs.escape.name, specs.sensing.name};
@@ -97,27 +93,26 @@ std::optional<Error> add_controller(Graph& g, rt::Bus& bus, const scenario::Scen
       safety_params.watched_threads = {specs.localization.name};
       if (options.teleop) {
         safety_params.watched_threads.push_back(specs.teleop.name);
-        if (controller) g.teleop = std::make_unique<nodes::TeleopNode>(
-            bus, specs.teleop, nodes::with_controller_faults(*options.teleop, scenario.faults));
+        if (controller)
+          g.teleop = std::make_unique<nodes::TeleopNode>(
+              bus, specs.teleop, nodes::with_controller_faults(*options.teleop, scenario.faults));
       }
       if (!scenario.random_start) g.localization_map.start_area = square_around(scenario.start, 0.15);
     }
     if (controller) {
-      g.localization = std::make_unique<nodes::LocalizationNode>(
-          bus, specs.localization, g.localization_map, parameters.localization);
-      g.obstacles = std::make_unique<nodes::ObstacleNode>(bus, specs.obstacles, map,
-                                                          parameters.scan, parameters.tracker);
+      g.localization = std::make_unique<nodes::LocalizationNode>(bus, specs.localization, g.localization_map,
+                                                                 parameters.localization);
+      g.obstacles =
+          std::make_unique<nodes::ObstacleNode>(bus, specs.obstacles, map, parameters.scan, parameters.tracker);
     }
-    if (!options.teleop && !options.external_controller &&
-        scenario.mission == scenario::Mission::hospital) {
+    if (!options.teleop && !options.external_controller && scenario.mission == scenario::Mission::hospital) {
       auto mission = mission::HospitalMission::create(map, scenario.cabinets, parameters.hospital);
       if (!mission) return Error{scenario.source + ": " + mission.error()};
       safety_params.watched_threads = {specs.localization.name, specs.control.name, specs.mission.name};
       if (controller) {
         g.planning = std::make_unique<nodes::PlanningNode>(bus, specs.planning, map, parameters.planning);
         g.control = std::make_unique<nodes::ControlNode>(bus, specs.control, map, parameters.control);
-        g.hospital = std::make_unique<nodes::HospitalNode>(bus, specs.mission, std::move(*mission),
-                                                           parameters.scan);
+        g.hospital = std::make_unique<nodes::HospitalNode>(bus, specs.mission, std::move(*mission), parameters.scan);
       }
     }
   }
@@ -136,11 +131,10 @@ std::string title_of(const scenario::Scenario& s) {
   return t;
 }
 
-Result<std::unique_ptr<Graph>> build_graph(rt::Bus& bus, const scenario::Scenario& scenario,
-                                           const map::Map& map, const Parameters& parameters,
-                                           const RunOptions& options) {
-  const bool base = options.part != Part::controller;   // simulator, safety, referee
-  const bool controller = options.part != Part::base;   // everything that decides
+Result<std::unique_ptr<Graph>> build_graph(rt::Bus& bus, const scenario::Scenario& scenario, const map::Map& map,
+                                           const Parameters& parameters, const RunOptions& options) {
+  const bool base = options.part != Part::controller;  // simulator, safety, referee
+  const bool controller = options.part != Part::base;  // everything that decides
   auto graph = std::make_unique<Graph>();
   Graph& g = *graph;
   g.localization_map = map;
@@ -148,8 +142,7 @@ Result<std::unique_ptr<Graph>> build_graph(rt::Bus& bus, const scenario::Scenari
   if (base) {
     if (auto e = add_base(g, bus, scenario, map, parameters, options, safety_params)) return *e;
   }
-  if (auto e = add_controller(g, bus, scenario, map, parameters, options, controller, safety_params))
-    return *e;
+  if (auto e = add_controller(g, bus, scenario, map, parameters, options, controller, safety_params)) return *e;
   // An outside program (an emc program) sends its base references at its own rate, often 10 Hz.
   if (options.external_controller)
     safety_params.command_max_age = std::max(safety_params.command_max_age, kExternalCommandMaxAge);
@@ -159,9 +152,9 @@ Result<std::unique_ptr<Graph>> build_graph(rt::Bus& bus, const scenario::Scenari
 
   if (g.sim) g.tasks = {&g.sim->base_task(), &g.sim->sensor_task(), g.safety.get()};
   if (g.ros) g.tasks = {&g.ros->link_task(), g.safety.get()};
-  for (rt::Task* t : std::initializer_list<rt::Task*>{
-           g.teleop.get(), g.escape.get(), g.sensing.get(), g.localization.get(), g.obstacles.get(),
-           g.planning.get(), g.control.get(), g.hospital.get()}) {
+  for (rt::Task* t :
+       std::initializer_list<rt::Task*>{g.teleop.get(), g.escape.get(), g.sensing.get(), g.localization.get(),
+                                        g.obstacles.get(), g.planning.get(), g.control.get(), g.hospital.get()}) {
     if (t != nullptr) g.tasks.push_back(t);
   }
   g.watched.assign(g.tasks.begin(), g.tasks.end());

@@ -47,9 +47,8 @@ struct Graph {
 
 // Everything allocates here (maps, filters, costmaps, iceoryx ports); errors name the scenario.
 // Not movable once built: nodes hold references into it.
-Result<std::unique_ptr<Graph>> build_graph(rt::Bus& bus, const scenario::Scenario& scenario,
-                                           const map::Map& map, const Parameters& parameters,
-                                           const RunOptions& options);
+Result<std::unique_ptr<Graph>> build_graph(rt::Bus& bus, const scenario::Scenario& scenario, const map::Map& map,
+                                           const Parameters& parameters, const RunOptions& options);
 
 // "hospital  cabinets 1 3 6  seed 3  hospital_demo.yaml": the run's title line.
 std::string title_of(const scenario::Scenario& s);

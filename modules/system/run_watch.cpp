@@ -43,8 +43,8 @@ void speak(const char* text) {
 
 }  // namespace
 
-RunWatch::RunWatch(rt::Bus& bus, const Graph& graph, const scenario::Scenario& scenario,
-                   const RunOptions& options, const std::atomic<bool>& interrupted)
+RunWatch::RunWatch(rt::Bus& bus, const Graph& graph, const scenario::Scenario& scenario, const RunOptions& options,
+                   const std::atomic<bool>& interrupted)
     : graph_(graph),
       options_(options),
       interrupted_(interrupted),
@@ -91,15 +91,14 @@ bool RunWatch::operator()(double t) {
     const msgs::SafetyStatus* s = safety_status_.latest();
     if (graph_.sim) {
       const Pose2 p = graph_.sim->world().pose();
-      std::printf("[%7.2f s] robot (%.2f, %.2f, %+.2f)  safety %s  clearance %.2f m\n", t, p.x,
-                  p.y, p.theta, s ? msgs::to_string(s->state) : "-", s ? s->min_clearance : 0.0);
-    } else if (graph_.ros) {
-      std::printf("[%7.2f s] robot link %s  safety %s  clearance %.2f m\n", t,
-                  ros_link::to_string(link_), s ? msgs::to_string(s->state) : "-",
-                  s ? s->min_clearance : 0.0);
-    } else {
-      std::printf("[%7.2f s] safety %s  clearance %.2f m\n", t,
+      std::printf("[%7.2f s] robot (%.2f, %.2f, %+.2f)  safety %s  clearance %.2f m\n", t, p.x, p.y, p.theta,
                   s ? msgs::to_string(s->state) : "-", s ? s->min_clearance : 0.0);
+    } else if (graph_.ros) {
+      std::printf("[%7.2f s] robot link %s  safety %s  clearance %.2f m\n", t, ros_link::to_string(link_),
+                  s ? msgs::to_string(s->state) : "-", s ? s->min_clearance : 0.0);
+    } else {
+      std::printf("[%7.2f s] safety %s  clearance %.2f m\n", t, s ? msgs::to_string(s->state) : "-",
+                  s ? s->min_clearance : 0.0);
     }
   }
   std::fflush(stdout);

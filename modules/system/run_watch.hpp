@@ -15,8 +15,8 @@ namespace pp::system {
 
 class RunWatch {
  public:
-  RunWatch(rt::Bus& bus, const Graph& graph, const scenario::Scenario& scenario,
-           const RunOptions& options, const std::atomic<bool>& interrupted);
+  RunWatch(rt::Bus& bus, const Graph& graph, const scenario::Scenario& scenario, const RunOptions& options,
+           const std::atomic<bool>& interrupted);
 
   // One look at run time t (s); true when the run should stop.
   bool operator()(double t);

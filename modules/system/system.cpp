@@ -40,8 +40,7 @@ void run_lockstep(Graph& g, RunWatch& watch, const RunOptions& options) {
 
 // The real-time executor on its threads; the main thread tells systemd (ready, watchdog while
 // every task is alive, stopping) and looks at the run every 50 ms.
-void run_realtime(Graph& g, RunWatch& watch, const scenario::Scenario& scenario,
-                  const RunOptions& options) {
+void run_realtime(Graph& g, RunWatch& watch, const scenario::Scenario& scenario, const RunOptions& options) {
   rt::RealtimeExecutor executor;
   for (rt::Task* t : g.tasks) executor.add(*t);
   const rt::TaskLiveness liveness(g.watched, kLivenessGrace);
@@ -114,15 +113,13 @@ sensing::ScanParams pico_scan_params() {
 
 void interrupt() noexcept { g_interrupted.store(true); }
 
-Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& scenario,
-                                     const map::Map& map,
+Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& scenario, const map::Map& map,
                                      const Parameters& parameters, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   g_interrupted.store(false);
   if (options.part != Part::all && options.clocking != Clocking::realtime)
     return Error{"the base and controller processes run on the real clock only"};
-  if (options.part != Part::controller && options.base == BaseKind::ros &&
-      options.clocking != Clocking::realtime)
+  if (options.part != Part::controller && options.base == BaseKind::ros && options.clocking != Clocking::realtime)
     return Error{"--base ros runs on the real clock: lockstep has no meaning against a real robot"};
 
   auto graph = build_graph(bus, scenario, map, parameters, options);
@@ -131,8 +128,10 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
   RunWatch watch(bus, g, scenario, options, g_interrupted);
 
   if (options.before_start) options.before_start(bus);
-  if (options.clocking == Clocking::lockstep) run_lockstep(g, watch, options);
-  else run_realtime(g, watch, scenario, options);
+  if (options.clocking == Clocking::lockstep)
+    run_lockstep(g, watch, options);
+  else
+    run_realtime(g, watch, scenario, options);
   if (g.ros && !options.quiet) std::printf("%s\n", g.ros->summary().c_str());
   if (options.on_stopped) options.on_stopped(g.watched);
   if (options.after_stop) options.after_stop(bus);
@@ -143,15 +142,16 @@ Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& sce
     report.success = watch.succeeded();
     return report;
   }
-  g.sim->set_wall_time_s(
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+  g.sim->set_wall_time_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   referee::Report report = g.sim->report();
   if (!options.record_dir.empty()) {
     if (g.escape) mark_openings(*g.sim, *g.escape);
     const std::string verdict = report.success ? "success" : "FAILED";
     auto png = g.sim->write_png(options.record_dir + "/run.png", verdict);
-    if (!png) std::fprintf(stderr, "picopilot: %s\n", png.error().c_str());
-    else if (!options.quiet) std::printf("picture: %s\n", png.value().c_str());
+    if (!png)
+      std::fprintf(stderr, "picopilot: %s\n", png.error().c_str());
+    else if (!options.quiet)
+      std::printf("picture: %s\n", png.value().c_str());
   }
   return report;
 }

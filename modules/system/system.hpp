@@ -77,7 +77,7 @@ struct RunOptions {
   Clocking clocking = Clocking::lockstep;
   Part part = Part::all;
   BaseKind base = BaseKind::sim;
-  ros_link::RobotProfile robot;  // base ros: the robot's topics, frames, limits and link timeouts
+  ros_link::RobotProfile robot;                // base ros: the robot's topics, frames, limits and link timeouts
   std::optional<nodes::TeleopCommand> teleop;  // drive: this request instead of the controller
   // `picopilot sim`: no built-in controller; another process (an emc program) publishes
   // control/cmd. Perception still runs (the safety monitor needs Obstacles), localized from the
@@ -96,12 +96,12 @@ struct RunOptions {
   // run, health included, while they still exist: their statistics (cycles, deadline misses,
   // wake-up and execution histograms, scheduling) for callers that judge timing (tests/stress).
   std::function<void(const std::vector<const rt::Task*>& tasks)> on_stopped;
-  double settle_s = 1.5;                        // drive: keep running this long after the request
-  std::string record_dir;                       // PNG (and video) of the run go here; empty: none
+  double settle_s = 1.5;   // drive: keep running this long after the request
+  std::string record_dir;  // PNG (and video) of the run go here; empty: none
   bool video = false;
   bool view = false;
-  bool quiet = false;                           // no progress lines
-  double progress_period_s = 5.0;               // simulated seconds between progress lines
+  bool quiet = false;              // no progress lines
+  double progress_period_s = 5.0;  // simulated seconds between progress lines
 };
 
 // Runs until the mission ends, the teleop request is over, the time limit, or interrupt(). The bus
@@ -110,8 +110,7 @@ struct RunOptions {
 // every task keeps cycling (rt/service_notify.hpp; nothing happens outside a systemd service).
 // Part::controller and BaseKind::ros have no referee: the report holds only the mission and whether
 // it succeeded. BaseKind::ros needs the real clock and a ROS master (ROS_MASTER_URI).
-Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& scenario,
-                                     const map::Map& map,
+Result<referee::Report> run_scenario(rt::Bus& bus, const scenario::Scenario& scenario, const map::Map& map,
                                      const Parameters& parameters, const RunOptions& options);
 
 // Ends a running run_scenario cleanly (async-signal-safe: sets a flag).

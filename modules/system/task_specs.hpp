@@ -26,8 +26,8 @@ struct TaskSpecs {
   rt::TaskSpec health{"health", rt::from_millis(50), rt::from_millis(20), 20};
 
   std::vector<rt::TaskSpec*> all() {
-    return {&safety, &sim_base, &sim_sensors, &sensing, &localization, &obstacles, &control,
-            &planning, &mission, &escape, &teleop, &ros_link, &health};
+    return {&safety,   &sim_base, &sim_sensors, &sensing, &localization, &obstacles, &control,
+            &planning, &mission,  &escape,      &teleop,  &ros_link,     &health};
   }
 };
 

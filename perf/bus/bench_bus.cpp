@@ -89,16 +89,26 @@ int run(const Options& o) {
   std::printf("bus latency, %zu-byte LaserScan, %s, %zu samples at %g Hz, %s%s, bus %s\n", bench::scan_bytes(),
               o.bus.in_place ? "filled in place" : "copied", m.n, o.bus.rate_hz, sched,
               o.bus.realtime && !fifo ? " (SCHED_FIFO refused: fell back)" : "", rt::to_string(o.mode));
-  std::printf("  min %8.1f us\n  p50 %8.1f us\n  p99 %8.1f us\n  p99.9 %6.1f us\n  max %8.1f us\n"
-              "  mean %7.1f us\n  lost %llu\n",
-              m.min, m.p50, m.p99, m.p999, m.max, m.mean, static_cast<unsigned long long>(run.lost));
+  std::printf(
+      "  min %8.1f us\n  p50 %8.1f us\n  p99 %8.1f us\n  p99.9 %6.1f us\n  max %8.1f us\n"
+      "  mean %7.1f us\n  lost %llu\n",
+      m.min, m.p50, m.p99, m.p999, m.max, m.mean, static_cast<unsigned long long>(run.lost));
   if (!o.json.empty()) {
     nlohmann::json j = {
-        {"benchmark", "bus_latency"}, {"message", "LaserScan"},   {"bytes", bench::scan_bytes()},
-        {"publish", o.bus.in_place ? "in_place" : "copy"},        {"samples", m.n},
-        {"rate_hz", o.bus.rate_hz},   {"scheduling", sched},      {"bus", rt::to_string(o.mode)},
-        {"lost", run.lost},           {"min_us", m.min},          {"p50_us", m.p50},
-        {"p99_us", m.p99},            {"p999_us", m.p999},        {"max_us", m.max},
+        {"benchmark", "bus_latency"},
+        {"message", "LaserScan"},
+        {"bytes", bench::scan_bytes()},
+        {"publish", o.bus.in_place ? "in_place" : "copy"},
+        {"samples", m.n},
+        {"rate_hz", o.bus.rate_hz},
+        {"scheduling", sched},
+        {"bus", rt::to_string(o.mode)},
+        {"lost", run.lost},
+        {"min_us", m.min},
+        {"p50_us", m.p50},
+        {"p99_us", m.p99},
+        {"p999_us", m.p999},
+        {"max_us", m.max},
         {"mean_us", m.mean},
     };
     std::ofstream out(o.json);

@@ -24,8 +24,7 @@ namespace {
 void print(const char* name, std::vector<double>& us) {
   std::sort(us.begin(), us.end());
   const auto at = [&](double q) { return us[std::min(us.size() - 1, static_cast<size_t>(q * us.size()))]; };
-  std::printf("%-46s n=%zu p50=%8.1f us  p99=%8.1f us  max=%8.1f us\n", name, us.size(), at(0.5), at(0.99),
-              us.back());
+  std::printf("%-46s n=%zu p50=%8.1f us  p99=%8.1f us  max=%8.1f us\n", name, us.size(), at(0.5), at(0.99), us.back());
 }
 
 double since_us(Clock::time_point a) { return std::chrono::duration<double, std::micro>(Clock::now() - a).count(); }
@@ -42,8 +41,7 @@ int main() {
     test::append(room, test::box({3.5, 1.0}, 0.4, 0.4));
     std::vector<std::unique_ptr<msgs::LaserScan>> scans;
     for (int k = 0; k < 64; ++k)
-      scans.push_back(std::make_unique<msgs::LaserScan>(
-          test::make_scan(room, {1.5, 2.0, 0.1 * k}, 0.01, noise, 0)));
+      scans.push_back(std::make_unique<msgs::LaserScan>(test::make_scan(room, {1.5, 2.0, 0.1 * k}, 0.01, noise, 0)));
     sensing::ScanInterpreter interp;
     sensing::LineExtractor extractor;
     auto pts = std::make_unique<sensing::ScanPoints>();
@@ -63,8 +61,7 @@ int main() {
       line_count += lines->count;
     }
     std::printf("room scan: %.1f lines per scan on average, %llu flagged scans\n",
-                static_cast<double>(line_count) / kSamples,
-                static_cast<unsigned long long>(interp.counters().flagged));
+                static_cast<double>(line_count) / kSamples, static_cast<unsigned long long>(interp.counters().flagged));
     print("ScanInterpreter::interpret (1000 beams)", interpret_us);
     print("LineExtractor::extract", extract_us);
     print("sensing step (interpret + extract)", step_us);
@@ -94,9 +91,8 @@ int main() {
     const auto t0 = Clock::now();
     auto tracker = std::make_unique<obstacles::ObstacleTracker>(m);
     const double build_ms = since_us(t0) / 1000.0;
-    std::printf("tracker: distance grid %d x %d cells at %.3f m, %d doors, built in %.1f ms\n",
-                tracker->grid().rows(), tracker->grid().cols(), tracker->grid().resolution(),
-                tracker->door_count(), build_ms);
+    std::printf("tracker: distance grid %d x %d cells at %.3f m, %d doors, built in %.1f ms\n", tracker->grid().rows(),
+                tracker->grid().cols(), tracker->grid().resolution(), tracker->door_count(), build_ms);
     const std::vector<Segment> statics = map::static_segments(m);
     const Pose2 robot{3.25, -2.0, kPi / 2};
     std::vector<std::unique_ptr<msgs::LaserScan>> scans;
@@ -126,8 +122,7 @@ int main() {
       update_us.push_back(since_us(a));
       published += out->count;
     }
-    std::printf("tracker: %.2f obstacles published per update on average\n",
-                static_cast<double>(published) / kSamples);
+    std::printf("tracker: %.2f obstacles published per update on average\n", static_cast<double>(published) / kSamples);
     print("ObstacleTracker::update (hospital, 2 objects)", update_us);
   }
   return 0;

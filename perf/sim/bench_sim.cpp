@@ -65,8 +65,10 @@ int main(int argc, char** argv) {
   scenario::Scenario sc;
   sc.mission = scenario::Mission::drive;
   sc.seed = 1;
-  if (m.start_area) sc.random_start = true;
-  else sc.start = {0.5 * (m.bounds.min_x + m.bounds.max_x), 0.5 * (m.bounds.min_y + m.bounds.max_y), 0.0};
+  if (m.start_area)
+    sc.random_start = true;
+  else
+    sc.start = {0.5 * (m.bounds.min_x + m.bounds.max_x), 0.5 * (m.bounds.min_y + m.bounds.max_y), 0.0};
   // Something that moves, so the dynamic part of the ray casting is exercised too.
   const double cx = 0.5 * (m.bounds.min_x + m.bounds.max_x), cy = 0.5 * (m.bounds.min_y + m.bounds.max_y);
   scenario::Person q;

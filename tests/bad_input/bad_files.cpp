@@ -76,7 +76,8 @@ void check_file_kinds(const std::string& kind, const std::string& ext, const Loa
   SECTION("a file of 17 MiB") {
     const std::string path = write_file("huge_" + kind + ext, "");
     fs::resize_file(path, 17u * 1024u * 1024u);  // sparse: no 17 MiB written
-    CHECK(load_error(path) == path + ": the " + kind + " file is 17825792 bytes, more than the limit of 16 MiB (16777216 bytes)");
+    CHECK(load_error(path) ==
+          path + ": the " + kind + " file is 17825792 bytes, more than the limit of 16 MiB (16777216 bytes)");
   }
 }
 

@@ -1,7 +1,7 @@
 // The cyclictest histogram parser, on output as cyclictest 2.40 prints it with -q -h.
-#include <catch2/catch.hpp>
-
 #include "bench/cyclictest.hpp"
+
+#include <catch2/catch.hpp>
 
 using namespace pp::bench;
 
@@ -38,8 +38,8 @@ TEST_CASE("parse_cyclictest reads the histogram and the summary lines") {
   // 10 values: 2 at 25, 5 at 26, 1 at 199, 2 above the histogram.
   const Summary s = summarize_bins(r->bins, r->overflows, r->min_us, r->max_us, r->avg_us);
   CHECK(s.n == 10);
-  CHECK(s.p50 == 27.0);     // rank 5 is in the 26 us bin: upper bound 27
-  CHECK(s.p99 == 1924.0);   // rank 10 is an overflow: the true max
+  CHECK(s.p50 == 27.0);    // rank 5 is in the 26 us bin: upper bound 27
+  CHECK(s.p99 == 1924.0);  // rank 10 is an overflow: the true max
 }
 
 TEST_CASE("parse_cyclictest refuses output without a histogram or summary") {

@@ -1,10 +1,9 @@
 // The JSON document and the plot of a section.
-#include <catch2/catch.hpp>
+#include "bench/report.hpp"
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
-
-#include "bench/report.hpp"
 
 using namespace pp::bench;
 

@@ -1,9 +1,10 @@
 // Percentile summaries: nearest rank from samples, bin upper bounds from histograms, and the
 // executor's own histogram as a series.
+#include "bench/samples.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "bench/loop_latency.hpp"
-#include "bench/samples.hpp"
 #include "bench/section.hpp"
 
 using namespace pp::bench;

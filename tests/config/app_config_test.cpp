@@ -1,7 +1,8 @@
 // The shipped config/picopilot.yaml is valid and gives every task the program runs its contract.
+#include "app/app_config.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "app/app_config.hpp"
 #include "core/robot.hpp"
 
 using namespace pp;
@@ -51,7 +52,7 @@ TEST_CASE("app config: a fine grid on a large map is refused before it is built"
   m.points = {{-90.0, -90.0}, {90.0, 90.0}};
   m.bounds = {-90.0, -90.0, 90.0, 90.0};
   CHECK_FALSE(app::check_grids(m, p).has_value());  // the shipped resolutions fit 180 m
-  p.localization.field_resolution = 0.005;             // the finest the configuration allows
+  p.localization.field_resolution = 0.005;          // the finest the configuration allows
   const auto e = app::check_grids(m, p);
   REQUIRE(e.has_value());
   CHECK(e->message.find("localization.field_resolution 0.005 m on big.json (180 x 180 m)") != std::string::npos);

@@ -1,9 +1,10 @@
 // The config reader: each kind of error names the file, line, key and what is allowed; typed
 // getters, optional keys, sections and unknown-key detection.
+#include "config/config.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "config/bus_params.hpp"
-#include "config/config.hpp"
 #include "config/health_params.hpp"
 #include "config/robot_limits.hpp"
 #include "config/thread_params.hpp"
@@ -110,8 +111,8 @@ TEST_CASE("config: out of range", "[config]") {
   CHECK(error_of(with_line(7, "  safety: {period_ms: 10, deadline_ms: 5, priority: 100, cpu: -1}")) ==
         "test.yaml:7: key 'threads.safety.priority' must be an integer in [1, 99], got 100");
   CHECK(error_of(with_line(7, "  safety: {period_ms: 10, deadline_ms: 5, priority: 9, cpu: -2}")) ==
-        "test.yaml:7: key 'threads.safety.cpu' must be an integer in [-1, " +
-            std::to_string(max_cpu_index()) + "], got -2");
+        "test.yaml:7: key 'threads.safety.cpu' must be an integer in [-1, " + std::to_string(max_cpu_index()) +
+            "], got -2");
   CHECK(error_of(with_line(2, "  max_speed: .nan")) ==
         "test.yaml:2: key 'robot.max_speed' must be a number in [0, 0.5], got .nan");
 }
@@ -127,8 +128,7 @@ TEST_CASE("config: a value that breaks a rule between keys", "[config]") {
 }
 
 TEST_CASE("config: missing key", "[config]") {
-  CHECK(error_of(with_line(3, "")) ==
-        "test.yaml:2: missing key 'robot.max_turn_rate' (a number in [0, 1.2])");
+  CHECK(error_of(with_line(3, "")) == "test.yaml:2: missing key 'robot.max_turn_rate' (a number in [0, 1.2])");
   CHECK(error_of(with_line(16, "")) == "test.yaml: missing key 'health' (a mapping)");
   // A task the program runs must have its entry.
   CHECK(error_of(with_line(7, "")) == "test.yaml:8: missing key 'threads.safety' (a mapping)");
@@ -202,8 +202,7 @@ std::string optional_error(const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("config: optional keys keep their defaults when absent, are checked when present",
-          "[config]") {
+TEST_CASE("config: optional keys keep their defaults when absent, are checked when present", "[config]") {
   auto defaults = read_text<Optional>("{}", "o.yaml");
   REQUIRE(defaults.ok());
   CHECK(defaults->gain == 2.0);
@@ -226,12 +225,10 @@ TEST_CASE("config: optional keys keep their defaults when absent, are checked wh
   CHECK(set->robot.max_speed == 0.2);
 
   CHECK(optional_error("gain: 11\n") == "o.yaml:1: key 'gain' must be a number in [0, 10], got 11");
-  CHECK(optional_error("count: many\n") ==
-        "o.yaml:1: key 'count' must be an integer in [0, 100], got 'many'");
+  CHECK(optional_error("count: many\n") == "o.yaml:1: key 'count' must be an integer in [0, 100], got 'many'");
   CHECK(optional_error("enabled: maybe\n") == "o.yaml:1: key 'enabled' must be true or false, got 'maybe'");
   CHECK(optional_error("mode: c\n") == "o.yaml:1: key 'mode' must be one of a, b, got 'c'");
-  CHECK(optional_error("weights: [0.5, 2]\n") ==
-        "o.yaml:1: key 'weights[1]' must be a number in [0, 1], got 2");
+  CHECK(optional_error("weights: [0.5, 2]\n") == "o.yaml:1: key 'weights[1]' must be a number in [0, 1], got 2");
   CHECK(optional_error("weights: []\n") ==
         "o.yaml:1: key 'weights' must be a list of 1 to 3 numbers in [0, 1], got a list");
   CHECK(optional_error("names: [a, [b]]\n") == "o.yaml:1: key 'names[1]' must be a string, got a list");

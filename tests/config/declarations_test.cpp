@@ -5,10 +5,10 @@
 // - two keys never fill the same member, and each member holds what its key said;
 // - the file's value is the compiled default: running without the file changes nothing;
 // - the comment on each key's line states the declared range, "[lo, hi]", to the digits it shows.
-#include <catch2/catch.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -30,8 +30,7 @@ namespace {
 std::string config_path() { return std::string(PICOPILOT_SOURCE_DIR) + "/config/picopilot.yaml"; }
 
 // Keys read as words, not numbers (an enumeration or a name): no range to state.
-const std::set<std::string> kWords = {"base.kind", "base.robot", "bus.mode", "sim.no_return",
-                                      "escape.strategy"};
+const std::set<std::string> kWords = {"base.kind", "base.robot", "bus.mode", "sim.no_return", "escape.strategy"};
 // Read with a conversion (2 pi + overlap): a plain getter, its range in the comment by hand.
 const std::set<std::string> kDerived = {"escape.search_overlap"};
 

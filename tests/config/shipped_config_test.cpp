@@ -2,9 +2,9 @@
 // the safety monitor, and the cross-checks between keys of the module sections name both keys.
 // (That every key is a declared parameter whose file value is the compiled default, and that the
 // comments state the ranges: declarations_test.cpp.)
-#include <catch2/catch.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <catch2/catch.hpp>
 #include <string>
 
 #include "app/app_config.hpp"
@@ -80,7 +80,8 @@ TEST_CASE("shipped config: new sections report range and order errors by key", "
   CHECK_THAT(brake.error(), Catch::EndsWith("key 'safety.fault_brake' must not be below safety.max_brake (2)"));
   auto travel = with("escape.corridor.min_travel", "3.6");
   REQUIRE_FALSE(travel.ok());
-  CHECK_THAT(travel.error(), Catch::EndsWith("key 'escape.corridor.min_travel' must not exceed escape.stop_travel (3.5)"));
+  CHECK_THAT(travel.error(),
+             Catch::EndsWith("key 'escape.corridor.min_travel' must not exceed escape.stop_travel (3.5)"));
   auto turn = with("control.limits.max_turn", "1.3");
   REQUIRE_FALSE(turn.ok());
   CHECK_THAT(turn.error(), Catch::EndsWith("key 'control.limits.max_turn' must be a number in [0.05, 1.2], got 1.3"));

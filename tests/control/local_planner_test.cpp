@@ -1,12 +1,12 @@
 // Local planner: motion limits hold over random inputs, it stops before a wall it was told to drive
 // through, follows a straight path, reaches an exact goal pose, slows near dynamic objects, and gets
 // out of the way of a person walking at it head-on or overtaking it in a corridor.
-#include <catch2/catch.hpp>
+#include "control/local_planner.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
-#include "control/local_planner.hpp"
 #include "control/scan_points.hpp"
 #include "kinematic_world.hpp"
 
@@ -100,7 +100,7 @@ TEST_CASE("footprint distances and the exact arc of a constant twist", "[control
   const Vec2 pts[2] = {{1.0, 0.0}, {0.0, 1.0}};
   CHECK(footprint_clearance(f, {0.5, 0.0, 0.0}, pts, 2, 5.0) == Approx(0.4));
   CHECK(footprint_clearance(f, {0.5, 0.0, kPi / 2}, pts, 2, 5.0) == Approx(0.3));  // turned: 0.2 half-width along x
-  CHECK(footprint_clearance(f, {0.5, 0.0, 0.0}, pts, 2, 0.1) == Approx(0.1));     // capped
+  CHECK(footprint_clearance(f, {0.5, 0.0, 0.0}, pts, 2, 0.1) == Approx(0.1));      // capped
   // Holding (0.3, 0.1, 0.8) for 2 s equals integrating it in small steps.
   const Twist v{0.3, 0.1, 0.8};
   Pose2 num;
@@ -118,8 +118,8 @@ TEST_CASE("scan_to_points drops no-return beams", "[control][limits]") {
   s.range_min = 0.01f;
   s.range_max = 10.0f;
   s.count = 3;
-  s.ranges[0] = 0.0f;   // no return (the original simulator's "nothing")
-  s.ranges[1] = 2.0f;   // straight ahead
+  s.ranges[0] = 0.0f;  // no return (the original simulator's "nothing")
+  s.ranges[1] = 2.0f;  // straight ahead
   s.ranges[2] = NAN;
   Vec2 out[3];
   REQUIRE(scan_to_points(s, out, 3) == 1);
@@ -180,8 +180,7 @@ TEST_CASE("every limit holds over many random inputs", "[control][limits]") {
       CHECK(std::hypot(c.vx - vel.vx, c.vy - vel.vy) <= cfg.limits.accel * in.dt + 1e-9);
     } else {
       // The cap forced a faster deceleration: by no more than the excess over the cap.
-      CHECK(std::hypot(c.vx - vel.vx, c.vy - vel.vy) <=
-            cfg.limits.accel * in.dt + (speed(vel) - out.speed_cap) + 1e-9);
+      CHECK(std::hypot(c.vx - vel.vx, c.vy - vel.vy) <= cfg.limits.accel * in.dt + (speed(vel) - out.speed_cap) + 1e-9);
     }
     if (out.nearest_dynamic <= robot::kDynamicRadius) {
       ++capped;
@@ -201,9 +200,9 @@ TEST_CASE("stops before a wall across its path: the body never gets within 5 cm"
     lp.set_path(straight_path({0.0, 0.0}, {4.0, 0.0}, 0.0));
     const RunResult r = run(world, lp, {0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}, 15.0);
     INFO("noise " << noise);
-    CHECK(r.max_speed > 0.45);                 // it did drive at speed towards the wall
+    CHECK(r.max_speed > 0.45);  // it did drive at speed towards the wall
     CHECK(r.min_clearance >= 0.05);
-    CHECK(r.min_clearance <= 0.15);            // and got reasonably close before stopping
+    CHECK(r.min_clearance <= 0.15);  // and got reasonably close before stopping
     CHECK(speed(r.last) == Approx(0.0).margin(1e-9));
     CHECK(r.status == LocalStatus::blocked);
   }
@@ -211,7 +210,9 @@ TEST_CASE("stops before a wall across its path: the body never gets within 5 cm"
 
 TEST_CASE("stops before an obstacle while sliding sideways and turning", "[control][stop]") {
   KinematicWorld world;
-  world.walls = {{{1.2, 0.6}, {1.6, 0.6}}, {{1.6, 0.6}, {1.6, 1.0}}, {{1.6, 1.0}, {1.2, 1.0}},
+  world.walls = {{{1.2, 0.6}, {1.6, 0.6}},
+                 {{1.6, 0.6}, {1.6, 1.0}},
+                 {{1.6, 1.0}, {1.2, 1.0}},
                  {{1.2, 1.0}, {1.2, 0.6}}};  // a box on the diagonal route
   LocalPlanner lp;
   lp.set_path(straight_path({0.0, 0.0}, {3.0, 1.6}, 0.0));
@@ -250,12 +251,13 @@ TEST_CASE("follows a straight corridor path from an offset start", "[control][fo
   CHECK(max_dev_after < 0.05);  // on the line once converged
   CHECK(max_v == Approx(0.5).margin(0.01));
   CHECK(min_clear > 0.25);  // the start pose's clearance is 0.277
-  CHECK(t < 14.0);  // 5 m at up to 0.5 m/s plus acceleration and the final approach
+  CHECK(t < 14.0);          // 5 m at up to 0.5 m/s plus acceleration and the final approach
 }
 
 TEST_CASE("reaches an exact goal pose: within 3 cm and 2 degrees, stopped", "[control][final]") {
   KinematicWorld world;
-  world.walls = {{{-1.0, -1.0}, {4.0, -1.0}}, {{4.0, -1.0}, {4.0, 3.0}}, {{4.0, 3.0}, {-1.0, 3.0}}, {{-1.0, 3.0}, {-1.0, -1.0}}};
+  world.walls = {
+      {{-1.0, -1.0}, {4.0, -1.0}}, {{4.0, -1.0}, {4.0, 3.0}}, {{4.0, 3.0}, {-1.0, 3.0}}, {{-1.0, 3.0}, {-1.0, -1.0}}};
   for (double theta_goal : {2.0, -2.8, 0.0}) {
     LocalPlanner lp;
     const Pose2 goal{2.5, 1.5, theta_goal};
@@ -274,7 +276,7 @@ TEST_CASE("final approach from an approach point to a goal close to a cabinet", 
   // The cabinet's front is at x = 2.0; the goal faces it with the body's front 10 cm from it. The
   // global path ended 0.5 m short (at the approach point).
   KinematicWorld world;
-  world.walls = {{{2.0, -0.2}, {2.0, 0.2}}, {{2.0, 0.2}, {2.4, 0.2}}, {{2.4, 0.2}, {2.4, -0.2}},
+  world.walls = {{{2.0, -0.2}, {2.0, 0.2}},  {{2.0, 0.2}, {2.4, 0.2}},    {{2.4, 0.2}, {2.4, -0.2}},
                  {{2.4, -0.2}, {2.0, -0.2}}, {{-1.0, -1.0}, {3.0, -1.0}}, {{-1.0, 1.0}, {3.0, 1.0}}};
   LocalPlanner lp;
   const Pose2 goal{1.8, 0.0, 0.0};
@@ -370,8 +372,8 @@ PersonRun corridor_with_person(const LocalPlannerConfig& config, const CorridorP
     world.walls = walls;
     for (int k = 0; k < 12; ++k) {
       const double a0 = k * kPi / 6.0, a1 = (k + 1) * kPi / 6.0;
-      world.walls.push_back({p + person.radius * Vec2{std::cos(a0), std::sin(a0)},
-                             p + person.radius * Vec2{std::cos(a1), std::sin(a1)}});
+      world.walls.push_back(
+          {p + person.radius * Vec2{std::cos(a0), std::sin(a0)}, p + person.radius * Vec2{std::cos(a1), std::sin(a1)}});
     }
     obs.items[0].x = p.x;
     obs.items[0].y = p.y;
@@ -386,7 +388,8 @@ PersonRun corridor_with_person(const LocalPlannerConfig& config, const CorridorP
     vel = lp.step(in).cmd;
     pose = advance(pose, vel, dt);
     const Vec2 p_next = person.start + (t + dt) * person.velocity;
-    r.min_gap = std::min(r.min_gap, distance_to_footprint(config.footprint, transform(inverse(pose), p_next)) - person.radius);
+    r.min_gap =
+        std::min(r.min_gap, distance_to_footprint(config.footprint, transform(inverse(pose), p_next)) - person.radius);
     world.walls = walls;
     r.min_wall = std::min(r.min_wall, world.clearance(pose));
     r.max_lateral = std::max(r.max_lateral, std::fabs(pose.y));
@@ -401,8 +404,8 @@ TEST_CASE("a person walking head-on down a 1.5 m corridor: the robot steps aside
   // Walking 0.5 m/s straight down the robot's path from 5 m ahead; the robot has to leave the line.
   const CorridorPerson person{{5.0, 0.0}, {-0.5, 0.0}};
   const PersonRun r = corridor_with_person(LocalPlannerConfig{}, person, 24.0);
-  INFO("min gap " << r.min_gap << " m, wall clearance " << r.min_wall << " m, lateral " << r.max_lateral
-                  << " m, end x " << r.end_x);
+  INFO("min gap " << r.min_gap << " m, wall clearance " << r.min_wall << " m, lateral " << r.max_lateral << " m, end x "
+                  << r.end_x);
   CHECK(r.min_gap > 0.05);
   CHECK(r.min_wall >= 0.05);
   CHECK(r.max_lateral > 0.2);  // it stepped aside ...
@@ -418,8 +421,8 @@ TEST_CASE("a person overtaking from behind faster than the robot may drive: it m
   // laser does not see behind: the track (kept by the tracker's watch) is all it has.
   const CorridorPerson person{{-1.2, 0.0}, {0.5, 0.0}};
   const PersonRun r = corridor_with_person(LocalPlannerConfig{}, person, 24.0);
-  INFO("min gap " << r.min_gap << " m, wall clearance " << r.min_wall << " m, lateral " << r.max_lateral
-                  << " m, end x " << r.end_x);
+  INFO("min gap " << r.min_gap << " m, wall clearance " << r.min_wall << " m, lateral " << r.max_lateral << " m, end x "
+                  << r.end_x);
   CHECK(r.min_gap > 0.05);
   CHECK(r.min_wall >= 0.05);
   CHECK(r.end_x > 8.0);

@@ -2,7 +2,6 @@
 // failure (never loops); unsafe levels are skipped; real progress resets the ladder; the total budget
 // bounds repeated ladders; oscillation is detected; the idle guard moves the robot after 20 s.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <string>
 #include <vector>
@@ -76,7 +75,7 @@ std::string names(const std::vector<Transition>& ts) {
 
 // A box in front (0.5 m ahead) in an otherwise open room.
 void box_ahead(KinematicWorld& w) {
-  w.walls = {{{0.6, -0.5}, {0.6, 0.5}}, {{0.6, 0.5}, {1.0, 0.5}}, {{1.0, 0.5}, {1.0, -0.5}},
+  w.walls = {{{0.6, -0.5}, {0.6, 0.5}},   {{0.6, 0.5}, {1.0, 0.5}},  {{1.0, 0.5}, {1.0, -0.5}},
              {{-3.0, -3.0}, {3.0, -3.0}}, {{3.0, -3.0}, {3.0, 3.0}}, {{3.0, 3.0}, {-3.0, 3.0}},
              {{-3.0, 3.0}, {-3.0, -3.0}}};
 }
@@ -91,9 +90,10 @@ TEST_CASE("a stuck robot climbs the whole ladder in order, within the budgets, a
   const RecoveryConfig& c = loop.rs.config();
   INFO(names(loop.transitions));
   REQUIRE(loop.transitions.size() == 7);
-  const RecoveryLevel order[7] = {RecoveryLevel::none,   RecoveryLevel::clear_obstacles, RecoveryLevel::rotate,
-                                  RecoveryLevel::back_off, RecoveryLevel::alternative_route,
-                                  RecoveryLevel::wait_dynamic, RecoveryLevel::failed};
+  const RecoveryLevel order[7] = {
+      RecoveryLevel::none,     RecoveryLevel::clear_obstacles,   RecoveryLevel::rotate,
+      RecoveryLevel::back_off, RecoveryLevel::alternative_route, RecoveryLevel::wait_dynamic,
+      RecoveryLevel::failed};
   for (int i = 0; i < 7; ++i) CHECK(loop.transitions[i].level == order[i]);
   // Blocked since t = 0: detection after blocked_s + the dynamic patience.
   const double detect = c.blocked_s + c.dynamic_patience_s;
@@ -120,8 +120,10 @@ TEST_CASE("levels that are unsafe or do not apply are skipped", "[control][recov
   // Boxed in: walls 0.27 m from the centre on all sides. Rotating would swing a corner (0.224 m) ...
   // fine, but 0.27 - 0.224 < 0.06: the rotation is not clear. No dynamic object: no wait.
   StuckLoop loop;
-  loop.world.walls = {{{-0.17, -0.27}, {0.17, -0.27}}, {{0.17, -0.27}, {0.17, 0.27}},
-                      {{0.17, 0.27}, {-0.17, 0.27}}, {{-0.17, 0.27}, {-0.17, -0.27}}};
+  loop.world.walls = {{{-0.17, -0.27}, {0.17, -0.27}},
+                      {{0.17, -0.27}, {0.17, 0.27}},
+                      {{0.17, 0.27}, {-0.17, 0.27}},
+                      {{-0.17, 0.27}, {-0.17, -0.27}}};
   // Body 0.2 x 0.4 inside a 0.34 x 0.54 box: 7 cm on every side. Back-off: nowhere to go.
   loop.run_until(100.0);
   INFO(names(loop.transitions));
@@ -139,7 +141,7 @@ TEST_CASE("real progress resets the ladder, and the total budget still ends it",
   box_ahead(loop.world);
   loop.run_until(cfg.blocked_s + 1.0);  // in clear_obstacles
   REQUIRE(loop.rs.level() == RecoveryLevel::clear_obstacles);
-  loop.distance = 2.5;                   // 0.5 m of progress
+  loop.distance = 2.5;  // 0.5 m of progress
   loop.status = LocalStatus::following;
   loop.run_until(loop.t + 0.1);
   CHECK(loop.rs.level() == RecoveryLevel::none);
@@ -204,8 +206,8 @@ TEST_CASE("a new goal resets the supervisor", "[control][recovery]") {
 
 TEST_CASE("idle guard: after 20 s standing still the robot moves forward 5 cm", "[control][idle]") {
   StuckLoop loop;
-  loop.world.walls = {{{-3.0, -3.0}, {3.0, -3.0}}, {{3.0, -3.0}, {3.0, 3.0}}, {{3.0, 3.0}, {-3.0, 3.0}},
-                      {{-3.0, 3.0}, {-3.0, -3.0}}};
+  loop.world.walls = {
+      {{-3.0, -3.0}, {3.0, -3.0}}, {{3.0, -3.0}, {3.0, 3.0}}, {{3.0, 3.0}, {-3.0, 3.0}}, {{-3.0, 3.0}, {-3.0, -3.0}}};
   RecoverySupervisor& rs = loop.rs;
   (void)rs;
   // No goal: waiting (e.g. for localization); nothing else moves the robot.

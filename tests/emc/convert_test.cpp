@@ -1,12 +1,11 @@
 // The emc message mapping: what a course program reads is exactly what the sensor sent, and
 // announcements name their cabinet.
-#include <catch2/catch.hpp>
+#include "emc/convert.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <string>
-
-#include "emc/convert.hpp"
 
 using namespace pp;
 
@@ -19,9 +18,9 @@ TEST_CASE("emc laser data: every range as sent, no-return values included", "[em
   s.range_max = 10.0f;
   s.count = 1000;
   for (uint32_t i = 0; i < s.count; ++i) s.ranges[i] = 1.0f + 0.001f * static_cast<float>(i);
-  s.ranges[0] = 0.0f;                                          // the course simulator's "no return"
-  s.ranges[1] = 0.004f;                                        // below range_min
-  s.ranges[2] = std::numeric_limits<float>::infinity();        // above range_max
+  s.ranges[0] = 0.0f;                                    // the course simulator's "no return"
+  s.ranges[1] = 0.004f;                                  // below range_min
+  s.ranges[2] = std::numeric_limits<float>::infinity();  // above range_max
   s.ranges[3] = std::numeric_limits<float>::quiet_NaN();
   ::emc::LaserData d;
   d.ranges.assign(3, 7.0f);  // whatever was there before is replaced

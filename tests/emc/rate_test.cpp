@@ -1,14 +1,12 @@
 // emc::Rate sleeps to absolute deadlines: n sleeps at f Hz end no earlier than n periods after the
 // start, and a loop far behind starts a new schedule instead of running a burst of short loops.
 // Only lower bounds (clock_nanosleep never wakes early), so no timing threshold can flake.
-#include <catch2/catch.hpp>
-
+#include <emc/rate.h>
 #include <time.h>
 
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <thread>
-
-#include <emc/rate.h>
 
 namespace {
 long long monotonic_ns() {

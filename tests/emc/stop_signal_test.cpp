@@ -1,14 +1,13 @@
 // Ctrl-C in an emc program: the first one sets the stop flag and the second acts as usual; a
 // handler the program set itself is left alone. In forked children, away from Catch's handlers.
-#include <catch2/catch.hpp>
+#include "emc/stop_signal.hpp"
 
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <functional>
-
-#include "emc/stop_signal.hpp"
 
 namespace {
 

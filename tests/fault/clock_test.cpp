@@ -3,10 +3,11 @@
 // that every task's time comes from CLOCK_MONOTONIC (real time) or the simulated clock (lockstep);
 // this checks that the real-time executor's clock is the monotonic one and that it reads
 // CLOCK_MONOTONIC. (rt/log.cpp stamps log lines with CLOCK_REALTIME, for people only.)
+#include "rt/clock.hpp"
+
 #include <catch2/catch.hpp>
 #include <ctime>
 
-#include "rt/clock.hpp"
 #include "rt/executor.hpp"
 
 using namespace pp;

@@ -1,23 +1,19 @@
 // The fault tests' fixture: the recording of the monitor's status.
 #include "fault_fixture.hpp"
 
-#include "../support/shipped_scenario.hpp"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
+#include "../support/shipped_scenario.hpp"
 #include "map/map.hpp"
 #include "msgs/topics.hpp"
 #include "safety/safety_params.hpp"
 
 namespace pp::test {
 
-
-bool Observed::saw(msgs::SafetyReason r) const {
-  return ((faults_seen | reasons_seen) & safety::reason_bit(r)) != 0;
-}
+bool Observed::saw(msgs::SafetyReason r) const { return ((faults_seen | reasons_seen) & safety::reason_bit(r)) != 0; }
 
 bool Observed::active_between(msgs::SafetyReason r, double t0_s, double t1_s) const {
   for (const msgs::SafetyStatus& s : statuses) {
@@ -94,8 +90,8 @@ Observed run_drive(const std::string& file, const nodes::TeleopCommand& teleop,
       if (last == nullptr || st.active_faults != last->active_faults || st.state != last->state ||
           st.reason != last->reason) {
         std::printf("    %.3f s state %d reason %d faults 0x%x vx %.3f clearance %.3f\n",
-                    rt::to_seconds(st.header.stamp_ns), static_cast<int>(st.state),
-                    static_cast<int>(st.reason), st.active_faults, st.vx, st.min_clearance);
+                    rt::to_seconds(st.header.stamp_ns), static_cast<int>(st.state), static_cast<int>(st.reason),
+                    st.active_faults, st.vx, st.min_clearance);
       }
       last = &st;
     }

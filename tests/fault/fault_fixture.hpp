@@ -43,8 +43,7 @@ struct Observed {
 // scenario.
 Observed run_drive(const std::string& file, const nodes::TeleopCommand& teleop,
                    const std::function<void(scenario::Scenario&)>& edit = {},
-                   system::Clocking clocking = system::Clocking::lockstep,
-                   const system::Parameters& parameters = {});
+                   system::Clocking clocking = system::Clocking::lockstep, const system::Parameters& parameters = {});
 
 scenario::Fault fault(scenario::FaultKind kind, double from_s, double to_s, double magnitude = 0.0);
 

@@ -12,31 +12,28 @@
 #include "fault_fixture.hpp"
 
 using namespace pp;
-using scenario::FaultKind;
 using msgs::SafetyReason;
+using scenario::FaultKind;
 
 namespace {
 
 constexpr double kSpeed = 0.4;
 const nodes::TeleopCommand kForward{kSpeed, 0.0, 0.0, 8.0};
 
-test::Observed drive_with(std::vector<scenario::Fault> faults,
-                          const nodes::TeleopCommand& teleop = kForward) {
-  return test::run_drive("drive_wall.yaml", teleop,
-                         [&](scenario::Scenario& s) { s.faults = faults; });
+test::Observed drive_with(std::vector<scenario::Fault> faults, const nodes::TeleopCommand& teleop = kForward) {
+  return test::run_drive("drive_wall.yaml", teleop, [&](scenario::Scenario& s) { s.faults = faults; });
 }
 
 void print(const char* name, const test::Observed& o) {
-  std::printf("fault %s: collisions %d, min clearance %.4f m, max speed %.3f m/s, faults seen 0x%x\n",
-              name, o.report.collisions, o.report.min_clearance_m, o.report.max_speed_mps,
-              o.faults_seen);
+  std::printf("fault %s: collisions %d, min clearance %.4f m, max speed %.3f m/s, faults seen 0x%x\n", name,
+              o.report.collisions, o.report.min_clearance_m, o.report.max_speed_mps, o.faults_seen);
 }
 
 // The monitor's start-up faults (no scan, odometry or request yet) are over by 0.9 s; each fault
 // starts at kFault, so [kClean, kFault) shows the fault was not there before.
 constexpr double kClean = 1.0;
 constexpr double kFault = 1.5;
-constexpr double kCycle = 0.011;        // a monitor cycle (10 ms) and rounding
+constexpr double kCycle = 0.011;  // a monitor cycle (10 ms) and rounding
 constexpr double kScanPeriod = 1.0 / 30.0;
 
 // The monitor named `r` (as an active fault, and as the status' reason) within `within_s` of the
@@ -139,7 +136,9 @@ TEST_CASE("fault: wheels 20 % faster than odometry (negative slip) keep the 5 cm
 namespace {
 // A controller that stops publishing at kFault for 0.6 s; returns stall -> detection, -> zero
 // command, -> base still (s).
-struct StallFigures { double detect, zero, still; };
+struct StallFigures {
+  double detect, zero, still;
+};
 StallFigures check_stall(const system::Parameters& parameters) {
   const double command_max_age = parameters.safety.command_max_age;
   const double request_period = rt::to_seconds(parameters.tasks.teleop.period);
@@ -155,8 +154,10 @@ StallFigures check_stall(const system::Parameters& parameters) {
   CHECK(o.first_reason_after(SafetyReason::command_stale, kFault) <= detected + kCycle);
   const StallFigures f{detected - kFault, o.first_zero_command_after(detected) - kFault,
                        o.first_still_after(detected) - kFault};
-  std::printf("  command_max_age %.2f s: stall -> command_stale %.0f ms, -> zero command %.0f ms, "
-              "-> base still %.0f ms\n", command_max_age, f.detect * 1e3, f.zero * 1e3, f.still * 1e3);
+  std::printf(
+      "  command_max_age %.2f s: stall -> command_stale %.0f ms, -> zero command %.0f ms, "
+      "-> base still %.0f ms\n",
+      command_max_age, f.detect * 1e3, f.zero * 1e3, f.still * 1e3);
   // What the design guarantees: stale once the last request (at most one request period before
   // the stall) is command_max_age old, seen within a monitor cycle; then the fault ramp at
   // 2 m/s^2 from 0.4 m/s (0.2 s) to a zero command, and the base (2 m/s^2 too) a cycle later.

@@ -1,11 +1,10 @@
 // The people mask: beams ending on a dynamic track (predicted to the scan's instant) become "no
 // return"; beams on static tracks, beyond the track or before its stamp's prediction are kept.
-#include <catch2/catch.hpp>
+#include "localization/dynamic_mask.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
-
-#include "localization/dynamic_mask.hpp"
 
 using namespace pp;
 
@@ -50,10 +49,10 @@ TEST_CASE("dynamic mask: beams on a moving person become no return, a static box
   // The disc of radius 0.28 + 0.1 round (3, 0) covers about 2 * 0.38 / 3 rad of the 3 m ring.
   CHECK(masked > 50);
   CHECK(masked < 80);
-  CHECK(scan->ranges[499] < scan->range_min);   // straight ahead: masked
-  CHECK(scan->ranges[0] == 3.0f);               // far right: kept
+  CHECK(scan->ranges[499] < scan->range_min);  // straight ahead: masked
+  CHECK(scan->ranges[0] == 3.0f);              // far right: kept
   const int left = static_cast<int>(std::lround((kPi / 2 + 2.0) / (4.0 / 999.0)));
-  CHECK(scan->ranges[left] == 3.0f);            // the static box: kept
+  CHECK(scan->ranges[left] == 3.0f);  // the static box: kept
   // Not predicted: the same person at its old place masks other beams (below the axis).
   obs.items[0].vy = 0.0;
   auto unpredicted = ring_scan();

@@ -1,7 +1,6 @@
 // Likelihood field: exact distances near segments (doors included), the distance transform
 // beyond, the free space, and the wall-crossing walk used for the see-through check.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "sim_fixture.hpp"
@@ -50,9 +49,9 @@ TEST_CASE("field: beyond the band the distance transform gives the far distances
 
 TEST_CASE("field: free space is reachable from the start area and clear of static walls") {
   Fixture f;
-  CHECK(f.field.is_free(1.3, 1.3));    // start area
-  CHECK(f.field.is_free(2.0, 7.0));    // upper arm
-  CHECK(f.field.is_free(6.6, 1.8));    // closet: behind the door, which may be open
+  CHECK(f.field.is_free(1.3, 1.3));         // start area
+  CHECK(f.field.is_free(2.0, 7.0));         // upper arm
+  CHECK(f.field.is_free(6.6, 1.8));         // closet: behind the door, which may be open
   CHECK_FALSE(f.field.is_free(0.25, 4.9));  // inside cabinet 0
   CHECK_FALSE(f.field.is_free(-0.5, 3.0));  // outside the building
   CHECK_FALSE(f.field.is_free(5.0, 6.0));   // outside, beside the upper arm

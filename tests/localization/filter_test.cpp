@@ -1,7 +1,6 @@
 // Particle filter steps: the KLD bound, the omnidirectional motion model, the sensor model's
 // preference, low-variance resampling down to min_particles, and injection into free space.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <vector>
 
@@ -111,7 +110,8 @@ TEST_CASE("filter: a posterior in one bin resamples to min_particles, injection 
   const Pose2 truth{2.5, 2.0, 0.7};
   std::vector<Pose2> poses;
   poses.push_back(truth);
-  for (int i = 1; i < 5000; ++i) poses.push_back({0.5 + 5.0 * (i % 71) / 71.0, 0.5 + 4.0 * (i % 53) / 53.0, (i % 11) * 0.5 - 2.5});
+  for (int i = 1; i < 5000; ++i)
+    poses.push_back({0.5 + 5.0 * (i % 71) / 71.0, 0.5 + 4.0 * (i % 53) / 53.0, (i % 11) * 0.5 - 2.5});
   f.filter.set_particles(poses.data(), 5000);
   std::vector<double> bx, by;
   const int n = scan_points(f.map, truth, bx, by);

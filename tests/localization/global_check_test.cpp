@@ -2,14 +2,14 @@
 // the sweep's bookkeeping, that its candidates contain the true pose (also facing a wall, where
 // most beams end on one surface), that they follow odometry, and, in the localizer, that a lost
 // track after a kidnapping into a room is replaced within 2 s where the filter alone takes > 10 s.
-#include <catch2/catch.hpp>
+#include "localization/global_check.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "localization/global_check.hpp"
 #include "sim_fixture.hpp"
 
 using namespace pp;
@@ -24,7 +24,8 @@ map::Map hospital() {
 }
 
 // Valid beam end points of a scan from `pose` (robot frame, the laser at the centre).
-void beams(const World& w, const Pose2& pose, localization::Rng& rng, std::vector<double>& bx, std::vector<double>& by) {
+void beams(const World& w, const Pose2& pose, localization::Rng& rng, std::vector<double>& bx,
+           std::vector<double>& by) {
   msgs::LaserScan scan{};
   cast_scan(w, pose, 0.01, rng, scan);
   bx.clear();
@@ -165,8 +166,8 @@ namespace {
 
 struct KidnapRun {
   bool converged_before = false;
-  int recovered_after = -1;   // scans after the kidnapping until converged and within 5 cm
-  int wrong_converged = 0;    // scans converged more than 0.15 m off after the kidnapping
+  int recovered_after = -1;  // scans after the kidnapping until converged and within 5 cm
+  int wrong_converged = 0;   // scans converged more than 0.15 m off after the kidnapping
   double final_error = 0.0;
   uint64_t switches = 0;
 };

@@ -4,7 +4,6 @@
 // the hallway (the hardest direction: the side walls still agree). The integrator's full-stack
 // run on the real simulator is the final check; this one pins the localizer alone.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -26,9 +25,8 @@ map::Map hospital() {
 const std::vector<bool> kDoorsClosed = {true, false, true, false, true, false, true, true, false, true};
 // Up the hallway, into the left room through door 1, into the right room through door 8, to the
 // top and back down to the start area.
-const std::vector<Vec2> kRoute = {{3.25, 0.15}, {2.9, 0.15},  {1.4, 0.15},  {2.9, 0.15},  {3.25, 0.15},
-                                  {3.25, 3.85}, {3.6, 3.85},  {4.9, 3.85},  {3.6, 3.85},  {3.25, 3.85},
-                                  {3.25, 6.0},  {3.25, -2.5}};
+const std::vector<Vec2> kRoute = {{3.25, 0.15}, {2.9, 0.15}, {1.4, 0.15}, {2.9, 0.15},  {3.25, 0.15}, {3.25, 3.85},
+                                  {3.6, 3.85},  {4.9, 3.85}, {3.6, 3.85}, {3.25, 3.85}, {3.25, 6.0},  {3.25, -2.5}};
 
 struct Run {
   std::vector<Sample> samples;
@@ -167,8 +165,9 @@ namespace {
 
 map::Map hospital_map(const std::string& which) {
   const std::string src = PICOPILOT_SOURCE_DIR;
-  auto loaded = which == "json" ? map::load_map(src + "/maps/hospital.json")
-                                : map::load_map(src + "/maps/hospital_grid.yaml", src + "/maps/hospital_grid.side.yaml");
+  auto loaded = which == "json"
+                    ? map::load_map(src + "/maps/hospital.json")
+                    : map::load_map(src + "/maps/hospital_grid.yaml", src + "/maps/hospital_grid.side.yaml");
   REQUIRE(loaded.ok());
   return *loaded;
 }
@@ -224,10 +223,11 @@ TEST_CASE("hospital: a converged track takes in no random particles while a pers
       was_converged = loc.estimate().converged;
     });
     const Errors e = errors(r.samples, static_cast<size_t>(std::max(0, r.converged_at)));
-    std::printf("[hospital %s, person in view] converged at %d, %d resamplings while tracking, %d with injection, "
-                "rmse_xy=%.4f m max_xy=%.4f m, lost events %llu\n",
-                which.c_str(), r.converged_at, tracked_resamplings, injected, e.rmse_xy, e.max_xy,
-                static_cast<unsigned long long>(loc.stats().lost_events));
+    std::printf(
+        "[hospital %s, person in view] converged at %d, %d resamplings while tracking, %d with injection, "
+        "rmse_xy=%.4f m max_xy=%.4f m, lost events %llu\n",
+        which.c_str(), r.converged_at, tracked_resamplings, injected, e.rmse_xy, e.max_xy,
+        static_cast<unsigned long long>(loc.stats().lost_events));
     INFO(which);
     REQUIRE(r.route_done == kRoute.size());
     REQUIRE(r.converged_at >= 0);
@@ -238,7 +238,6 @@ TEST_CASE("hospital: a converged track takes in no random particles while a pers
     CHECK(e.max_xy <= 0.10);
   }
 }
-
 
 TEST_CASE("hospital: beams through an open doorway past a jamb's end are not through a wall") {
   // At (3.39, -2.73) facing 1.70 rad in the start area, four beams of the hundred checked pass
@@ -277,7 +276,8 @@ TEST_CASE("hospital: a cloud stuck beside the truth looks round itself before a 
     map::Map m = hospital_map(which);
     const Pose2 truth{3.39, -2.60, 1.55};
     const double x0 = truth.x - 0.01, x1 = truth.x + 0.01, y0 = truth.y + 0.19, y1 = truth.y + 0.21;
-    m.start_area = map::Polygon{{{{x0, y0}, {x1, y0}}, {{x1, y0}, {x1, y1}}, {{x1, y1}, {x0, y1}}, {{x0, y1}, {x0, y0}}}};
+    m.start_area =
+        map::Polygon{{{{x0, y0}, {x1, y0}}, {{x1, y0}, {x1, y1}}, {{x1, y1}, {x0, y1}}, {{x0, y1}, {x0, y0}}}};
     for (const double radius : {0.0, 0.3}) {
       localization::LocalizationParams p;
       p.stuck_search_radius = radius;
@@ -289,11 +289,12 @@ TEST_CASE("hospital: a cloud stuck beside the truth looks round itself before a 
         last = drive.step(loc, Twist{});
         if (last.estimate.converged) converged_at = k;
       }
-      std::printf("[hospital %s, stuck cloud, search radius %.1f] stuck %llu, found near %llu, global %llu, "
-                  "converged at scan %d, error %.3f m\n",
-                  which.c_str(), radius, static_cast<unsigned long long>(loc.stats().stuck_restarts),
-                  static_cast<unsigned long long>(loc.stats().stuck_found_near),
-                  static_cast<unsigned long long>(loc.stats().global_relocalizations), converged_at, last.error_xy);
+      std::printf(
+          "[hospital %s, stuck cloud, search radius %.1f] stuck %llu, found near %llu, global %llu, "
+          "converged at scan %d, error %.3f m\n",
+          which.c_str(), radius, static_cast<unsigned long long>(loc.stats().stuck_restarts),
+          static_cast<unsigned long long>(loc.stats().stuck_found_near),
+          static_cast<unsigned long long>(loc.stats().global_relocalizations), converged_at, last.error_xy);
       INFO(which << " radius " << radius);
       CHECK(loc.stats().stuck_restarts == 1);
       if (radius == 0.0) {

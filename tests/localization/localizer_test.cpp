@@ -1,7 +1,6 @@
 // Localizer API: initial state, no-return handling, odometry propagation
 // (wrap, jumps), global re-localization, the bus message, and no heap allocation per update.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -1,7 +1,6 @@
 // Scan-to-map refinement: precision from an offset start, robustness to an unknown obstacle,
 // bounded corrections, and the agreement measure.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <vector>
 

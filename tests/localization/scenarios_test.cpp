@@ -2,7 +2,6 @@
 // accuracy over a drive with drifting odometry, honesty of the converged flag, kidnapping, doors
 // and unknown obstacles. The figures come from the simulated truth, not the filter's belief.
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 
 #include "sim_fixture.hpp"
@@ -212,11 +211,11 @@ TEST_CASE("stress: nonsense scans (the robot driven through boxes) never yield a
     converged += r.samples[k].estimate.converged ? 1 : 0;
     if (k > 0 && r.samples[k - 1].estimate.converged && !r.samples[k].estimate.converged) ++drops;
   }
-  std::printf("[stress] converged %.0f%% of the time, flag dropped %d times, lost %lu times, stuck restarts %lu, "
-              "global switches %lu\n",
-              100.0 * converged / r.samples.size(), drops, static_cast<unsigned long>(loc.stats().lost_events),
-              static_cast<unsigned long>(loc.stats().stuck_restarts),
-              static_cast<unsigned long>(loc.stats().global_switches));
+  std::printf(
+      "[stress] converged %.0f%% of the time, flag dropped %d times, lost %lu times, stuck restarts %lu, "
+      "global switches %lu\n",
+      100.0 * converged / r.samples.size(), drops, static_cast<unsigned long>(loc.stats().lost_events),
+      static_cast<unsigned long>(loc.stats().stuck_restarts), static_cast<unsigned long>(loc.stats().global_switches));
   CHECK(dishonest_samples(r.samples) == 0);
   // The nonsense really bit: the flag dropped several times, and the track was given up at least
   // once (lost, or replaced by the global check's better pose; once a drive into a box ended in a

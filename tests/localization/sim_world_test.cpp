@@ -3,7 +3,6 @@
 // (ten times the original simulator's), 1 cm-class range noise, a box, a person and a closed
 // door, driven along the route through doors 1 and 8. Figures against the simulator's truth.
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 #include <string>
 
@@ -28,8 +27,8 @@ doors:
   - {index: 0, closed_at_start: true}
   - {index: 5, closed_at_start: true}
 )";
-const std::vector<Vec2> kRoute = {{3.25, -1.5}, {3.25, 0.15}, {2.9, 0.15},  {1.4, 0.15}, {2.9, 0.15},
-                                  {3.25, 0.15}, {3.25, 3.85}, {3.6, 3.85},  {4.9, 3.85}, {3.6, 3.85},
+const std::vector<Vec2> kRoute = {{3.25, -1.5}, {3.25, 0.15}, {2.9, 0.15}, {1.4, 0.15}, {2.9, 0.15},
+                                  {3.25, 0.15}, {3.25, 3.85}, {3.6, 3.85}, {4.9, 3.85}, {3.6, 3.85},
                                   {3.25, 3.85}, {3.25, 6.0},  {3.25, -2.5}};
 }  // namespace
 
@@ -81,10 +80,11 @@ TEST_CASE("sim world: hospital route with 2% odometry drift, a box, a person and
     }
   }
   const double rmse_xy = std::sqrt(sum_xy / std::max(1, n)), rmse_t = std::sqrt(sum_t / std::max(1, n));
-  std::printf("[sim world] start (%.2f, %.2f, %.2f), %d steps, converged after %d scans: rmse_xy=%.4f m "
-              "rmse_theta=%.3f deg max_xy=%.4f m\n",
-              world->start_pose().x, world->start_pose().y, world->start_pose().theta, k, converged_at, rmse_xy,
-              rmse_t * 180.0 / kPi, max_xy);
+  std::printf(
+      "[sim world] start (%.2f, %.2f, %.2f), %d steps, converged after %d scans: rmse_xy=%.4f m "
+      "rmse_theta=%.3f deg max_xy=%.4f m\n",
+      world->start_pose().x, world->start_pose().y, world->start_pose().theta, k, converged_at, rmse_xy,
+      rmse_t * 180.0 / kPi, max_xy);
   CHECK(wp == kRoute.size());
   REQUIRE(converged_at >= 0);
   CHECK(converged_at < 150);

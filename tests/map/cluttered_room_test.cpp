@@ -2,12 +2,11 @@
 // alcove 0.7 x 0.45 m, two 0.4 m boxes clear of walls, exit and alcove, a corridor 0.6-1.2 m wide
 // bending once, the finish line across its second leg, a start clear of everything, the same room
 // for the same seed.
-#include <catch2/catch.hpp>
+#include "map/cluttered_room.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
-
-#include "map/cluttered_room.hpp"
 
 using pp::Segment;
 using pp::Vec2;

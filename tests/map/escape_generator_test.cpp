@@ -1,11 +1,10 @@
 // Generated escape rooms obey the rules for many seeds and are the same for the same seed.
-#include <catch2/catch.hpp>
+#include "map/escape_generator.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
-
-#include "map/escape_generator.hpp"
 
 using pp::Segment;
 using pp::Vec2;
@@ -74,10 +73,18 @@ TEST_CASE("generated rooms follow the escape-room rules", "[map][escape]") {
     CHECK(to_walls(r, r.finish_line.b) == Approx(0.0).margin(1e-9));
     const Vec2 mid = 0.5 * (r.finish_line.a + r.finish_line.b);
     switch (r.exit_wall) {
-      case pp::map::ExitWall::east: CHECK(mid.x == Approx(r.room_width + 3.0)); break;
-      case pp::map::ExitWall::west: CHECK(mid.x == Approx(-3.0)); break;
-      case pp::map::ExitWall::north: CHECK(mid.y == Approx(r.room_height + 3.0)); break;
-      case pp::map::ExitWall::south: CHECK(mid.y == Approx(-3.0)); break;
+      case pp::map::ExitWall::east:
+        CHECK(mid.x == Approx(r.room_width + 3.0));
+        break;
+      case pp::map::ExitWall::west:
+        CHECK(mid.x == Approx(-3.0));
+        break;
+      case pp::map::ExitWall::north:
+        CHECK(mid.y == Approx(r.room_height + 3.0));
+        break;
+      case pp::map::ExitWall::south:
+        CHECK(mid.y == Approx(-3.0));
+        break;
     }
     // The middle of the finish line is free by half the corridor width; the corridor's far end is
     // open: a point 0.1 m beyond the corridor end, on its axis, is as far from walls as the half width.
@@ -97,10 +104,18 @@ TEST_CASE("the corridor is open at its far end", "[map][escape]") {
     // Along the corridor axis away from the room, nothing blocks a 20 m ray from the finish line.
     Vec2 dir;
     switch (r.exit_wall) {
-      case pp::map::ExitWall::east: dir = {1, 0}; break;
-      case pp::map::ExitWall::west: dir = {-1, 0}; break;
-      case pp::map::ExitWall::north: dir = {0, 1}; break;
-      case pp::map::ExitWall::south: dir = {0, -1}; break;
+      case pp::map::ExitWall::east:
+        dir = {1, 0};
+        break;
+      case pp::map::ExitWall::west:
+        dir = {-1, 0};
+        break;
+      case pp::map::ExitWall::north:
+        dir = {0, 1};
+        break;
+      case pp::map::ExitWall::south:
+        dir = {0, -1};
+        break;
     }
     const Segment ray{mid, mid + 20.0 * dir};
     for (const auto& w : r.map.walls) CHECK_FALSE(intersect(ray, w));

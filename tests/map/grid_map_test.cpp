@@ -1,15 +1,15 @@
 // Grid maps (issue 17): map_server's reading of the pixels (trinary, scale, raw, negate, origin
 // and yaw), the outline every module sees, the planning raster's unknown cells, and the shipped
 // hospital converted to a grid, which must keep every face and every cabinet where the JSON has it.
-#include <catch2/catch.hpp>
+#include "map/grid_map.hpp"
 
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include "map/grid_map.hpp"
 #include "map/map.hpp"
 
 using namespace pp;
@@ -51,7 +51,8 @@ map::Map load_grid(const std::string& image_text, const std::string& yaml_rest) 
   return *m;
 }
 
-const std::string kPlain = "resolution: 0.1\norigin: [1.0, 2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+const std::string kPlain =
+    "resolution: 0.1\norigin: [1.0, 2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
 
 double nearest(const std::vector<Segment>& segments, Vec2 p) {
   double best = INFINITY;
@@ -61,7 +62,8 @@ double nearest(const std::vector<Segment>& segments, Vec2 p) {
 
 }  // namespace
 
-TEST_CASE("trinary: dark is occupied, light free, grey unknown; the image's first line is the map's top", "[map][grid]") {
+TEST_CASE("trinary: dark is occupied, light free, grey unknown; the image's first line is the map's top",
+          "[map][grid]") {
   // Top line: occupied, unknown; bottom line: free, occupied.
   const map::Map m = load_grid(pgm({{0, 205}, {254, 10}}), kPlain);
   REQUIRE(m.grid);
@@ -82,20 +84,24 @@ TEST_CASE("trinary: dark is occupied, light free, grey unknown; the image's firs
 
 TEST_CASE("negate swaps dark and light; raw reads the occupancy itself; scale's middle is unknown", "[map][grid]") {
   const std::string image = pgm({{0, 100, 254}});
-  const map::Map neg = load_grid(image, "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const map::Map neg =
+      load_grid(image, "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   CHECK(neg.grid->at(0, 0) == CellState::free);
   CHECK(neg.grid->at(0, 2) == CellState::occupied);
-  const map::Map raw = load_grid(image, "resolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: raw\n");
+  const map::Map raw =
+      load_grid(image, "resolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: raw\n");
   CHECK(raw.grid->at(0, 0) == CellState::free);      // occupancy 0
   CHECK(raw.grid->at(0, 1) == CellState::occupied);  // occupancy 100
   CHECK(raw.grid->at(0, 2) == CellState::unknown);   // 254 is no occupancy
-  const map::Map scale = load_grid(image, "resolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: scale\n");
+  const map::Map scale =
+      load_grid(image, "resolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: scale\n");
   CHECK(scale.grid->at(0, 0) == CellState::occupied);
   CHECK(scale.grid->at(0, 1) == CellState::unknown);  // p = 0.61: between the thresholds
   CHECK(scale.grid->at(0, 2) == CellState::free);
 }
 
-TEST_CASE("the outline of the occupied cells: one segment per straight run, turned with the origin's yaw", "[map][grid]") {
+TEST_CASE("the outline of the occupied cells: one segment per straight run, turned with the origin's yaw",
+          "[map][grid]") {
   // One 3-cell bar: 4 segments, the long sides merged.
   const map::Map bar = load_grid(pgm({{254, 254, 254, 254, 254}, {254, 0, 0, 0, 254}, {254, 254, 254, 254, 254}}),
                                  "resolution: 0.5\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
@@ -105,15 +111,17 @@ TEST_CASE("the outline of the occupied cells: one segment per straight run, turn
   CHECK(total == Approx(2 * 1.5 + 2 * 0.5));
   CHECK(nearest(bar.walls, {0.5, 0.75}) == Approx(0.0).margin(1e-12));  // the bar's left end
   CHECK(nearest(bar.walls, {1.25, 1.0}) == Approx(0.0).margin(1e-12));  // its top side
-  CHECK(nearest(bar.walls, {1.25, 0.75}) == Approx(0.25));               // inside, 0.25 from both long sides
+  CHECK(nearest(bar.walls, {1.25, 0.75}) == Approx(0.25));              // inside, 0.25 from both long sides
   // A quarter turn about the origin: the bar stands upright at x in [-1, -0.5].
-  const map::Map turned = load_grid(pgm({{254, 254, 254, 254, 254}, {254, 0, 0, 0, 254}, {254, 254, 254, 254, 254}}),
-                                    "resolution: 0.5\norigin: [0, 0, 1.5707963267948966]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const map::Map turned =
+      load_grid(pgm({{254, 254, 254, 254, 254}, {254, 0, 0, 0, 254}, {254, 254, 254, 254, 254}}),
+                "resolution: 0.5\norigin: [0, 0, 1.5707963267948966]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   CHECK(turned.grid->state_at({-0.75, 1.25}) == CellState::occupied);
   CHECK(turned.grid->state_at({0.75, 1.25}) == CellState::unknown);
   CHECK(nearest(turned.walls, {-0.5, 1.25}) == Approx(0.0).margin(1e-12));
   // A checkerboard corner: two occupied cells touching diagonally give 8 sides, not a merged run.
-  const map::Map diag = load_grid(pgm({{0, 254}, {254, 0}}), "resolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const map::Map diag = load_grid(pgm({{0, 254}, {254, 0}}),
+                                  "resolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   CHECK(diag.walls.size() == 8);
 }
 

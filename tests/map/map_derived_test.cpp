@@ -1,6 +1,5 @@
 // Derived cabinet data (centre, front, outward, visit target and square) and the solid segments.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "map/map.hpp"
@@ -53,8 +52,8 @@ TEST_CASE("visit square membership, boundaries inclusive", "[map]") {
   const auto& c = m->cabinets[0];
   CHECK(pp::map::in_visit_square(c, {3.4, 1.2}));
   CHECK(pp::map::in_visit_square(c, {3.25, 1.05}));
-  CHECK(pp::map::in_visit_square(c, {3.6, 1.2}));     // on the front
-  CHECK(pp::map::in_visit_square(c, {3.2, 1.0}));     // far corner
+  CHECK(pp::map::in_visit_square(c, {3.6, 1.2}));         // on the front
+  CHECK(pp::map::in_visit_square(c, {3.2, 1.0}));         // far corner
   CHECK_FALSE(pp::map::in_visit_square(c, {3.19, 1.2}));  // too far out
   CHECK_FALSE(pp::map::in_visit_square(c, {3.4, 1.41}));  // beside
   CHECK_FALSE(pp::map::in_visit_square(c, {3.4, 0.99}));
@@ -73,11 +72,11 @@ TEST_CASE("outward does not depend on the polygon's direction", "[map]") {
   const Vec2 centre{1.5, 1.5};
   auto corner = [&](double x, double y) { return centre + pp::rotate({x, y}, a); };
   // Counter-clockwise, front on the local +x side (outward = +x turned by 30 degrees).
-  const auto ccw = pp::map::make_cabinet(
-      2, polygon({corner(0.5, -0.5), corner(0.5, 0.5), corner(-0.5, 0.5), corner(-0.5, -0.5)}));
+  const auto ccw =
+      pp::map::make_cabinet(2, polygon({corner(0.5, -0.5), corner(0.5, 0.5), corner(-0.5, 0.5), corner(-0.5, -0.5)}));
   // Clockwise, same front.
-  const auto cw = pp::map::make_cabinet(
-      2, polygon({corner(0.5, 0.5), corner(0.5, -0.5), corner(-0.5, -0.5), corner(-0.5, 0.5)}));
+  const auto cw =
+      pp::map::make_cabinet(2, polygon({corner(0.5, 0.5), corner(0.5, -0.5), corner(-0.5, -0.5), corner(-0.5, 0.5)}));
   for (const auto* c : {&ccw, &cw}) {
     CHECK(c->index == 2);
     CHECK(c->outward.x == Approx(std::cos(a)).margin(1e-12));

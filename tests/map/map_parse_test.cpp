@@ -1,7 +1,6 @@
 // The loader accepts the course's format and rejects each kind of malformed file with one message
 // naming the key and index.
 #include <catch2/catch.hpp>
-
 #include <string>
 
 #include "map/map.hpp"
@@ -86,9 +85,7 @@ TEST_CASE("optional keys may be absent", "[map]") {
 TEST_CASE("malformed maps are rejected naming key and index", "[map]") {
   const std::string good = kGood;
   SECTION("not JSON") { CHECK(error_of("{\"points\": [").rfind("bad.json: not valid JSON", 0) == 0); }
-  SECTION("not an object") {
-    CHECK(error_of("[1, 2]") == "bad.json: a map must be a JSON object, not array");
-  }
+  SECTION("not an object") { CHECK(error_of("[1, 2]") == "bad.json: a map must be a JSON object, not array"); }
   SECTION("missing points") {
     CHECK(error_of(R"({"walls": []})") == "bad.json: key 'points': missing (a map needs points and walls)");
   }
@@ -113,7 +110,8 @@ TEST_CASE("malformed maps are rejected naming key and index", "[map]") {
           "bad.json: key 'points[2].x': must be a number, not string");
   }
   SECTION("NaN is not JSON") {
-    CHECK(error_of(replace(good, "{\"x\": 4.0, \"y\": 3.0}", "{\"x\": NaN, \"y\": 3.0}")).rfind("bad.json: not valid JSON", 0) == 0);
+    CHECK(error_of(replace(good, "{\"x\": 4.0, \"y\": 3.0}", "{\"x\": NaN, \"y\": 3.0}"))
+              .rfind("bad.json: not valid JSON", 0) == 0);
   }
   SECTION("overflowing number") {
     const std::string e = error_of(replace(good, "{\"x\": 4.0, \"y\": 3.0}", "{\"x\": 1e999, \"y\": 3.0}"));
@@ -144,8 +142,8 @@ TEST_CASE("malformed maps are rejected naming key and index", "[map]") {
           "bad.json: key 'walls[1]': zero-length segment (points 2 and 2 are both at (4, 3))");
   }
   SECTION("zero-length wall between two equal points") {
-    CHECK(error_of(replace(replace(good, "{\"x\": 0.5, \"y\": 0.5}", "{\"x\": 4.0, \"y\": 3.0}"),
-                           "[[0, 1], [1, 2]", "[[0, 1], [2, 12]")) ==
+    CHECK(error_of(replace(replace(good, "{\"x\": 0.5, \"y\": 0.5}", "{\"x\": 4.0, \"y\": 3.0}"), "[[0, 1], [1, 2]",
+                           "[[0, 1], [2, 12]")) ==
           "bad.json: key 'walls[1]': zero-length segment (points 2 and 12 are both at (4, 3))");
   }
   SECTION("cabinet not closed") {
@@ -177,16 +175,15 @@ TEST_CASE("malformed maps are rejected naming key and index", "[map]") {
           "the first starts at point 8 (1, 2.9)");
   }
   SECTION("start area index out of range") {
-    CHECK(error_of(replace(good, "[[12, 13], [13, 14], [14, 15], [15, 12]]", "[[12, 13], [13, 14], [14, 99], [15, 12]]")) ==
+    CHECK(error_of(
+              replace(good, "[[12, 13], [13, 14], [14, 15], [15, 12]]", "[[12, 13], [13, 14], [14, 99], [15, 12]]")) ==
           "bad.json: key 'start_area[2][1]': point 99 does not exist (points has 0..15)");
   }
   SECTION("cabinets of the wrong type") {
     CHECK(error_of(replace(good, "\"cabinets\": [ [[7, 4], [5, 4], [5, 6], [6, 7]] ]", "\"cabinets\": {}")) ==
           "bad.json: key 'cabinets': must be an array of polygons, not object");
   }
-  SECTION("empty points") {
-    CHECK(error_of(R"({"points": [], "walls": []})") == "bad.json: key 'points': is empty");
-  }
+  SECTION("empty points") { CHECK(error_of(R"({"points": [], "walls": []})") == "bad.json: key 'points': is empty"); }
 }
 
 TEST_CASE("load_map names the file it could not open", "[map]") {

@@ -1,6 +1,5 @@
 // The raster marks exactly the cells each segment passes through.
 #include <catch2/catch.hpp>
-
 #include <set>
 #include <utility>
 

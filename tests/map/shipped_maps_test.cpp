@@ -1,7 +1,6 @@
 // The maps shipped in maps/ load and are usable: the hospital has the 2020 cabinets, every visit
 // target is reachable from the start area with room to spare, and closing a door can be routed round.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <deque>
 #include <string>
@@ -84,13 +83,15 @@ bool intersect(const Segment& p, const Segment& q) {
 // Clearance between the robot's footprint at pose and a segment.
 double footprint_clearance(const pp::Pose2& pose, const Segment& s) {
   using namespace pp::robot;
-  const Vec2 c[4] = {pp::transform(pose, {kFootprintXMax, kFootprintYMax}), pp::transform(pose, {kFootprintXMin, kFootprintYMax}),
-                     pp::transform(pose, {kFootprintXMin, kFootprintYMin}), pp::transform(pose, {kFootprintXMax, kFootprintYMin})};
+  const Vec2 c[4] = {
+      pp::transform(pose, {kFootprintXMax, kFootprintYMax}), pp::transform(pose, {kFootprintXMin, kFootprintYMax}),
+      pp::transform(pose, {kFootprintXMin, kFootprintYMin}), pp::transform(pose, {kFootprintXMax, kFootprintYMin})};
   double d = 1e9;
   for (int k = 0; k < 4; ++k) {
     const Segment side{c[k], c[(k + 1) % 4]};
     if (intersect(side, s)) return 0.0;
-    d = std::min({d, pp::distance(side.a, s), pp::distance(side.b, s), pp::distance(s.a, side), pp::distance(s.b, side)});
+    d = std::min(
+        {d, pp::distance(side.a, s), pp::distance(side.b, s), pp::distance(s.a, side), pp::distance(s.b, side)});
   }
   return d;
 }
@@ -221,6 +222,7 @@ TEST_CASE("hospital: one closed door can be routed round", "[map][maps]") {
   }
   const Grid g = free_grid(*m, solid, kPassRadius);
   const auto seen = reachable_from(g, start_centre(*m));
-  for (int c : {1, 2, 3}) CHECK_FALSE(seen[static_cast<std::size_t>(g.id(approach(m->cabinets[static_cast<std::size_t>(c)])))]);
+  for (int c : {1, 2, 3})
+    CHECK_FALSE(seen[static_cast<std::size_t>(g.id(approach(m->cabinets[static_cast<std::size_t>(c)])))]);
   CHECK(seen[static_cast<std::size_t>(g.id(approach(m->cabinets[4])))]);
 }

@@ -1,12 +1,12 @@
 // Corridor centre-line following and the stop rule, closed loop in a straight corridor along +x
 // whose entrance is the gap in a room wall at x = 0.
-#include <catch2/catch.hpp>
+#include "mission/corridor_driver.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "mini_world.hpp"
-#include "mission/corridor_driver.hpp"
 #include "sensing/scan_interpreter.hpp"
 
 using namespace pp;
@@ -23,14 +23,14 @@ Walls corridor(double width, double length) {
 struct Run {
   Pose2 end;
   double min_clearance = 1e9;
-  double max_offset_after_1m5 = 0.0;   // true |y| once 1.5 m in
+  double max_offset_after_1m5 = 0.0;  // true |y| once 1.5 m in
   double max_heading_error_after_1m5 = 0.0;
   bool finished = false;
   double progress = 0.0;
 };
 
-Run drive(double width, double length, Pose2 start, Vec2 believed_mid, double believed_angle,
-          double heading_offset, double noise = 0.0) {
+Run drive(double width, double length, Pose2 start, Vec2 believed_mid, double believed_angle, double heading_offset,
+          double noise = 0.0) {
   const Walls walls = corridor(width, length);
   CorridorDriver driver;
   driver.start(believed_mid, Vec2{std::cos(believed_angle), std::sin(believed_angle)}, width, heading_offset);
@@ -107,11 +107,11 @@ TEST_CASE("corridor: a 90-degree bend is followed at the same heading, to where 
     INFO("bend to the " << (side > 0 ? "left" : "right"));
     REQUIRE(driver.finished());
     CHECK(driver.bends() == 1);
-    CHECK(driver.sideways());                          // head-on, now sideways: the same heading
+    CHECK(driver.sideways());  // head-on, now sideways: the same heading
     CHECK(std::fabs(pose.theta) < 0.05);
-    CHECK(std::fabs(pose.x - bx) < 0.05);              // on the second leg's centre line
-    CHECK(side * pose.y + 0.20 <= end);                // still between the walls
-    CHECK(side * pose.y + 0.20 >= end - 0.10);         // the front at their end
+    CHECK(std::fabs(pose.x - bx) < 0.05);       // on the second leg's centre line
+    CHECK(side * pose.y + 0.20 <= end);         // still between the walls
+    CHECK(side * pose.y + 0.20 >= end - 0.10);  // the front at their end
     CHECK(min_clearance > 0.15);
   }
 }

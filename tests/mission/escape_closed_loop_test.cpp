@@ -2,9 +2,8 @@
 // here, twenty from the map module's generator, fifty cluttered ones with an alcove, two boxes and a
 // bending corridor) from the laser and perfect odometry alone, without coming within 5 cm of a wall,
 // never still for 25 s, within 2 simulated minutes.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -124,11 +123,11 @@ TEST_CASE("escape closed loop: twenty generated rooms (map::generate_escape_room
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const map::GeneratedRoom room = map::generate_escape_room(seed);
     INFO("seed " << seed << ": room " << room.room_width << " x " << room.room_height << ", exit wall "
-                 << int(room.exit_wall) << " offset " << room.exit_offset << ", corridor "
-                 << room.corridor_width << " x " << room.corridor_length << ", start (" << room.start.x
-                 << ", " << room.start.y << ", " << room.start.theta << ")");
-    const Outcome o = run_escape(room.map.walls, room.start, room.finish_line,
-                                 {0.5 * room.room_width, 0.5 * room.room_height});
+                 << int(room.exit_wall) << " offset " << room.exit_offset << ", corridor " << room.corridor_width
+                 << " x " << room.corridor_length << ", start (" << room.start.x << ", " << room.start.y << ", "
+                 << room.start.theta << ")");
+    const Outcome o =
+        run_escape(room.map.walls, room.start, room.finish_line, {0.5 * room.room_width, 0.5 * room.room_height});
     check(o);
     escaped += (o.success && o.past_finish && o.min_clearance >= 0.05) ? 1 : 0;
   }

@@ -1,9 +1,10 @@
 // Around a box: the free direction goes straight when nothing is in the way, round a box that is,
 // keeps to the side it chose, and never translates toward something within the disc.
+#include "mission/free_direction.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "mini_world.hpp"
-#include "mission/free_direction.hpp"
 #include "sensing/scan_interpreter.hpp"
 
 using namespace pp;
@@ -20,7 +21,8 @@ sensing::ScanPoints scan_from(const Walls& walls, const Pose2& pose) {
 }
 
 Walls box_at(Vec2 c, double half) {
-  const Vec2 p[4] = {{c.x + half, c.y + half}, {c.x - half, c.y + half}, {c.x - half, c.y - half}, {c.x + half, c.y - half}};
+  const Vec2 p[4] = {
+      {c.x + half, c.y + half}, {c.x - half, c.y + half}, {c.x - half, c.y - half}, {c.x + half, c.y - half}};
   return {{p[0], p[1]}, {p[1], p[2]}, {p[2], p[3]}, {p[3], p[0]}};
 }
 
@@ -42,12 +44,12 @@ TEST_CASE("free direction: straight when clear, round a box when not") {
   CHECK(clear_distance(points, {1.0, 0.0}, 0.3, 0.8) < 0.4);
   const double clear = chooser.choose(points, {2.0, 0.0}, dir);
   CHECK(clear == Approx(0.8));
-  CHECK(std::fabs(dir.y) > 0.3);            // round it
-  CHECK(dir.x > 0.0);                       // still on the way
+  CHECK(std::fabs(dir.y) > 0.3);  // round it
+  CHECK(dir.x > 0.0);             // still on the way
   const double side = dir.y > 0.0 ? 1.0 : -1.0;
   Vec2 again;
   chooser.choose(points, {2.0, 0.0}, again);
-  CHECK(again.y * side > 0.0);              // the same side next time
+  CHECK(again.y * side > 0.0);  // the same side next time
 }
 
 TEST_CASE("free direction: toward a wall right in front, it goes along the wall, never at it") {

@@ -1,11 +1,11 @@
 // Exit (gap) detection on synthetic scans: rooms of several sizes, corridors 0.5/1.0/1.5 m wide
 // on every wall at several bearings, corner-flush exits, noise, and scans with no exit in view.
-#include <catch2/catch.hpp>
+#include "mission/gap_detector.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "mini_world.hpp"
-#include "mission/gap_detector.hpp"
 #include "sensing/scan_interpreter.hpp"
 
 using namespace pp;
@@ -43,8 +43,8 @@ TEST_CASE("gap: corridors of 0.5, 1.0 and 1.5 m on every wall, seen at several b
           const Vec2 centre{0.5 * room.w, 0.5 * room.h};
           const Vec2 to_exit = room.entrance_mid - centre;
           const Pose2 pose{centre.x, centre.y, std::atan2(to_exit.y, to_exit.x) - bearing};
-          INFO("room " << sz[0] << "x" << sz[1] << " width " << width << " side " << int(side)
-                       << " bearing " << bearing);
+          INFO("room " << sz[0] << "x" << sz[1] << " width " << width << " side " << int(side) << " bearing "
+                       << bearing);
           Gap gap;
           REQUIRE(detect(room.walls, pose, gap));
           CHECK(gap.width == Approx(width).margin(0.04));

@@ -28,9 +28,9 @@ inline map::Cabinet square_cabinet(int index, double cx, double cy, double facin
 inline map::Map small_hospital() {
   map::Map m;
   m.source = "small_hospital (in code)";
-  m.cabinets.push_back(square_cabinet(0, 2.2, 0.2, kPi / 2));   // target (2.2, 0.6, -pi/2)
-  m.cabinets.push_back(square_cabinet(1, -0.2, 2.2, 0.0));      // target (0.2, 2.2, pi)
-  m.cabinets.push_back(square_cabinet(2, 3.2, 3.2, kPi));       // target (2.8, 3.2, 0)
+  m.cabinets.push_back(square_cabinet(0, 2.2, 0.2, kPi / 2));  // target (2.2, 0.6, -pi/2)
+  m.cabinets.push_back(square_cabinet(1, -0.2, 2.2, 0.0));     // target (0.2, 2.2, pi)
+  m.cabinets.push_back(square_cabinet(2, 3.2, 3.2, kPi));      // target (2.8, 3.2, 0)
   return m;
 }
 

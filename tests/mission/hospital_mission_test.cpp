@@ -2,7 +2,6 @@
 // announcements only after arrival in the square facing the cabinet, bounded nudges, lost
 // localization, no route, blocked, the idle rule, and target formulation.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <set>
 #include <string>
@@ -124,10 +123,13 @@ TEST_CASE("hospital: arriving not facing the cabinet is not announced: repositio
   loop.nav.arrive_heading_error = 0.3;  // the controller keeps claiming arrival 0.3 rad off
   loop.run_until(60.0);
   const auto texts = loop.texts();
-  CHECK(contains(texts, "cabinet 1 (1/1): not facing the cabinet by the pose estimate (heading error 0.30 rad): repositioning (attempt 1)"));
+  CHECK(contains(texts,
+                 "cabinet 1 (1/1): not facing the cabinet by the pose estimate (heading error 0.30 rad): repositioning "
+                 "(attempt 1)"));
   CHECK(contains(texts, "repositioning (attempt 2)"));
   CHECK_FALSE(contains(texts, "repositioning (attempt 3)"));
-  CHECK(contains(texts, "cabinet 1 (1/1): in the square but 0.30 rad off the heading: turning in place to face the cabinet"));
+  CHECK(contains(texts,
+                 "cabinet 1 (1/1): in the square but 0.30 rad off the heading: turning in place to face the cabinet"));
   REQUIRE(announced(loop) == std::vector<int>{1});
   // Announced standing still, facing, after the second reposition.
   int repositions_seen = 0;
@@ -204,7 +206,8 @@ TEST_CASE("hospital: lost localization mid-run stops, relocalizes and resumes th
   CHECK(loop.mission.state() == HospitalState::navigating);  // debounced: 0.5 s
   loop.run_until(lost_at + 0.55);
   REQUIRE(loop.mission.state() == HospitalState::relocalizing);
-  CHECK(contains(loop.texts(), "[hospital] cabinet 2 (1/2): localization lost (not converged for 0.5 s): stopping to relocalize"));
+  CHECK(contains(loop.texts(),
+                 "[hospital] cabinet 2 (1/2): localization lost (not converged for 0.5 s): stopping to relocalize"));
   CHECK_FALSE(loop.log.back().out.goal.active);
   CHECK(loop.log.back().out.goal.id > nav_id);
   const Pose2 stopped = loop.pose;
@@ -238,7 +241,8 @@ TEST_CASE("hospital: no route keeps trying, says why, and never stands still for
     if (r.out.goal.active) active_ids.insert(r.out.goal.id);
   CHECK(active_ids.size() >= 30);
   const auto texts = loop.texts();
-  CHECK(contains(texts, "cabinet 1 (1/2): no route (attempt 1): the planner finds no path (door closed?); retrying in 3.0 s"));
+  CHECK(contains(texts,
+                 "cabinet 1 (1/2): no route (attempt 1): the planner finds no path (door closed?); retrying in 3.0 s"));
   CHECK(contains(texts, "no route (attempt 30)"));
   CHECK(contains(texts, "replanning (attempt 31)"));
   CHECK(contains(texts, "standing still for 20 s: small safe move (turning in place)"));
@@ -280,7 +284,8 @@ TEST_CASE("hospital: create() checks the order and the map's targets") {
   CHECK_FALSE(HospitalMission::create(m, {}).ok());
   auto bad = HospitalMission::create(m, {0, 9});
   REQUIRE_FALSE(bad.ok());
-  CHECK(bad.error() == "hospital mission (map small_hospital (in code)): order[1] = cabinet 9 does not exist (cabinets are 0-2)");
+  CHECK(bad.error() ==
+        "hospital mission (map small_hospital (in code)): order[1] = cabinet 9 does not exist (cabinets are 0-2)");
   map::Map moved = m;
   moved.cabinets[0].target.y += 0.5;  // the seed's 0.5 m stand-off: outside the square
   auto outside = HospitalMission::create(moved, {0});

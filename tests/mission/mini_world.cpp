@@ -19,9 +19,13 @@ Room make_room(double w, double h, Side side, double offset, double width, doubl
   // In a local frame: the exit wall is x = depth, running y in [0, wall_len].
   const double y0 = offset, y1 = offset + width;
   Walls local = {
-      {{0, 0}, {depth, 0}},          {{depth, 0}, {depth, y0}},       {{depth, y1}, {depth, wall_len}},
-      {{depth, wall_len}, {0, wall_len}}, {{0, wall_len}, {0, 0}},
-      {{depth, y0}, {depth + length, y0}}, {{depth, y1}, {depth + length, y1}},
+      {{0, 0}, {depth, 0}},
+      {{depth, 0}, {depth, y0}},
+      {{depth, y1}, {depth, wall_len}},
+      {{depth, wall_len}, {0, wall_len}},
+      {{0, wall_len}, {0, 0}},
+      {{depth, y0}, {depth + length, y0}},
+      {{depth, y1}, {depth + length, y1}},
   };
   Room r;
   r.w = w;
@@ -30,10 +34,14 @@ Room make_room(double w, double h, Side side, double offset, double width, doubl
   r.width = width;
   auto map = [&](Vec2 p) -> Vec2 {
     switch (side) {
-      case Side::east: return p;
-      case Side::west: return {w - p.x, p.y};
-      case Side::north: return {p.y, p.x};
-      case Side::south: return {p.y, h - p.x};
+      case Side::east:
+        return p;
+      case Side::west:
+        return {w - p.x, p.y};
+      case Side::north:
+        return {p.y, p.x};
+      case Side::south:
+        return {p.y, h - p.x};
     }
     return p;
   };
@@ -59,8 +67,8 @@ msgs::LaserScan cast_scan(const Walls& walls, const Pose2& pose, double noise_m,
       const Vec2 e = s.b - s.a;
       const double den = cross(d, e);
       if (std::fabs(den) < 1e-12) continue;
-      const double t = cross(s.a - o, e) / den;    // along the ray
-      const double u = cross(s.a - o, d) / den;    // along the segment
+      const double t = cross(s.a - o, e) / den;  // along the ray
+      const double u = cross(s.a - o, d) / den;  // along the segment
       if (t > 0.0 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
     }
     state = state * 6364136223846793005ULL + 1442695040888963407ULL;

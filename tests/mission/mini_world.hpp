@@ -20,10 +20,10 @@ struct Room {
   Walls walls;
   double w = 0.0, h = 0.0;
   Side side = Side::east;
-  Vec2 entrance_mid;    // world frame
-  Vec2 direction;       // into the corridor
+  Vec2 entrance_mid;  // world frame
+  Vec2 direction;     // into the corridor
   double width = 0.0;
-  Segment finish;       // 3 m into the corridor
+  Segment finish;  // 3 m into the corridor
 };
 Room make_room(double w, double h, Side side, double offset, double width, double length = 4.0);
 Walls closed_room(double w, double h);

@@ -1,11 +1,9 @@
 // No heap allocation in the missions' per-cycle step: this executable replaces the global operator
 // new/delete with counting versions (so it is its own test binary) and counts only inside step().
 #include <catch2/catch.hpp>
-
-#include "../support/allocation_counter.hpp"
-
 #include <memory>
 
+#include "../support/allocation_counter.hpp"
 #include "hospital_harness.hpp"
 #include "map/escape_generator.hpp"
 #include "mini_world.hpp"

@@ -1,11 +1,12 @@
 // The escape's memory of openings and its look through one: an alcove (0.45 m deep) is never deep
 // enough, a corridor is; dead ends stay dead ends when seen again from elsewhere; the next opening
 // is a deep one before a near one, and never a dead end.
+#include "mission/opening_memory.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "mini_world.hpp"
 #include "mission/gap_detector.hpp"
-#include "mission/opening_memory.hpp"
 #include "sensing/scan_interpreter.hpp"
 
 using namespace pp;
@@ -62,7 +63,8 @@ TEST_CASE("reach_behind: an alcove shows its back wall, a corridor more than a b
   CHECK(alcove == Approx(0.45).margin(0.03));
   const Pose2 at{3.5, 1.4, 0.0};
   const sensing::ScanPoints at_exit = scan_from(walls, at);
-  const double exit = reach_behind(at_exit, transform(inverse(at), {4.0, 1.0}), transform(inverse(at), {4.0, 1.8}), 0.1);
+  const double exit =
+      reach_behind(at_exit, transform(inverse(at), {4.0, 1.0}), transform(inverse(at), {4.0, 1.8}), 0.1);
   CHECK(exit >= 3.0);  // the open end: no return
 }
 

@@ -1,15 +1,15 @@
 // The alternative escape strategy (the seed's six-phase wall follower, fixed): the narrow exit
 // cone, bounded rotations with fallbacks, and closed-loop escapes in generated rooms.
-#include <catch2/catch.hpp>
+#include "mission/wall_follower.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 
 #include "map/escape_generator.hpp"
 #include "mini_world.hpp"
 #include "mission/escape_mission.hpp"
-#include "mission/wall_follower.hpp"
 #include "sensing/scan_interpreter.hpp"
 
 using namespace pp;
@@ -52,7 +52,8 @@ Run run(const Walls& walls, const Pose2& start, const EscapeConfig& cfg, double 
     }
     pose = integrate(pose, s.twist, dt);
     out.min_clearance = std::min(out.min_clearance, clearance(walls, pose));
-    if (norm(position(pose) - position(still_ref)) > 0.03 || std::fabs(wrap_angle(pose.theta - still_ref.theta)) > 0.05) {
+    if (norm(position(pose) - position(still_ref)) > 0.03 ||
+        std::fabs(wrap_angle(pose.theta - still_ref.theta)) > 0.05) {
       still_ref = pose;
       still_since = t;
     }
@@ -75,8 +76,8 @@ EscapeConfig wall_follow() {
 TEST_CASE("wall-follow: the exit cone is 36 beams wide, the seed's 160 never clears in a corridor mouth") {
   // Seen from 0.45 m before a 0.8 m corridor's entrance, facing straight down it: the side walls
   // start 0.4 m to each side.
-  const Walls walls = {{{0.45, 0.4}, {5.0, 0.4}}, {{0.45, -0.4}, {5.0, -0.4}}, {{0.45, 0.4}, {0.45, 3.0}},
-                       {{0.45, -0.4}, {0.45, -3.0}}};
+  const Walls walls = {
+      {{0.45, 0.4}, {5.0, 0.4}}, {{0.45, -0.4}, {5.0, -0.4}}, {{0.45, 0.4}, {0.45, 3.0}}, {{0.45, -0.4}, {0.45, -3.0}}};
   sensing::ScanInterpreter interpreter;
   sensing::ScanPoints points;
   interpreter.interpret(cast_scan(walls, Pose2{0, 0, 0}), points);

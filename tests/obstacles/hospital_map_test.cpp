@@ -2,7 +2,6 @@
 // along the hallway sees thick walls, cabinets and doors but reports no obstacles, recognises the
 // hallway doors as closed or open, and tracks a person walking towards the robot.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <memory>
 #include <string>
@@ -96,10 +95,12 @@ TEST_CASE("a person walking down the hospital hallway towards the robot is dynam
     std::vector<Segment> disc;
     for (int k = 0; k < 16; ++k) {
       const double a0 = 2.0 * kPi * k / 16, a1 = 2.0 * kPi * (k + 1) / 16;
-      disc.push_back({person + 0.2 * Vec2{std::cos(a0), std::sin(a0)}, person + 0.2 * Vec2{std::cos(a1), std::sin(a1)}});
+      disc.push_back(
+          {person + 0.2 * Vec2{std::cos(a0), std::sin(a0)}, person + 0.2 * Vec2{std::cos(a1), std::sin(a1)}});
     }
     const int64_t t_ns = static_cast<int64_t>(std::llround(t * 1e9));
-    const auto scan = std::make_unique<msgs::LaserScan>(test::make_scan(hospital_world(m, false, disc), robot, 0.01, noise, t_ns));
+    const auto scan =
+        std::make_unique<msgs::LaserScan>(test::make_scan(hospital_world(m, false, disc), robot, 0.01, noise, t_ns));
     interp.interpret(*scan, *pts);
     tracker.update(t_ns, *pts, robot, *out);
     if (t < 1.0) continue;

@@ -1,13 +1,13 @@
 // ObstacleTracker on synthetic scans ray-cast in a two-room map with a door and a cabinet:
 // walls make no obstacles, a static box stays static, a moving actor is tracked with its velocity
 // and classified dynamic, a closed door is recognised.
-#include <catch2/catch.hpp>
+#include "obstacles/obstacle_tracker.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
 #include <vector>
 
-#include "obstacles/obstacle_tracker.hpp"
 #include "sensing/scan_interpreter.hpp"
 #include "synthetic_scan.hpp"
 
@@ -27,8 +27,8 @@ map::Polygon rectangle(Vec2 lo, Vec2 hi) {
 map::Map two_rooms() {
   map::Map m;
   m.source = "two_rooms (test)";
-  m.walls = {{{0, 0}, {9, 0}}, {{9, 0}, {9, 4}}, {{9, 4}, {0, 4}}, {{0, 4}, {0, 0}},
-             {{6, 0}, {6, 1.5}}, {{6, 2.5}, {6, 4}}};
+  m.walls = {{{0, 0}, {9, 0}}, {{9, 0}, {9, 4}},   {{9, 4}, {0, 4}},
+             {{0, 4}, {0, 0}}, {{6, 0}, {6, 1.5}}, {{6, 2.5}, {6, 4}}};
   map::Cabinet cab;
   cab.index = 0;
   cab.shape = rectangle({0.0, 3.4}, {0.6, 4.0});
@@ -49,8 +49,7 @@ std::vector<Segment> world_of(const map::Map& m, bool door_closed, const std::ve
 
 // Runs the sensing step and the tracker on one ray-cast scan.
 struct Harness {
-  explicit Harness(const map::Map& m, const TrackerParams& p = {})
-      : tracker(std::make_unique<ObstacleTracker>(m, p)) {}
+  explicit Harness(const map::Map& m, const TrackerParams& p = {}) : tracker(std::make_unique<ObstacleTracker>(m, p)) {}
 
   const msgs::Obstacles& step(const std::vector<Segment>& world, const Pose2& robot, double t_s) {
     const int64_t t_ns = static_cast<int64_t>(std::llround(t_s * 1e9));
@@ -229,7 +228,7 @@ TEST_CASE("a closed door is recognised, an open one too, and points on it are no
   // Opened again.
   h.step(world_of(m, false), robot, 3 * kDt);
   CHECK(h.tracker->door_state(0) == DoorState::kOpen);
-  CHECK_FALSE(h.tracker->door_closed(1));   // no such door
+  CHECK_FALSE(h.tracker->door_closed(1));  // no such door
   CHECK_FALSE(h.tracker->door_closed(-1));
 }
 
@@ -359,16 +358,16 @@ TEST_CASE("a box leaving the laser's view as the robot turns stays static and is
     cut += static_cast<int>(h.tracker->stats().cut);
     if (h.tracker->stats().associated > 0) last_seen = t;
     for (uint32_t k = 0; k < out.count; ++k) {
-      INFO("t " << t << " s: track at (" << out.items[k].x << ", " << out.items[k].y << "), v ("
-                << out.items[k].vx << ", " << out.items[k].vy << ")");
+      INFO("t " << t << " s: track at (" << out.items[k].x << ", " << out.items[k].y << "), v (" << out.items[k].vx
+                << ", " << out.items[k].vy << ")");
       CHECK_FALSE(out.items[k].dynamic);
       fastest = std::max(fastest, std::hypot(out.items[k].vx, out.items[k].vy));
       CHECK(norm(Vec2{out.items[k].x, out.items[k].y} - box_at) < 0.1);
     }
   }
-  CHECK(cut > 0);             // the view's edge did cut it
-  CHECK(fastest < 0.1);       // static: it never seemed to move
+  CHECK(cut > 0);        // the view's edge did cut it
+  CHECK(fastest < 0.1);  // static: it never seemed to move
   REQUIRE(last_seen > 0.0);
-  REQUIRE(last_seen < 3.5);   // out of view at the end ...
-  CHECK(h.out->count == 0);   // ... and not kept there: only dynamic tracks are
+  REQUIRE(last_seen < 3.5);  // out of view at the end ...
+  CHECK(h.out->count == 0);  // ... and not kept there: only dynamic tracks are
 }

@@ -1,6 +1,5 @@
 // The world model's parts: distance field, clustering, door geometry, the constant-velocity filter.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <vector>
 
@@ -37,9 +36,9 @@ TEST_CASE("the distance field matches exact segment distances within the cap", "
 
 TEST_CASE("points cluster along the scan order at gaps", "[cluster]") {
   std::vector<Vec2> pts;
-  for (int i = 0; i < 5; ++i) pts.push_back({1.0, 0.05 * i});        // cluster A: 5 points
-  for (int i = 0; i < 2; ++i) pts.push_back({2.0, 0.05 * i});        // 2 points: too few
-  for (int i = 0; i < 4; ++i) pts.push_back({3.0 + 0.1 * i, 1.0});   // cluster B: 4 points, 0.1 apart
+  for (int i = 0; i < 5; ++i) pts.push_back({1.0, 0.05 * i});       // cluster A: 5 points
+  for (int i = 0; i < 2; ++i) pts.push_back({2.0, 0.05 * i});       // 2 points: too few
+  for (int i = 0; i < 4; ++i) pts.push_back({3.0 + 0.1 * i, 1.0});  // cluster B: 4 points, 0.1 apart
   Clusters out;
   cluster_points(pts.data(), static_cast<uint32_t>(pts.size()), {0, 0}, 0.15, 3, out);
   REQUIRE(out.count == 2);
@@ -59,8 +58,8 @@ TEST_CASE("points cluster along the scan order at gaps", "[cluster]") {
 
 TEST_CASE("door geometry: the doorway runs along the door's long side", "[doors]") {
   // A door 1 m wide and 0.1 m thick across a gap in the wall x = 6.
-  const std::vector<Segment> outline{{{5.95, 1.5}, {6.05, 1.5}}, {{6.05, 1.5}, {6.05, 2.5}},
-                                     {{6.05, 2.5}, {5.95, 2.5}}, {{5.95, 2.5}, {5.95, 1.5}}};
+  const std::vector<Segment> outline{
+      {{5.95, 1.5}, {6.05, 1.5}}, {{6.05, 1.5}, {6.05, 2.5}}, {{6.05, 2.5}, {5.95, 2.5}}, {{5.95, 2.5}, {5.95, 1.5}}};
   const DoorGeometry g = make_door_geometry(outline, 0.05);
   CHECK(g.centre.x == Approx(6.0));
   CHECK(g.centre.y == Approx(2.0));

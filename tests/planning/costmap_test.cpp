@@ -1,9 +1,8 @@
 // Costmap: inflation values, doors, laser marking with ray-trace clearing, decay, door inference.
-#include <catch2/catch.hpp>
-
-#include <cmath>
-
 #include "planning/costmap.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace pp;
 using namespace pp::planning;
@@ -45,8 +44,8 @@ msgs::LaserScan single_beam(float range) {
 // A door across a corridor at x in [2.02, 2.22], y in [0.5, 1.4] (off the cell boundaries), looked
 // at from kDoorLaser by a 30-beam fan.
 int add_corridor_door(Costmap& cm) {
-  const std::vector<Segment> outline{{{2.02, 0.5}, {2.22, 0.5}}, {{2.22, 0.5}, {2.22, 1.4}},
-                                     {{2.22, 1.4}, {2.02, 1.4}}, {{2.02, 1.4}, {2.02, 0.5}}};
+  const std::vector<Segment> outline{
+      {{2.02, 0.5}, {2.22, 0.5}}, {{2.22, 0.5}, {2.22, 1.4}}, {{2.22, 1.4}, {2.02, 1.4}}, {{2.02, 1.4}, {2.02, 0.5}}};
   const int d = cm.add_door(outline);
   cm.update(0.0);
   return d;
@@ -94,8 +93,8 @@ TEST_CASE("inflation: lethal inside the lethal radius, quadratic falloff to the 
 TEST_CASE("doors: a closed door is occupied, an open one is not", "[planning][costmap]") {
   Costmap cm(grid(40, 40));
   // A door polygon 0.2 x 0.9 m at x in [0.9, 1.1], y in [0.5, 1.4].
-  const std::vector<Segment> outline{{{0.9, 0.5}, {1.1, 0.5}}, {{1.1, 0.5}, {1.1, 1.4}},
-                                     {{1.1, 1.4}, {0.9, 1.4}}, {{0.9, 1.4}, {0.9, 0.5}}};
+  const std::vector<Segment> outline{
+      {{0.9, 0.5}, {1.1, 0.5}}, {{1.1, 0.5}, {1.1, 1.4}}, {{1.1, 1.4}, {0.9, 1.4}}, {{0.9, 1.4}, {0.9, 0.5}}};
   const int d = cm.add_door(outline);
   CHECK(d == 0);
   CHECK(cm.door_count() == 1);
@@ -234,8 +233,8 @@ TEST_CASE("door inference: beams grazing along a closed door's face do not open 
   cm.add_static_segment({{0.0, 1.22}, {2.0, 1.22}});
   cm.add_static_segment({{2.9, 1.22}, {5.5, 1.22}});
   cm.add_static_segment({{5.0, 0.0}, {5.0, 1.02}});
-  const int d = cm.add_door({{{2.0, 1.02}, {2.9, 1.02}}, {{2.9, 1.02}, {2.9, 1.22}}, {{2.9, 1.22}, {2.0, 1.22}},
-                             {{2.0, 1.22}, {2.0, 1.02}}});
+  const int d = cm.add_door(
+      {{{2.0, 1.02}, {2.9, 1.02}}, {{2.9, 1.02}, {2.9, 1.22}}, {{2.9, 1.22}, {2.0, 1.22}}, {{2.0, 1.22}, {2.0, 1.02}}});
   cm.set_door_closed(d, true);
   cm.update(0.0);
   // The laser is 2 cm below the wall line: beams at tiny angles run through the door's face cells

@@ -1,14 +1,14 @@
 // Global planner: exact A* costs (hand-computed and against Dijkstra), obstacles respected,
 // approach points for goals near walls, no-route status, escape from a lethal start, bounded paths.
-#include <catch2/catch.hpp>
+#include "planning/global_planner.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
 #include <queue>
 #include <random>
 #include <vector>
 
-#include "planning/global_planner.hpp"
 #include "planning/grid_line.hpp"
 
 using namespace pp;
@@ -110,8 +110,10 @@ struct TwoDoorWorld {
     return g;
   }
   static std::vector<Segment> box(double x, double y) {  // 0.2 deep, 1.0 wide door polygon
-    return {{{x - 0.1, y - 0.5}, {x + 0.1, y - 0.5}}, {{x + 0.1, y - 0.5}, {x + 0.1, y + 0.5}},
-            {{x + 0.1, y + 0.5}, {x - 0.1, y + 0.5}}, {{x - 0.1, y + 0.5}, {x - 0.1, y - 0.5}}};
+    return {{{x - 0.1, y - 0.5}, {x + 0.1, y - 0.5}},
+            {{x + 0.1, y - 0.5}, {x + 0.1, y + 0.5}},
+            {{x + 0.1, y + 0.5}, {x - 0.1, y + 0.5}},
+            {{x - 0.1, y + 0.5}, {x - 0.1, y - 0.5}}};
   }
 };
 
@@ -231,8 +233,7 @@ TEST_CASE("the cost gradient keeps the path off the walls where there is room", 
   }
 }
 
-TEST_CASE("a goal inside the inflation of a wall yields an approach point, not a refusal",
-          "[planning][goal]") {
+TEST_CASE("a goal inside the inflation of a wall yields an approach point, not a refusal", "[planning][goal]") {
   // Room 4 x 3 m; the goal is 5 cm from the right wall (x = 4): lethal for the robot centre.
   const GridSpec g = grid(70, 90);
   Costmap cm(g);
@@ -377,8 +378,10 @@ TEST_CASE("paths stay within msgs::Path's 512 poses", "[planning][path]") {
   cm.add_static_segment({{0.0, 10.0}, {20.0, 10.0}});
   for (int k = 1; k < 20; ++k) {
     const double x = k * 1.0;
-    if (k % 2) cm.add_static_segment({{x, 0.0}, {x, 9.0}});
-    else cm.add_static_segment({{x, 1.0}, {x, 10.0}});
+    if (k % 2)
+      cm.add_static_segment({{x, 0.0}, {x, 9.0}});
+    else
+      cm.add_static_segment({{x, 1.0}, {x, 10.0}});
   }
   cm.update(0.0);
   GlobalPlanner planner(g);

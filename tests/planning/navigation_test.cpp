@@ -3,16 +3,13 @@
 // planner and the recovery supervisor in the loop. An unknown box, a door closed on a route, and a
 // person walking the hallway; every cabinet is visited in a shuffled order.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "sensing/blind_points.hpp"
 #include "control/local_planner.hpp"
 #include "control/recovery_supervisor.hpp"
-#include "sensing/scan_memory.hpp"
 #include "control/scan_points.hpp"
 #include "kinematic_world.hpp"
 #include "map/map.hpp"
@@ -20,6 +17,8 @@
 #include "planning/global_planner.hpp"
 #include "planning/path_check.hpp"
 #include "planning/route_block.hpp"
+#include "sensing/blind_points.hpp"
+#include "sensing/scan_memory.hpp"
 
 using namespace pp;
 using namespace pp::planning;
@@ -167,7 +166,8 @@ TEST_CASE("hospital: all cabinets in a shuffled order past a box, a closed door 
       ro = rs.step(ri);
       if (ro.clear_obstacles) cm.clear_obstacles();
       vel = ro.override_command ? ro.cmd : out.cmd;
-      if (out.nearest_dynamic <= robot::kDynamicRadius) max_speed_near_person = std::max(max_speed_near_person, speed(vel));
+      if (out.nearest_dynamic <= robot::kDynamicRadius)
+        max_speed_near_person = std::max(max_speed_near_person, speed(vel));
       pose = testing::advance(pose, vel, 0.05);
       world.walls = fixed;
       min_clear = std::min(min_clear, world.clearance(pose));

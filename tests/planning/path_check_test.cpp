@@ -1,9 +1,10 @@
 // Path checks and blocked-route replanning: a box or a person standing on the route blocks it, a
 // replan goes around (or through the other door), a start next to a wall is not "blocked".
+#include "planning/path_check.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "planning/global_planner.hpp"
-#include "planning/path_check.hpp"
 #include "planning/route_block.hpp"
 
 using namespace pp;
@@ -87,8 +88,8 @@ TEST_CASE("a path blocked by a closed door names the door", "[planning][replan]"
   cm.add_static_segment({{5.8, 0.2}, {5.8, 2.2}});
   cm.add_static_segment({{3.0, 0.2}, {3.0, 0.75}});
   cm.add_static_segment({{3.0, 1.65}, {3.0, 2.2}});
-  const int door = cm.add_door({{{2.9, 0.75}, {3.1, 0.75}}, {{3.1, 0.75}, {3.1, 1.65}},
-                                {{3.1, 1.65}, {2.9, 1.65}}, {{2.9, 1.65}, {2.9, 0.75}}});
+  const int door = cm.add_door(
+      {{{2.9, 0.75}, {3.1, 0.75}}, {{3.1, 0.75}, {3.1, 1.65}}, {{3.1, 1.65}, {2.9, 1.65}}, {{2.9, 1.65}, {2.9, 0.75}}});
   cm.update(0.0);
   GlobalPlanner planner(cm.spec());
   msgs::Path path;
@@ -119,8 +120,8 @@ TEST_CASE("a path starting next to a wall is not blocked by the robot's own posi
 TEST_CASE("blocking a route: a door near the point is closed, elsewhere a keep-out disc that expires",
           "[planning][replan]") {
   Costmap cm(grid(60, 120));
-  const int door = cm.add_door({{{2.9, 0.75}, {3.1, 0.75}}, {{3.1, 0.75}, {3.1, 1.65}},
-                                {{3.1, 1.65}, {2.9, 1.65}}, {{2.9, 1.65}, {2.9, 0.75}}});
+  const int door = cm.add_door(
+      {{{2.9, 0.75}, {3.1, 0.75}}, {{3.1, 0.75}, {3.1, 1.65}}, {{3.1, 1.65}, {2.9, 1.65}}, {{2.9, 1.65}, {2.9, 0.75}}});
   cm.update(0.0);
   CHECK(block_route_at(cm, {2.6, 1.2}, 0.0) == door);
   CHECK(cm.door_closed(door));

@@ -1,7 +1,7 @@
 // When the costmap must forget what it learned: pose jumps and regained convergence, not motion.
-#include <catch2/catch.hpp>
-
 #include "planning/relocalization_watch.hpp"
+
+#include <catch2/catch.hpp>
 
 namespace pp::planning {
 
@@ -9,8 +9,8 @@ TEST_CASE("relocalization watch: the first convergence and ordinary motion are n
   RelocalizationWatch w;
   CHECK_FALSE(w.relocalized({0.0, 0.0, 0.0}, false));
   CHECK_FALSE(w.relocalized({0.0, 0.0, 0.0}, true));
-  CHECK_FALSE(w.relocalized({0.1, 0.0, 0.24}, true));   // 0.2 s at full speed and turn rate
-  CHECK_FALSE(w.relocalized({0.5, 0.0, 0.24}, true));   // 0.4 m: the limit itself
+  CHECK_FALSE(w.relocalized({0.1, 0.0, 0.24}, true));  // 0.2 s at full speed and turn rate
+  CHECK_FALSE(w.relocalized({0.5, 0.0, 0.24}, true));  // 0.4 m: the limit itself
   CHECK_FALSE(w.relocalized({0.5, 0.0, 0.84 - 1e-9}, true));
 }
 

@@ -1,10 +1,8 @@
 // Draws every shipped map and a few generated escape rooms into the build folder (pictures/),
 // checking that each picture is written and that its walls are drawn.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <filesystem>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include "map/escape_generator.hpp"
@@ -52,7 +50,8 @@ TEST_CASE("pictures of the shipped maps", "[record][maps]") {
     }
     const std::string path = kPictures + name + ".png";
     REQUIRE(r.write_png(path, std::to_string(m->walls.size()) + " walls, " + std::to_string(m->cabinets.size()) +
-                                  " cabinets, " + std::to_string(m->doors.size()) + " doors").ok());
+                                  " cabinets, " + std::to_string(m->doors.size()) + " doors")
+                .ok());
     check_walls_drawn(r, *m, path);
   }
 }

@@ -1,15 +1,13 @@
 // The recorder writes a PNG of the expected size with the walls, the trajectory and the objects
 // where they belong, a video with the expected number of frames, and never needs a display.
-#include <catch2/catch.hpp>
+#include "record/recorder.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
-
-#include "record/recorder.hpp"
 
 using pp::Vec2;
 using pp::record::Recorder;

@@ -1,11 +1,11 @@
 // Referee verdicts on crafted trajectories: collisions, visit squares, facing, order, the escape
 // line, idle time, localization statistics, and the report JSON's shape.
-#include <catch2/catch.hpp>
+#include "referee/referee.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "referee/referee.hpp"
 #include "referee/report_json.hpp"
 #include "sim/map_builder.hpp"
 
@@ -47,7 +47,7 @@ TEST_CASE("visit geometry: in the square, facing within 10 degrees", "[referee]"
   const map::Map m = cabinets_map();
   const map::Cabinet& c0 = m.cabinets[0];
   CHECK(in_square(c0, {0.8, 0.0}));
-  CHECK(in_square(c0, {1.0, 0.2}));   // corner, boundary included
+  CHECK(in_square(c0, {1.0, 0.2}));  // corner, boundary included
   CHECK(in_square(c0, {0.6, -0.2}));
   CHECK_FALSE(in_square(c0, {1.001, 0.0}));
   CHECK_FALSE(in_square(c0, {0.8, 0.201}));
@@ -138,7 +138,7 @@ TEST_CASE("collisions: rising edges of contact, from the flag or zero clearance"
   r.observe(at(1.0), {}, 0.0, 0.0, 0.0, 0.0001, true);
   r.observe(at(1.1), {}, 0.0, 0.0, 0.0, 0.0001, true);  // the same contact
   r.observe(at(1.2), {}, 0.2, 0.0, 0.0, 0.02, false);
-  r.observe(at(1.3), {}, 0.2, 0.0, 0.0, 0.0, false);    // touching, flag or not
+  r.observe(at(1.3), {}, 0.2, 0.0, 0.0, 0.0, false);  // touching, flag or not
   r.observe(at(1.4), {}, 0.2, 0.0, 0.0, 0.1, false);
   const Report rep = r.report();
   CHECK(rep.collisions == 2);
@@ -192,9 +192,9 @@ TEST_CASE("idle: the longest interval without sensible movement", "[referee]") {
   for (int k = 0; k <= 600; ++k) {  // 0 .. 60 s at 10 Hz
     const double t = k * 0.1;
     double v = 0.3, w = 0.0;
-    if (t >= 10.0 - 1e-9 && t < 22.5 - 1e-9) v = 0.019;             // idle 10.0 .. 22.4
-    if (t >= 30.0 - 1e-9 && t < 40.0 - 1e-9) v = 0.0, w = 0.06;      // turning is movement
-    if (t >= 45.0 - 1e-9 && t < 50.0 - 1e-9) v = 0.0, w = 0.049;     // idle 45.0 .. 49.9
+    if (t >= 10.0 - 1e-9 && t < 22.5 - 1e-9) v = 0.019;           // idle 10.0 .. 22.4
+    if (t >= 30.0 - 1e-9 && t < 40.0 - 1e-9) v = 0.0, w = 0.06;   // turning is movement
+    if (t >= 45.0 - 1e-9 && t < 50.0 - 1e-9) v = 0.0, w = 0.049;  // idle 45.0 .. 49.9
     r.observe(at(t), {}, v, 0.0, w, 0.5, false);
   }
   CHECK(r.report().longest_idle_s == Approx(12.4).margin(1e-9));
@@ -238,15 +238,34 @@ TEST_CASE("report JSON: keys in a fixed order, rounded numbers, null for unknown
   const auto j = nlohmann::ordered_json::parse(text);
   std::vector<std::string> keys;
   for (const auto& it : j.items()) keys.push_back(it.key());
-  const std::vector<std::string> expected = {
-      "mission", "success", "cabinets_requested", "cabinets_visited", "visits", "talk", "sim_time_s", "wall_time_s",
-      "collisions", "collisions_robot", "collisions_struck", "contacts", "min_clearance_m", "max_speed_mps", "max_turn_rps", "longest_idle_s", "localization",
-      "first_collision_t", "min_clearance_t", "min_clearance_pose", "mission_done_t", "time_limit_s",
-      "failures"};
+  const std::vector<std::string> expected = {"mission",
+                                             "success",
+                                             "cabinets_requested",
+                                             "cabinets_visited",
+                                             "visits",
+                                             "talk",
+                                             "sim_time_s",
+                                             "wall_time_s",
+                                             "collisions",
+                                             "collisions_robot",
+                                             "collisions_struck",
+                                             "contacts",
+                                             "min_clearance_m",
+                                             "max_speed_mps",
+                                             "max_turn_rps",
+                                             "longest_idle_s",
+                                             "localization",
+                                             "first_collision_t",
+                                             "min_clearance_t",
+                                             "min_clearance_pose",
+                                             "mission_done_t",
+                                             "time_limit_s",
+                                             "failures"};
   CHECK(keys == expected);
   std::vector<std::string> visit_keys;
   for (const auto& it : j["visits"][0].items()) visit_keys.push_back(it.key());
-  CHECK(visit_keys == std::vector<std::string>{"cabinet", "t", "in_square", "heading_err_rad", "facing", "accepted", "text"});
+  CHECK(visit_keys ==
+        std::vector<std::string>{"cabinet", "t", "in_square", "heading_err_rad", "facing", "accepted", "text"});
   CHECK(j["mission"] == "hospital");
   CHECK(j["success"] == true);
   CHECK(j["wall_time_s"] == 1.25);

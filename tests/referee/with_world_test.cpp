@@ -105,7 +105,8 @@ TEST_CASE("same scenario and seed -> byte-identical report (wall time excluded)"
   CHECK(a.find("\"wall_time_s\": null") != std::string::npos);
 }
 
-TEST_CASE("sim + referee: a contact is the robot's when it drives in, struck when it is walked into", "[referee][sim]") {
+TEST_CASE("sim + referee: a contact is the robot's when it drives in, struck when it is walked into",
+          "[referee][sim]") {
   scenario::Scenario s;
   s.mission = scenario::Mission::drive;
   const referee::Report wall = drive(sim::square_room(2.0), s, 0.5, 0.0, 0.0, 6.0);

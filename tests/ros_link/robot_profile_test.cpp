@@ -1,9 +1,9 @@
 // The robot profile: the shipped one loads, and bad values are refused with file and key.
+#include "ros_link/robot_profile.hpp"
+
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <string>
-
-#include "ros_link/robot_profile.hpp"
 
 namespace pp::ros_link {
 

@@ -1,10 +1,11 @@
 // The ROS <-> bus message checks: what is refused, and that what is accepted is copied exactly.
+#include "ros_link/ros_convert.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 
 #include "core/geometry.hpp"
-#include "ros_link/ros_convert.hpp"
 
 namespace pp::ros_link {
 namespace {
@@ -36,9 +37,9 @@ nav_msgs::Odometry odometry(double x, double y, double yaw) {
 TEST_CASE("a PICO scan is copied beam for beam, no-return values included") {
   const RobotProfile profile;
   sensor_msgs::LaserScan in = pico_scan();
-  in.ranges[0] = 0.0f;                                        // the course's "no return"
-  in.ranges[1] = std::numeric_limits<float>::infinity();      // REP 117 "no return"
-  in.ranges[2] = std::numeric_limits<float>::quiet_NaN();     // one NaN is within the profile's 1 %
+  in.ranges[0] = 0.0f;                                     // the course's "no return"
+  in.ranges[1] = std::numeric_limits<float>::infinity();   // REP 117 "no return"
+  in.ranges[2] = std::numeric_limits<float>::quiet_NaN();  // one NaN is within the profile's 1 %
   in.ranges[999] = 1.25f;
   msgs::LaserScan out{};
   REQUIRE(to_bus_scan(in, profile, out) == Refusal::none);

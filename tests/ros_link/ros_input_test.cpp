@@ -1,6 +1,10 @@
 // Bad ROS input, sent by a small ROS publisher in this process to picopilot's ROS base: each kind
 // is refused and counted and never reaches the bus, good messages around it still do, and when
 // only bad scans come the safety monitor stops the robot (a zero Twist on /pico/cmd_vel).
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -9,11 +13,6 @@
 #include <filesystem>
 #include <limits>
 #include <thread>
-
-#include <geometry_msgs/Twist.h>
-#include <nav_msgs/Odometry.h>
-#include <ros/ros.h>
-#include <sensor_msgs/LaserScan.h>
 
 #include "../support/ros_master.hpp"
 #include "msgs/topics.hpp"
@@ -57,15 +56,13 @@ nav_msgs::Odometry odom_at(const ros::Time& stamp) {
   return o;
 }
 
-uint64_t refused(const ros_link::RosBase& base, Refusal r) {
-  return base.counters().refused[static_cast<int>(r)];
-}
+uint64_t refused(const ros_link::RosBase& base, Refusal r) { return base.counters().refused[static_cast<int>(r)]; }
 
 }  // namespace
 
 TEST_CASE("bad ROS input is refused and counted, and the base stops where it must") {
-  const std::string dir = std::filesystem::temp_directory_path().string() + "/picopilot_ros_input_" +
-                          std::to_string(::getpid());
+  const std::string dir =
+      std::filesystem::temp_directory_path().string() + "/picopilot_ros_input_" + std::to_string(::getpid());
   test::RosMaster master(dir);
   REQUIRE(master.up());
   REQUIRE(ros_link::start_ros("picopilot_input_test", 10.0));
@@ -87,13 +84,14 @@ TEST_CASE("bad ROS input is refused and counted, and the base stops where it mus
     ros::Publisher odom = nh.advertise<nav_msgs::Odometry>(profile.topics.odom, 16);
     geometry_msgs::Twist last_twist;
     uint64_t twists = 0;
-    ros::Subscriber cmd = nh.subscribe<geometry_msgs::Twist>(
-        profile.topics.cmd_vel, 64, [&](const geometry_msgs::Twist::ConstPtr& t) {
+    ros::Subscriber cmd =
+        nh.subscribe<geometry_msgs::Twist>(profile.topics.cmd_vel, 64, [&](const geometry_msgs::Twist::ConstPtr& t) {
           last_twist = *t;
           ++twists;
         });
-    for (int i = 0; i < 300 && (laser.getNumSubscribers() == 0 || odom.getNumSubscribers() == 0 ||
-                                cmd.getNumPublishers() == 0); ++i)
+    for (int i = 0;
+         i < 300 && (laser.getNumSubscribers() == 0 || odom.getNumSubscribers() == 0 || cmd.getNumPublishers() == 0);
+         ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     REQUIRE(laser.getNumSubscribers() > 0);
     REQUIRE(cmd.getNumPublishers() > 0);
@@ -168,15 +166,14 @@ TEST_CASE("bad ROS input is refused and counted, and the base stops where it mus
 
     CHECK(refused(base, Refusal::too_many_beams) == 1);
     CHECK(refused(base, Refusal::nan_ranges) == 1);
-    CHECK(refused(base, Refusal::stale_stamp) == 2);   // the scan and the odometry
+    CHECK(refused(base, Refusal::stale_stamp) == 2);  // the scan and the odometry
     CHECK(refused(base, Refusal::future_stamp) == 1);
     CHECK(refused(base, Refusal::non_finite_pose) == 1);
     CHECK(base.counters().odometry > fine_covariance_before);
     // Nothing refused reached the bus; everything else did.
     bool odd_scan = false, odd_odom = false, covariance_one = false;
-    const std::size_t scans_on_bus = bus_scans.drain([&](const msgs::LaserScan& s) {
-      odd_scan = odd_scan || s.count != 1000 || std::isnan(s.ranges[0]);
-    });
+    const std::size_t scans_on_bus = bus_scans.drain(
+        [&](const msgs::LaserScan& s) { odd_scan = odd_scan || s.count != 1000 || std::isnan(s.ranges[0]); });
     bus_odoms.drain([&](const msgs::Odometry& o) {
       odd_odom = odd_odom || std::isnan(o.x);
       covariance_one = covariance_one || o.vx == 0.123;

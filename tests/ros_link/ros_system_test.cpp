@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -34,8 +34,8 @@ constexpr const char* kRoudiConfig = PICOPILOT_SOURCE_DIR "/config/roudi.toml";
 void sleep_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
 
 std::string test_dir(const std::string& name) {
-  const std::string dir = std::filesystem::temp_directory_path().string() + "/picopilot_ros_" + name +
-                          "_" + std::to_string(::getpid());
+  const std::string dir =
+      std::filesystem::temp_directory_path().string() + "/picopilot_ros_" + name + "_" + std::to_string(::getpid());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -112,8 +112,10 @@ TEST_CASE("over ROS, two processes as the units run them: the hospital demo succ
   ChildProcess controller({PICOPILOT_EXE, "controller", scenario, "--quiet"}, dir + "/controller.log");
 
   const auto robot_status = wait_reading(robot, 240, safety_systemd, notes);
-  INFO("ros-sim:\n" << robot.log_tail() << "\nsafety:\n" << safety.log_tail() << "\ncontroller:\n"
-                    << controller.log_tail());
+  INFO("ros-sim:\n"
+       << robot.log_tail() << "\nsafety:\n"
+       << safety.log_tail() << "\ncontroller:\n"
+       << controller.log_tail());
   REQUIRE(robot_status.has_value());
   CHECK(*robot_status == 0);
   check_clean(read_json(dir + "/report.json"));
@@ -194,7 +196,7 @@ TEST_CASE("over ROS: the robot goes away mid-run and comes back, and the control
   CHECK(detected_s >= 0);
   CHECK(detected_s <= 0.5);
   REQUIRE_FALSE(pilot.wait(0).has_value());  // still there, waiting for the robot
-  notes.clear();  // what follows is after the loss
+  notes.clear();                             // what follows is after the loss
 
   ChildProcess second = ros_sim("hospital_demo.yaml", dir + "/second.json", dir + "/second.log");
   const auto second_status = wait_reading(second, 240, systemd, notes);

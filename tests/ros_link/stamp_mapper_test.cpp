@@ -1,8 +1,8 @@
 // StampMapper: the robot's clock may be anywhere; what counts is the offset of the fastest
 // deliveries, what is far from it is refused, and a lasting shift is a clock jump to follow.
-#include <catch2/catch.hpp>
-
 #include "ros_link/stamp_mapper.hpp"
+
+#include <catch2/catch.hpp>
 
 namespace pp::ros_link {
 namespace {
@@ -22,7 +22,7 @@ TEST_CASE("stamps map to the receipt minus the latency above the fastest deliver
   CHECK(a.stamp_ns == 103 * kMs);  // the first delivery is the reference
   MappedStamp b = m.map(kRobotAhead + 133 * kMs, 143 * kMs);
   REQUIRE(b.refusal == Refusal::none);
-  CHECK(b.stamp_ns == 136 * kMs);  // 7 ms older than its receipt
+  CHECK(b.stamp_ns == 136 * kMs);                             // 7 ms older than its receipt
   MappedStamp c = m.map(kRobotAhead + 166 * kMs, 167 * kMs);  // faster: a new reference
   REQUIRE(c.refusal == Refusal::none);
   CHECK(c.stamp_ns == 167 * kMs);

@@ -1,7 +1,6 @@
 // Executors with bus triggers: lockstep ordering and determinism, a WaitSet-woken real-time
 // thread, and the health publisher.
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <sstream>
 #include <thread>
@@ -32,14 +31,12 @@ struct Pipeline {
                               m.header.stamp_ns = now;
                               m.x = ++ticks;
                               tick_pub.publish(m);
-                              trace.push_back(std::to_string(now / ms(1)) + " producer " +
-                                              std::to_string(ticks));
+                              trace.push_back(std::to_string(now / ms(1)) + " producer " + std::to_string(ticks));
                             }};
   rt::FunctionTask consumer{{"consumer", ms(25), ms(25), 20}, [this](Nanos now) {
                               const bool fresh = tick_sub.update();
-                              std::string what = fresh ? "tick " + std::to_string(static_cast<int>(
-                                                                       tick_sub.latest()->x))
-                                                       : "timeout";
+                              std::string what =
+                                  fresh ? "tick " + std::to_string(static_cast<int>(tick_sub.latest()->x)) : "timeout";
                               if (fresh) {
                                 msgs::BaseCommand c;
                                 c.header.stamp_ns = now;
@@ -79,11 +76,10 @@ TEST_CASE("lockstep: a sample wakes its reader at the same instant, by priority"
   const std::vector<std::string> expected = {
       "0 consumer timeout",  // due at 0, highest priority, nothing yet
       "0 producer 1",        // publishes: the consumer (20) outranks the recorder's release (5)
-      "0 consumer tick 1",  "0 recorder 1 seq 1",
-      "10 producer 2",      "10 consumer tick 2", "10 recorder 2 seq 2",
-      "20 producer 3",      "20 consumer tick 3", "20 recorder 3 seq 3",
+      "0 consumer tick 1",   "0 recorder 1 seq 1", "10 producer 2",       "10 consumer tick 2",
+      "10 recorder 2 seq 2", "20 producer 3",      "20 consumer tick 3",  "20 recorder 3 seq 3",
       "25 consumer timeout",  // its period: runs even without a sample
-      "30 producer 4",      "30 consumer tick 4", "30 recorder 4 seq 4",
+      "30 producer 4",       "30 consumer tick 4", "30 recorder 4 seq 4",
   };
   CHECK(run_pipeline(ms(30)) == expected);
 }
@@ -110,9 +106,8 @@ TEST_CASE("realtime executor: a triggered thread is woken by its WaitSet", "[rea
     m.header.stamp_ns = now;
     if (pub.publish(m)) ++published;
   });
-  rt::FunctionTask consumer({"consumer", ms(10'000), ms(10'000), 20}, [&](Nanos) {
-    sub.drain([&](const msgs::Odometry& m) { seqs.push_back(m.header.seq); });
-  });
+  rt::FunctionTask consumer({"consumer", ms(10'000), ms(10'000), 20},
+                            [&](Nanos) { sub.drain([&](const msgs::Odometry& m) { seqs.push_back(m.header.seq); }); });
   consumer.wake_on(sub);
   ex.add(producer);
   ex.add(consumer);
@@ -192,9 +187,8 @@ TEST_CASE("health: the publisher sends every task's ThreadHealth each period", "
 
   std::vector<std::string> got;
   sub.drain([&](const msgs::ThreadHealth& h) {
-    got.push_back(std::to_string(h.header.stamp_ns / ms(1)) + " " + h.name + " " +
-                  std::to_string(h.cycles) + " " + std::to_string(h.deadline_misses) + " " +
-                  (h.realtime ? "rt" : "not-rt"));
+    got.push_back(std::to_string(h.header.stamp_ns / ms(1)) + " " + h.name + " " + std::to_string(h.cycles) + " " +
+                  std::to_string(h.deadline_misses) + " " + (h.realtime ? "rt" : "not-rt"));
   });
   const std::vector<std::string> expected = {
       "0 fast 1 0 not-rt",     "0 slow 1 0 not-rt",    "0 health 0 0 not-rt",

@@ -1,14 +1,13 @@
 // Bus across processes: an external iox-roudi started with config/roudi.toml (without it the
 // external bus says what to do; with it the embedded bus refuses to start a second RouDi, naming
 // it), and recovery after a process holding the embedded RouDi was killed.
-#include <catch2/catch.hpp>
-
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,8 +30,7 @@ class RouDiProcess {
       prctl(PR_SET_PDEATHSIG, SIGTERM);
       const int null = open("/dev/null", O_WRONLY);
       dup2(null, STDOUT_FILENO);
-      execlp("iox-roudi", "iox-roudi", "-c", config.c_str(), "-m", "off", "-l", "error",
-             static_cast<char*>(nullptr));
+      execlp("iox-roudi", "iox-roudi", "-c", config.c_str(), "-m", "off", "-l", "error", static_cast<char*>(nullptr));
       _exit(127);
     }
   }
@@ -87,10 +85,9 @@ TEST_CASE("bus external: iox-roudi running: embedded is refused, external connec
 
   auto embedded = rt::Bus::start(rt::BusMode::embedded, "picopilot_ext_test");
   REQUIRE_FALSE(embedded.ok());
-  CHECK_THAT(embedded.error(),
-             Catch::StartsWith("bus: another iceoryx RouDi is running on this machine "
-                               "(/tmp/iox-unique-roudi.lock held by pid ") &&
-                 Catch::Contains(" iox-roudi); stop it or use --bus external"));
+  CHECK_THAT(embedded.error(), Catch::StartsWith("bus: another iceoryx RouDi is running on this machine "
+                                                 "(/tmp/iox-unique-roudi.lock held by pid ") &&
+                                   Catch::Contains(" iox-roudi); stop it or use --bus external"));
 
   const int code = in_child([] {
     auto bus = rt::Bus::start(rt::BusMode::external, "picopilot_ext_test");

@@ -2,7 +2,6 @@
 // zero-copy publishing, and the second-RouDi error. Built twice: on the embedded iceoryx bus
 // (rt_bus_test) and on the in-process bus (rt_inproc_bus_test, PICOPILOT_TEST_IN_PROCESS).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -15,8 +14,7 @@ using rt::Nanos;
 
 namespace {
 template <typename T>
-void round_trip(msgs::Topic<T> topic, const std::function<void(T&)>& fill,
-                const std::function<void(const T&)>& check) {
+void round_trip(msgs::Topic<T> topic, const std::function<void(T&)>& fill, const std::function<void(const T&)>& check) {
   INFO("topic " << topic.name);
   rt::Publisher<T> pub(test_bus(), topic);
   rt::Subscriber<T> sub(test_bus(), topic);
@@ -290,8 +288,7 @@ void publish_event(rt::Publisher<msgs::MissionEvent>& pub, int cabinet) {
 }
 }  // namespace
 
-TEST_CASE("bus: a latest-value subscriber keeps the newest and counts the samples it never saw",
-          "[bus]") {
+TEST_CASE("bus: a latest-value subscriber keeps the newest and counts the samples it never saw", "[bus]") {
   rt::Publisher<msgs::Odometry> pub(test_bus(), kTestState);
   rt::Subscriber<msgs::Odometry> sub(test_bus(), kTestState);
   REQUIRE(rt::wait_subscribed({&sub}, 5000));
@@ -356,8 +353,7 @@ TEST_CASE("bus: every sample names its publisher; accept_only refuses the others
   CHECK(only.refused() == 3);
 }
 
-TEST_CASE("bus: a queued subscriber delivers every sample in order, gaps counted on overflow",
-          "[bus]") {
+TEST_CASE("bus: a queued subscriber delivers every sample in order, gaps counted on overflow", "[bus]") {
   rt::Publisher<msgs::MissionEvent> pub(test_bus(), kTestEvents);
   publish_event(pub, 0);  // before the subscriber: a queued subscriber asks for no history
   rt::Subscriber<msgs::MissionEvent> sub(test_bus(), kTestEvents, rt::QueueKind::queued, 8);
@@ -450,7 +446,10 @@ TEST_CASE("bus: a second RouDi is refused with a clear error", "[bus]") {
 
   auto second = rt::Bus::start(rt::BusMode::embedded, "picopilot_second");
   REQUIRE_FALSE(second.ok());
-  CHECK_THAT(second.error(), Catch::StartsWith("bus: another iceoryx RouDi is running on this machine (/tmp/iox-unique-roudi.lock held by this process)"));
+  CHECK_THAT(
+      second.error(),
+      Catch::StartsWith(
+          "bus: another iceoryx RouDi is running on this machine (/tmp/iox-unique-roudi.lock held by this process)"));
   CHECK_THAT(second.error(), Catch::EndsWith("stop it or use --bus external"));
 
   auto twice = rt::Bus::start(rt::BusMode::external, "picopilot_second");

@@ -1,7 +1,7 @@
 // CycleTimer: release grid, wake-up latency, deadline misses, skipping instead of bursting.
-#include <catch2/catch.hpp>
-
 #include "rt/cycle_timer.hpp"
+
+#include <catch2/catch.hpp>
 
 using namespace pp::rt;
 

@@ -1,7 +1,7 @@
 // Histogram: bucket bounds, exact percentiles on known data, merge, overflow.
-#include <catch2/catch.hpp>
-
 #include "rt/histogram.hpp"
+
+#include <catch2/catch.hpp>
 
 using pp::rt::Histogram;
 using pp::rt::Nanos;
@@ -40,8 +40,8 @@ TEST_CASE("histogram: percentiles of 1..63 are exact", "[histogram]") {
   for (Nanos v = 63; v >= 1; --v) h.record(v);
   CHECK(h.count() == 63);
   CHECK(h.percentile(0) == 1);
-  CHECK(h.percentile(50) == 32);   // rank ceil(31.5) = 32
-  CHECK(h.percentile(90) == 57);   // rank ceil(56.7) = 57
+  CHECK(h.percentile(50) == 32);  // rank ceil(31.5) = 32
+  CHECK(h.percentile(90) == 57);  // rank ceil(56.7) = 57
   CHECK(h.percentile(100) == 63);
   CHECK(h.min() == 1);
   CHECK(h.max() == 63);
@@ -65,8 +65,8 @@ TEST_CASE("histogram: percentiles of a uniform 1..100000 ns sample", "[histogram
 
 TEST_CASE("histogram: a 1 % tail shows at p99.5 and not at p98", "[histogram]") {
   Histogram h;
-  for (int i = 0; i < 990; ++i) h.record(10'000);        // 10 us
-  for (int i = 0; i < 10; ++i) h.record(5'000'000);      // 5 ms
+  for (int i = 0; i < 990; ++i) h.record(10'000);    // 10 us
+  for (int i = 0; i < 10; ++i) h.record(5'000'000);  // 5 ms
   CHECK(h.percentile(98) == Histogram::bucket_upper(Histogram::bucket_of(10'000)));
   CHECK(h.percentile(99) == Histogram::bucket_upper(Histogram::bucket_of(10'000)));
   CHECK(h.percentile(99.5) == 5'000'000);

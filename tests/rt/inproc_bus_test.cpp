@@ -1,9 +1,8 @@
 // What the in-process bus promises beyond the behavioural bus tests it shares with iceoryx
 // (bus_test.cpp): history to a late subscriber, queue depth with missed(), origin filtering, its
 // WaitSet's wake-up, latch, timeout and stop, and no heap in publish, take, update and drain.
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -40,8 +39,7 @@ TEST_CASE("in-process bus: no RouDi and no shared memory; one per process", "[in
   CHECK(second.error() == "bus: a Bus already exists in this process (one per process)");
 }
 
-TEST_CASE("in-process bus: a late latest-value subscriber gets each publisher's last sample only",
-          "[inproc]") {
+TEST_CASE("in-process bus: a late latest-value subscriber gets each publisher's last sample only", "[inproc]") {
   rt::Publisher<msgs::Odometry> a(test_bus(), kState);
   rt::Publisher<msgs::Odometry> b(test_bus(), kState);
   for (int i = 1; i <= 4; ++i) publish_x(a, i);
@@ -60,8 +58,7 @@ TEST_CASE("in-process bus: a late latest-value subscriber gets each publisher's 
   CHECK(queued.latest()->x == 5.0);
 }
 
-TEST_CASE("in-process bus: a queue keeps its newest `depth` samples and counts the rest missed",
-          "[inproc]") {
+TEST_CASE("in-process bus: a queue keeps its newest `depth` samples and counts the rest missed", "[inproc]") {
   rt::Publisher<msgs::MissionEvent> pub(test_bus(), kEvents);
   rt::Subscriber<msgs::MissionEvent> sub(test_bus(), kEvents, rt::QueueKind::queued, 3);
   auto publish_up_to = [&](int last) {
@@ -82,8 +79,7 @@ TEST_CASE("in-process bus: a queue keeps its newest `depth` samples and counts t
   CHECK_FALSE(sub.has_data());
 }
 
-TEST_CASE("in-process bus: accept_only takes one publisher's samples and refuses the others",
-          "[inproc]") {
+TEST_CASE("in-process bus: accept_only takes one publisher's samples and refuses the others", "[inproc]") {
   rt::Publisher<msgs::Odometry> trusted(test_bus(), kState);
   rt::Publisher<msgs::Odometry> stranger(test_bus(), kState);
   REQUIRE(trusted.origin() != stranger.origin());
@@ -99,8 +95,7 @@ TEST_CASE("in-process bus: accept_only takes one publisher's samples and refuses
   CHECK(only.latest()->x == 2.0);
 }
 
-TEST_CASE("in-process bus: latest() stays valid and unchanged while the next sample is taken",
-          "[inproc]") {
+TEST_CASE("in-process bus: latest() stays valid and unchanged while the next sample is taken", "[inproc]") {
   rt::Publisher<msgs::Odometry> pub(test_bus(), kState);
   rt::Subscriber<msgs::Odometry> sub(test_bus(), kState, rt::QueueKind::queued, 8);
   for (int i = 1; i <= 3; ++i) publish_x(pub, i);
@@ -113,8 +108,7 @@ TEST_CASE("in-process bus: latest() stays valid and unchanged while the next sam
   CHECK(sub.latest()->x == 3.0);
 }
 
-TEST_CASE("in-process WaitSet: a sample wakes the waiter or it waits its timeout",
-          "[inproc][waitset]") {
+TEST_CASE("in-process WaitSet: a sample wakes the waiter or it waits its timeout", "[inproc][waitset]") {
   rt::Publisher<msgs::Odometry> pub(test_bus(), kState);
   rt::Subscriber<msgs::Odometry> sub(test_bus(), kState);
   rt::WaitSet ws;
@@ -165,8 +159,7 @@ TEST_CASE("in-process WaitSet: once marked for destruction every wait returns at
   CHECK(elapsed_ms(t0) < 1000.0);
 }
 
-TEST_CASE("in-process WaitSet: a subscriber outliving its WaitSet is detached and not dangling",
-          "[inproc][waitset]") {
+TEST_CASE("in-process WaitSet: a subscriber outliving its WaitSet is detached and not dangling", "[inproc][waitset]") {
   rt::Publisher<msgs::Odometry> pub(test_bus(), kState);
   rt::Subscriber<msgs::Odometry> sub(test_bus(), kState);
   {

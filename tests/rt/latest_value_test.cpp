@@ -1,11 +1,10 @@
 // LatestValue: the newest value, once, never torn, from one thread to another.
-#include <catch2/catch.hpp>
+#include "rt/latest_value.hpp"
 
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cstdint>
 #include <thread>
-
-#include "rt/latest_value.hpp"
 
 using namespace pp;
 

@@ -1,6 +1,5 @@
 // LockstepExecutor without the bus: release order, priorities, repeated run_until, stop.
 #include <catch2/catch.hpp>
-
 #include <string>
 #include <vector>
 
@@ -35,9 +34,8 @@ TEST_CASE("lockstep: due tasks run by priority, ties in add order", "[lockstep]"
   ex.add(c);
   ex.run_until(ms(40));
   const std::vector<std::pair<Nanos, std::string>> expected = {
-      {ms(0), "b"},  {ms(0), "c"},  {ms(0), "a"},  {ms(10), "c"}, {ms(10), "a"},
-      {ms(20), "b"}, {ms(20), "c"}, {ms(20), "a"}, {ms(30), "c"}, {ms(30), "a"},
-      {ms(40), "b"}, {ms(40), "c"}, {ms(40), "a"}};
+      {ms(0), "b"},  {ms(0), "c"},  {ms(0), "a"},  {ms(10), "c"}, {ms(10), "a"}, {ms(20), "b"}, {ms(20), "c"},
+      {ms(20), "a"}, {ms(30), "c"}, {ms(30), "a"}, {ms(40), "b"}, {ms(40), "c"}, {ms(40), "a"}};
   CHECK(trace.events == expected);
   CHECK(clock.now() == ms(40));
   CHECK(a.stats().cycles == 5);
@@ -67,8 +65,7 @@ TEST_CASE("lockstep: first releases at the clock's time on the first run", "[loc
   LockstepExecutor ex(clock);
   ex.add(a);
   ex.run_until(ms(1250));
-  const std::vector<std::pair<Nanos, std::string>> expected = {
-      {ms(1000), "a"}, {ms(1100), "a"}, {ms(1200), "a"}};
+  const std::vector<std::pair<Nanos, std::string>> expected = {{ms(1000), "a"}, {ms(1100), "a"}, {ms(1200), "a"}};
   CHECK(trace.events == expected);
   CHECK(clock.now() == ms(1250));
 }

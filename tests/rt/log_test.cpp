@@ -1,12 +1,11 @@
 // Logger: formatting, order, several producers, drops when full (counted and reported).
-#include <catch2/catch.hpp>
+#include "rt/log.hpp"
 
+#include <catch2/catch.hpp>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include "rt/log.hpp"
 
 using namespace pp::rt;
 

@@ -1,6 +1,5 @@
 // The bus mempools fit every message, and config/roudi.toml (for iox-roudi) lists the same pools.
 #include <catch2/catch.hpp>
-
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -15,9 +14,9 @@ TEST_CASE("bus mempools: each message type fits a pool, the big ones where expec
   CHECK(rt::mempool_for(sizeof(msgs::Obstacles)) == 8192);
   CHECK(rt::mempool_for(sizeof(msgs::Path)) == 16384);
   CHECK(rt::mempool_for(sizeof(msgs::MissionEvent)) == 256);
-  for (std::size_t size : {sizeof(msgs::Odometry), sizeof(msgs::BaseCommand), sizeof(msgs::GroundTruth),
-                           sizeof(msgs::PoseEstimate), sizeof(msgs::NavGoal), sizeof(msgs::NavStatus),
-                           sizeof(msgs::SafetyStatus), sizeof(msgs::ThreadHealth)}) {
+  for (std::size_t size :
+       {sizeof(msgs::Odometry), sizeof(msgs::BaseCommand), sizeof(msgs::GroundTruth), sizeof(msgs::PoseEstimate),
+        sizeof(msgs::NavGoal), sizeof(msgs::NavStatus), sizeof(msgs::SafetyStatus), sizeof(msgs::ThreadHealth)}) {
     CHECK(rt::mempool_for(size) == 128);
   }
   CHECK(rt::mempool_for(16385) == 0);

@@ -1,7 +1,7 @@
 // OwnerGate: one request publisher at a time, handed over only after the owner fell silent.
-#include <catch2/catch.hpp>
-
 #include "rt/owner_gate.hpp"
+
+#include <catch2/catch.hpp>
 
 using namespace pp;
 

@@ -1,15 +1,13 @@
 // RealtimeExecutor: a periodic thread on a simulated clock driven by the test (deterministic timing,
 // miss and skip counting), and the SCHED_FIFO / mlockall fallback path.
-#include <catch2/catch.hpp>
-
-#include <cerrno>
-#include <cstring>
-
 #include <pthread.h>
 #include <sched.h>
 
 #include <atomic>
+#include <catch2/catch.hpp>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -43,8 +41,7 @@ bool wait_for(const std::function<bool()>& condition) {
 }
 }  // namespace
 
-TEST_CASE("realtime executor: periodic thread on a simulated clock counts misses and skips",
-          "[realtime_executor]") {
+TEST_CASE("realtime executor: periodic thread on a simulated clock counts misses and skips", "[realtime_executor]") {
   SimClock clock(0);
   RtPolicy policy;
   policy.realtime = false;
@@ -67,8 +64,7 @@ TEST_CASE("realtime executor: periodic thread on a simulated clock counts misses
   ex.request_stop();
   runner.join();
 
-  const std::vector<Nanos> expected = {ms(0), ms(10), ms(20), ms(30), ms(40),
-                                       ms(70), ms(80), ms(90), ms(100)};
+  const std::vector<Nanos> expected = {ms(0), ms(10), ms(20), ms(30), ms(40), ms(70), ms(80), ms(90), ms(100)};
   CHECK(starts == expected);
   const TaskStats& s = task.stats();
   CHECK(s.cycles == 9);
@@ -97,13 +93,12 @@ TEST_CASE("realtime executor: a SCHED_FIFO thread failing for another reason is 
   runner.join();
   CHECK(ex.degraded());
   REQUIRE(warnings.size() == 1);
-  CHECK_THAT(warnings[0], Catch::Contains("task 'first'") && Catch::Contains(std::strerror(EAGAIN)) &&
-                              Catch::Contains("degraded"));
+  CHECK_THAT(warnings[0],
+             Catch::Contains("task 'first'") && Catch::Contains(std::strerror(EAGAIN)) && Catch::Contains("degraded"));
   CHECK(a.stats().sched.load() == SchedMode::degraded);
 }
 
-TEST_CASE("realtime executor: without permission it warns once, runs SCHED_OTHER, is degraded",
-          "[realtime_executor]") {
+TEST_CASE("realtime executor: without permission it warns once, runs SCHED_OTHER, is degraded", "[realtime_executor]") {
   RtPolicy policy;
   policy.simulate_no_permission = true;  // as an unprivileged user would see: EPERM
   std::vector<std::string> warnings;
@@ -133,8 +128,7 @@ TEST_CASE("realtime executor: without permission it warns once, runs SCHED_OTHER
   CHECK(ex.degraded());
   CHECK(ex.warnings() == 1);
   REQUIRE(warnings.size() == 1);
-  CHECK_THAT(warnings[0], Catch::Contains("SCHED_FIFO") && Catch::Contains("mlockall") &&
-                              Catch::Contains("degraded"));
+  CHECK_THAT(warnings[0], Catch::Contains("SCHED_FIFO") && Catch::Contains("mlockall") && Catch::Contains("degraded"));
   CHECK(policy_a.load() == SCHED_OTHER);
   CHECK(policy_b.load() == SCHED_OTHER);
   CHECK(a.stats().sched.load() == SchedMode::degraded);
@@ -148,8 +142,7 @@ TEST_CASE("realtime executor: without permission it warns once, runs SCHED_OTHER
   CHECK_FALSE(ex.running());
 }
 
-TEST_CASE("realtime executor: SCHED_FIFO at the task priority where permitted",
-          "[realtime_executor]") {
+TEST_CASE("realtime executor: SCHED_FIFO at the task priority where permitted", "[realtime_executor]") {
   RtPolicy policy;
   policy.lock_memory = false;
   std::vector<std::string> warnings;
@@ -190,8 +183,7 @@ TEST_CASE("realtime executor: SCHED_FIFO at the task priority where permitted",
   }
 }
 
-TEST_CASE("realtime executor: a CPU that does not exist gives a warning, not a failure",
-          "[realtime_executor]") {
+TEST_CASE("realtime executor: a CPU that does not exist gives a warning, not a failure", "[realtime_executor]") {
   RtPolicy policy;
   policy.realtime = false;
   std::vector<std::string> warnings;

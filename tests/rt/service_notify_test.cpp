@@ -1,11 +1,12 @@
 // What systemd is told: READY only once every task has run, WATCHDOG only while every task keeps
 // cycling (a stalled task stops the pings), and the messages on a real NOTIFY_SOCKET.
+#include "rt/service_notify.hpp"
+
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <string>
 
 #include "../support/fake_systemd.hpp"
-#include "rt/service_notify.hpp"
 
 namespace pp::rt {
 namespace {
@@ -42,7 +43,7 @@ TEST_CASE("liveness: a task counts as alive for the grace plus two of its period
   CHECK_FALSE(live.all_alive(from_millis(1271), &late));
   CHECK(late == "fast");
   fast.ran_at(from_millis(1640));
-  CHECK(live.all_alive(from_millis(1650)));          // slow: 250 + 400 ms
+  CHECK(live.all_alive(from_millis(1650)));  // slow: 250 + 400 ms
   CHECK_FALSE(live.all_alive(from_millis(1651), &late));
   CHECK(late == "slow");
 }

@@ -1,7 +1,6 @@
 // SimClock: sleepers wake exactly when a driver reaches their time, on interrupt, on shutdown.
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <thread>
 
 #include "rt/clock.hpp"

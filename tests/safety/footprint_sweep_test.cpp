@@ -1,11 +1,10 @@
 // Footprint sweep geometry against hand-derived values: rectangle distances, translation toward a point,
 // rotation next to a wall (the rectangle, not a circle), arcs, and the escape rule (away / along allowed).
-#include <catch2/catch.hpp>
+#include "safety/footprint_sweep.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
-
-#include "safety/footprint_sweep.hpp"
 
 using namespace pp;
 using namespace pp::safety;
@@ -44,15 +43,15 @@ SafeScale scale_of(const std::vector<Vec2>& pts, const Twist& t, const StopModel
 }  // namespace
 
 TEST_CASE("signed distance from the footprint rectangle to points", "[safety][geometry]") {
-  CHECK_THAT(signed_distance(kFp, {0.3, 0.0}), WithinAbs(0.2, 1e-12));     // ahead of the front edge
-  CHECK_THAT(signed_distance(kFp, {0.0, -0.5}), WithinAbs(0.3, 1e-12));    // right side
-  CHECK_THAT(signed_distance(kFp, {-0.13, 0.1}), WithinAbs(0.03, 1e-12));  // behind
+  CHECK_THAT(signed_distance(kFp, {0.3, 0.0}), WithinAbs(0.2, 1e-12));                   // ahead of the front edge
+  CHECK_THAT(signed_distance(kFp, {0.0, -0.5}), WithinAbs(0.3, 1e-12));                  // right side
+  CHECK_THAT(signed_distance(kFp, {-0.13, 0.1}), WithinAbs(0.03, 1e-12));                // behind
   CHECK_THAT(signed_distance(kFp, {0.2, 0.3}), WithinAbs(std::sqrt(0.02), 1e-12));       // front-left corner
   CHECK_THAT(signed_distance(kFp, {-0.15, -0.25}), WithinAbs(std::sqrt(0.005), 1e-12));  // rear-right corner
-  CHECK_THAT(signed_distance(kFp, {0.1, 0.0}), WithinAbs(0.0, 1e-12));     // on the edge
-  CHECK_THAT(signed_distance(kFp, {0.1, 0.2}), WithinAbs(0.0, 1e-12));     // on the corner
-  CHECK_THAT(signed_distance(kFp, {0.0, 0.0}), WithinAbs(-0.1, 1e-12));    // centre: nearest edge is x
-  CHECK_THAT(signed_distance(kFp, {0.05, 0.17}), WithinAbs(-0.03, 1e-12)); // inside, nearest the left edge
+  CHECK_THAT(signed_distance(kFp, {0.1, 0.0}), WithinAbs(0.0, 1e-12));                   // on the edge
+  CHECK_THAT(signed_distance(kFp, {0.1, 0.2}), WithinAbs(0.0, 1e-12));                   // on the corner
+  CHECK_THAT(signed_distance(kFp, {0.0, 0.0}), WithinAbs(-0.1, 1e-12));                  // centre: nearest edge is x
+  CHECK_THAT(signed_distance(kFp, {0.05, 0.17}), WithinAbs(-0.03, 1e-12));  // inside, nearest the left edge
   CHECK_THAT(circumradius(kFp), WithinAbs(std::sqrt(0.05), 1e-12));
   const Vec2 pts[] = {{0.3, 0.0}, {0.0, 0.23}, {-0.5, -0.5}};
   CHECK_THAT(footprint_clearance(kFp, {}, pts, 3), WithinAbs(0.03, 1e-12));

@@ -2,7 +2,6 @@
 // back into a wall it never saw (it refuses space it has not seen), keep clear of a box it saw before it
 // turned away, and still back up freely where it has looked. Also the seen-space grid alone.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "safety/seen_space.hpp"
@@ -29,13 +28,12 @@ std::vector<Segment> box(Vec2 c, double hx, double hy) {
 
 }  // namespace
 
-TEST_CASE("seen space: beams mark up to their return, nothing behind the robot or past a wall",
-          "[safety][blind]") {
+TEST_CASE("seen space: beams mark up to their return, nothing behind the robot or past a wall", "[safety][blind]") {
   SeenSpace space;
   space.mark_scan({0.0, 0.0, 0.0}, full_scan(1.0f));
   CHECK(space.seen({0.5, 0.0}));
-  CHECK(space.seen({0.99, 0.0}));   // the return's own cell
-  CHECK(space.seen({0.3, 0.6}));    // 63 degrees left
+  CHECK(space.seen({0.99, 0.0}));        // the return's own cell
+  CHECK(space.seen({0.3, 0.6}));         // 63 degrees left
   CHECK_FALSE(space.seen({1.1, 0.0}));   // past the wall
   CHECK_FALSE(space.seen({-0.5, 0.0}));  // behind: the laser sees +-2 rad
   CHECK_FALSE(space.seen({-0.3, -0.1}));

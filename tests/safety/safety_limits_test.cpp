@@ -2,7 +2,6 @@
 // acceleration and braking relative to the last output, 0.3 m/s near dynamic obstacles or when the
 // Obstacles input is stale, the blind rear, and which limit is reported when several apply.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 
@@ -11,9 +10,9 @@
 using namespace pp;
 using namespace pp::safety;
 using namespace pp::safety::test;
+using Catch::Matchers::WithinAbs;
 using msgs::SafetyReason;
 using msgs::SafetyState;
-using Catch::Matchers::WithinAbs;
 
 namespace {
 

@@ -2,11 +2,9 @@
 // counting versions (which is why it is its own test binary) and drives the monitor through normal
 // driving, the 5 cm stop, the fallback turn and every fault, counting allocations in between.
 #include <catch2/catch.hpp>
-
-#include "../support/allocation_counter.hpp"
-
 #include <vector>
 
+#include "../support/allocation_counter.hpp"
 #include "safety_test_world.hpp"
 
 using pp::test::g_allocations;

@@ -1,7 +1,6 @@
 // The monitor's parts on their own: beam-to-point conversion, frozen-scan detection, the odometry history
 // (interpolation, jump test) and the deadline-miss window.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 
@@ -127,7 +126,7 @@ TEST_CASE("odometry jump: judged against what a base can do in the time between 
   CHECK(is_odometry_jump({0, 0, 0}, 0, {0.06, 0.0, 0.0}, period, lim));
   CHECK_FALSE(is_odometry_jump({0, 0, 0}, 0, {0.0, 0.0, 0.19}, period, lim));  // 0.2 rad allowed
   CHECK(is_odometry_jump({0, 0, 0}, 0, {0.0, 0.0, 0.21}, period, lim));
-  CHECK_FALSE(is_odometry_jump({0, 0, 3.1}, 0, {0.0, 0.0, -3.1}, period, lim));  // across +-pi: 0.08 rad
+  CHECK_FALSE(is_odometry_jump({0, 0, 3.1}, 0, {0.0, 0.0, -3.1}, period, lim));       // across +-pi: 0.08 rad
   CHECK(is_odometry_jump({0, 0, 0}, 0, {1.05, 0.0, 0.0}, 1'000'000'000, lim));        // 1.02 m allowed in 1 s
   CHECK_FALSE(is_odometry_jump({0, 0, 0}, 0, {1.05, 0.0, 0.0}, 1'100'000'000, lim));  // after a longer gap
   CHECK(is_odometry_jump({0, 0, 0}, 0, {std::nan(""), 0.0, 0.0}, period, lim));

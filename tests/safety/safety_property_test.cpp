@@ -5,7 +5,6 @@
 // clearance of the footprint to every wall and box must stay >= 5 cm in every run. The seeds of the
 // runs that fail are printed, so one can be replayed alone (PICOPILOT_PROPERTY_SEED=N).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -60,8 +59,8 @@ PropertyRun run_once(uint64_t seed) {
   const Pose2 room_pose{0.0, 0.0, room_theta};
   const int boxes = static_cast<int>(uniform(0.0, 5.0));
   for (int i = 0; i < boxes; ++i) {
-    const Vec2 c = transform(room_pose, {uniform(-room_x / 2 + 0.3, room_x / 2 - 0.3),
-                                         uniform(-room_y / 2 + 0.3, room_y / 2 - 0.3)});
+    const Vec2 c = transform(
+        room_pose, {uniform(-room_x / 2 + 0.3, room_x / 2 - 0.3), uniform(-room_y / 2 + 0.3, room_y / 2 - 0.3)});
     const auto b = rectangle(c, uniform(0.2, 0.6), uniform(0.2, 0.6), uniform(-M_PI, M_PI));
     w.walls.insert(w.walls.end(), b.begin(), b.end());
   }
@@ -122,8 +121,8 @@ void check_seeds(uint64_t first, uint64_t runs) {
     }
   }
   std::printf("property: seeds %llu..%llu, %zu below 5 cm, worst min clearance %.4f m, %.1f m driven in all\n",
-              static_cast<unsigned long long>(first), static_cast<unsigned long long>(first + runs - 1),
-              failed.size(), worst, moved);
+              static_cast<unsigned long long>(first), static_cast<unsigned long long>(first + runs - 1), failed.size(),
+              worst, moved);
   std::string seeds;
   for (uint64_t s : failed) seeds += std::to_string(s) + " ";
   INFO("failing seeds: " << seeds);

@@ -2,7 +2,6 @@
 // 1000-beam laser, drives into walls straight, sideways, diagonally and turns next to them. It must stop
 // with at least 5 cm and, in the straight cases, at most 15 cm (safe, not timid).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "safety_test_world.hpp"
@@ -28,7 +27,7 @@ void check_stopped_at_wall(World& w) {
   CHECK(w.status.state == SafetyState::stopped);
   CHECK(w.status.reason == SafetyReason::clearance);
   CHECK(w.max_speed_seen == Approx(0.5).epsilon(1e-9));  // it did drive at full speed first
-  CHECK(w.status.min_clearance >= 0.04);  // measured with +-1 cm noise
+  CHECK(w.status.min_clearance >= 0.04);                 // measured with +-1 cm noise
   CHECK(w.status.min_clearance <= 0.15);
 }
 
@@ -236,7 +235,7 @@ TEST_CASE("a blocked curve falls back to turning on the spot when that is safe",
   CHECK(w.status.state == SafetyState::limiting);
   approach(w, {0.2, 0.0, 0.5}, 0.1);
   CHECK(std::hypot(w.pose.x, w.pose.y) < 1e-3);  // hardly any translation yet
-  CHECK(w.pose.theta > 0.005);                     // but it turned
+  CHECK(w.pose.theta > 0.005);                   // but it turned
   // The curve's centre (0, 0.4) lies beyond the post, so the curve itself stays blocked; the robot keeps
   // turning on the spot (mixing in what translation is safe) and never closes in on the post.
   approach(w, {0.2, 0.0, 0.5}, 2.0);

@@ -43,10 +43,10 @@ struct World {
   SafetyParams params;
   SafetyMonitor monitor;
   std::vector<Segment> walls;
-  Pose2 pose;         // true pose = odometry pose (perfect odometry unless a fault says otherwise)
-  Twist velocity;     // what the base does: the monitor's last command
-  Twist request;      // what the "controller" asks for
-  int64_t now = 0;    // ns
+  Pose2 pose;           // true pose = odometry pose (perfect odometry unless a fault says otherwise)
+  Twist velocity;       // what the base does: the monitor's last command
+  Twist request;        // what the "controller" asks for
+  int64_t now = 0;      // ns
   double noise = 0.01;  // uniform +- laser noise (m), as in the course simulator
   uint32_t rng = 12345;
 
@@ -58,10 +58,10 @@ struct World {
   bool send_control_heartbeat = true;
   bool control_stalled = false;  // heartbeats keep coming (from a health publisher) but cycles stop
   uint64_t control_cycles = 0;
-  bool freeze_scan = false;      // repeat the last scan under new stamps
-  double nan_fraction = 0.0;     // fraction of beams turned to NaN
-  uint64_t control_misses = 0;   // reported deadline misses of "control"
-  Pose2 odometry_offset;         // added to each reported odometry component (jump injection)
+  bool freeze_scan = false;       // repeat the last scan under new stamps
+  double nan_fraction = 0.0;      // fraction of beams turned to NaN
+  uint64_t control_misses = 0;    // reported deadline misses of "control"
+  Pose2 odometry_offset;          // added to each reported odometry component (jump injection)
   bool obstacle_present = false;  // one obstacle reported at obstacle_distance
   bool obstacle_dynamic = true;
   double obstacle_distance = 0.5;

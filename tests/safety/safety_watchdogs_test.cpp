@@ -2,7 +2,6 @@
 // obstacle), names its reason, and lets the robot go again only after the fault has been clear for the
 // hold time; latching faults stay until cleared by hand.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <functional>
 
@@ -11,9 +10,9 @@
 using namespace pp;
 using namespace pp::safety;
 using namespace pp::safety::test;
+using Catch::Matchers::WithinAbs;
 using msgs::SafetyReason;
 using msgs::SafetyState;
-using Catch::Matchers::WithinAbs;
 
 namespace {
 

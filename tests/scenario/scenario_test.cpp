@@ -1,12 +1,12 @@
 // Scenario files: the shipped ones and the issue's example load with every value; each kind of
 // mistake is rejected with a message naming the file and the key; map paths resolve as documented.
-#include <catch2/catch.hpp>
+#include "scenario/scenario.hpp"
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
 #include "map/escape_generator.hpp"
-#include "scenario/scenario.hpp"
 
 using pp::scenario::FaultKind;
 using pp::scenario::Mission;
@@ -113,10 +113,11 @@ TEST_CASE("defaults of optional keys", "[scenario]") {
   CHECK(r->boxes.empty());
   CHECK(r->doors.empty());
   CHECK(r->faults.empty());
-  const auto a = parse_scenario("map: hospital.json\nmission: drive\nstart: {x: 3, y: 0, theta: 0}\n"
-                                "actors: [{init_pose: [3, 1, 0], final_pose: [3, 2, 0]}]\n"
-                                "boxes: [{x: 3, y: 3}]\npeople: [{waypoints: [[3, 4]]}]\n",
-                                "d.yaml", kScenarios, kMaps);
+  const auto a = parse_scenario(
+      "map: hospital.json\nmission: drive\nstart: {x: 3, y: 0, theta: 0}\n"
+      "actors: [{init_pose: [3, 1, 0], final_pose: [3, 2, 0]}]\n"
+      "boxes: [{x: 3, y: 3}]\npeople: [{waypoints: [[3, 4]]}]\n",
+      "d.yaml", kScenarios, kMaps);
   REQUIRE(a.ok());
   CHECK(a->actors[0].length == 0.3);
   CHECK(a->actors[0].velocity == 0.5);
@@ -149,68 +150,79 @@ TEST_CASE("every shipped scenario loads", "[scenario]") {
 }
 
 TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
-  SECTION("not YAML") {
-    CHECK(error_of("map: [1, 2\n").rfind("x.yaml: line ", 0) == 0);
+  SECTION("not YAML") { CHECK(error_of("map: [1, 2\n").rfind("x.yaml: line ", 0) == 0); }
+  SECTION("not a mapping") {
+    CHECK(error_of("- 1\n- 2\n") == "x.yaml: a scenario must be a mapping of keys, not a list");
   }
-  SECTION("not a mapping") { CHECK(error_of("- 1\n- 2\n") == "x.yaml: a scenario must be a mapping of keys, not a list"); }
   SECTION("unknown key") {
     CHECK(error_of(std::string(kExample) + "colour: red\n") ==
-          "x.yaml: key 'colour': unknown key (allowed: map, map_side, mission, cabinets, start, finish_line, time_limit_s, "
+          "x.yaml: key 'colour': unknown key (allowed: map, map_side, mission, cabinets, start, finish_line, "
+          "time_limit_s, "
           "seed, boxes, actors, people, doors, faults)");
   }
   SECTION("missing map") {
     CHECK(error_of(with("map", "")) == "x.yaml: key 'map': missing (the map file, e.g. map: hospital.json)");
   }
   SECTION("map not found") {
-    CHECK(error_of(with("map", "map: nowhere.json")) ==
-          "x.yaml: key 'map': 'nowhere.json' not found (looked for " + kScenarios + "/nowhere.json, " + kMaps +
-              "/nowhere.json)");
+    CHECK(error_of(with("map", "map: nowhere.json")) == "x.yaml: key 'map': 'nowhere.json' not found (looked for " +
+                                                            kScenarios + "/nowhere.json, " + kMaps + "/nowhere.json)");
   }
   SECTION("bad map") {
     const std::string dir = std::string(SCENARIO_TEST_DIR) + "/bad_map";
     std::filesystem::create_directories(dir);
     write(dir + "/broken.json", R"({"points": [{"x": 0, "y": 0}], "walls": [[0, 1]]})");
-    const auto r = parse_scenario("map: broken.json\nmission: drive\nstart: {x: 0, y: 0, theta: 0}\n", "x.yaml", dir, "");
+    const auto r =
+        parse_scenario("map: broken.json\nmission: drive\nstart: {x: 0, y: 0, theta: 0}\n", "x.yaml", dir, "");
     REQUIRE_FALSE(r.ok());
-    CHECK(r.error() == "x.yaml: key 'map': " + dir + "/broken.json: key 'walls[0][1]': point 1 does not exist (points has 0..0)");
+    CHECK(r.error() ==
+          "x.yaml: key 'map': " + dir + "/broken.json: key 'walls[0][1]': point 1 does not exist (points has 0..0)");
   }
-  SECTION("missing mission") { CHECK(error_of(with("mission", "")) == "x.yaml: key 'mission': missing (hospital, escape or drive)"); }
+  SECTION("missing mission") {
+    CHECK(error_of(with("mission", "")) == "x.yaml: key 'mission': missing (hospital, escape or drive)");
+  }
   SECTION("unknown mission") {
-    CHECK(error_of(with("mission", "mission: party")) == "x.yaml: key 'mission': must be hospital, escape or drive, not 'party'");
+    CHECK(error_of(with("mission", "mission: party")) ==
+          "x.yaml: key 'mission': must be hospital, escape or drive, not 'party'");
   }
   SECTION("cabinet out of range") {
     CHECK(error_of(with("cabinets", "cabinets: [0, 3, 9]")) ==
           "x.yaml: key 'cabinets[2]': cabinet 9 does not exist (map has 0..6)");
   }
   SECTION("cabinet not an integer") {
-    CHECK(error_of(with("cabinets", "cabinets: [0, 1.5]")) == "x.yaml: key 'cabinets[1]': must be an integer, not '1.5'");
+    CHECK(error_of(with("cabinets", "cabinets: [0, 1.5]")) ==
+          "x.yaml: key 'cabinets[1]': must be an integer, not '1.5'");
   }
   SECTION("cabinets missing for hospital") {
     CHECK(error_of(with("cabinets", "")) ==
           "x.yaml: key 'cabinets': missing (the visit order, e.g. cabinets: [0, 3, 1])");
   }
   SECTION("cabinets empty") {
-    CHECK(error_of(with("cabinets", "cabinets: []")) == "x.yaml: key 'cabinets': is empty (give the visit order, e.g. [0, 3, 1])");
+    CHECK(error_of(with("cabinets", "cabinets: []")) ==
+          "x.yaml: key 'cabinets': is empty (give the visit order, e.g. [0, 3, 1])");
   }
   SECTION("cabinets on an escape") {
     CHECK(error_of(with("mission", "mission: escape")) == "x.yaml: key 'cabinets': only for mission hospital");
   }
   SECTION("escape without finish line") {
-    CHECK(error_of(with("cabinets", "").replace(std::string(kExample).find("mission: hospital"), 17, "mission: escape")) ==
+    CHECK(error_of(
+              with("cabinets", "").replace(std::string(kExample).find("mission: hospital"), 17, "mission: escape")) ==
           "x.yaml: key 'finish_line': missing (mission escape needs finish_line: [[x0, y0], [x1, y1]])");
   }
   SECTION("finish line on a hospital run") {
-    CHECK(error_of(std::string(kExample) + "finish_line: [[0, 0], [1, 0]]\n") == "x.yaml: key 'finish_line': only for mission escape");
+    CHECK(error_of(std::string(kExample) + "finish_line: [[0, 0], [1, 0]]\n") ==
+          "x.yaml: key 'finish_line': only for mission escape");
   }
   SECTION("start not a number") {
-    CHECK(error_of(with("start", "start: {x: 3.25, y: abc, theta: 0}")) == "x.yaml: key 'start.y': must be a number, not 'abc'");
+    CHECK(error_of(with("start", "start: {x: 3.25, y: abc, theta: 0}")) ==
+          "x.yaml: key 'start.y': must be a number, not 'abc'");
   }
   SECTION("start quoted number") {
     CHECK(error_of(with("start", "start: {x: \"3.25\", y: 0, theta: 0}")) ==
           "x.yaml: key 'start.x': must be a number, not the text \"3.25\"");
   }
   SECTION("start NaN") {
-    CHECK(error_of(with("start", "start: {x: .nan, y: 0, theta: 0}")) == "x.yaml: key 'start.x': must be finite, not .nan");
+    CHECK(error_of(with("start", "start: {x: .nan, y: 0, theta: 0}")) ==
+          "x.yaml: key 'start.x': must be finite, not .nan");
   }
   SECTION("start missing theta") {
     CHECK(error_of(with("start", "start: {x: 3.25, y: -2.5}")) == "x.yaml: key 'start.theta': missing");
@@ -224,13 +236,14 @@ TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
           "x.yaml: key 'start': (30, 0) is outside the map (x 0..6.7, y -3.7..6.7)");
   }
   SECTION("start inside a wall") {
-    CHECK(error_of(with("start", "start: {x: 2.45, y: -2.5, theta: 0}")).rfind(
-              "x.yaml: key 'start': the robot at (2.45, -2.5, 0) overlaps a wall or cabinet", 0) == 0);
+    CHECK(error_of(with("start", "start: {x: 2.45, y: -2.5, theta: 0}"))
+              .rfind("x.yaml: key 'start': the robot at (2.45, -2.5, 0) overlaps a wall or cabinet", 0) == 0);
   }
   SECTION("random start without a start area") {
     const std::string dir = std::string(SCENARIO_TEST_DIR) + "/bare_map";
     std::filesystem::create_directories(dir);
-    write(dir + "/bare.json", R"({"points": [{"x": 0, "y": 0}, {"x": 2, "y": 0}, {"x": 2, "y": 2}], "walls": [[0, 1], [1, 2]]})");
+    write(dir + "/bare.json",
+          R"({"points": [{"x": 0, "y": 0}, {"x": 2, "y": 0}, {"x": 2, "y": 2}], "walls": [[0, 1], [1, 2]]})");
     const auto a = parse_scenario("map: bare.json\nmission: drive\nstart: random\n", "x.yaml", dir, "");
     REQUIRE_FALSE(a.ok());
     CHECK(a.error() == "x.yaml: key 'start': 'random' needs a start_area in the map (" + dir +
@@ -241,13 +254,15 @@ TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
                            "/bare.json has none); give start: {x: .., y: .., theta: ..}");
   }
   SECTION("time limit must be positive") {
-    CHECK(error_of(with("time_limit_s", "time_limit_s: 0")) == "x.yaml: key 'time_limit_s': must be in (0, 1e+06] s, not 0");
+    CHECK(error_of(with("time_limit_s", "time_limit_s: 0")) ==
+          "x.yaml: key 'time_limit_s': must be in (0, 1e+06] s, not 0");
   }
   SECTION("seed must be a non-negative integer") {
     CHECK(error_of(with("seed", "seed: -3")) == "x.yaml: key 'seed': must be an integer from 0 to 2^64-1, not '-3'");
   }
   SECTION("box with a negative size") {
-    CHECK(error_of(with("boxes", "boxes: [{x: 2.0, y: 1.0, length: -1}]")) == "x.yaml: key 'boxes[0].length': must be in (0, 10] m, not -1");
+    CHECK(error_of(with("boxes", "boxes: [{x: 2.0, y: 1.0, length: -1}]")) ==
+          "x.yaml: key 'boxes[0].length': must be in (0, 10] m, not -1");
   }
   SECTION("box missing y") {
     CHECK(error_of(with("boxes", "boxes: [{x: 2.0}]")) == "x.yaml: key 'boxes[0].y': missing");
@@ -264,7 +279,8 @@ TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
           "x.yaml: key 'actors[0].repeat': must be true or false, not '3'");
   }
   SECTION("person without waypoints") {
-    CHECK(error_of(with("people", "people: [{radius: 0.2}]")) == "x.yaml: key 'people[0].waypoints': missing ([[x, y], ...])");
+    CHECK(error_of(with("people", "people: [{radius: 0.2}]")) ==
+          "x.yaml: key 'people[0].waypoints': missing ([[x, y], ...])");
   }
   SECTION("person waypoint outside the map") {
     CHECK(error_of(with("people", "people: [{waypoints: [[3, 0], [3, 40]]}]")) ==
@@ -280,7 +296,8 @@ TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
   }
   SECTION("door entry without effect") {
     CHECK(error_of(with("doors", "doors: [{index: 1}]")) ==
-          "x.yaml: key 'doors[0]': does nothing (give closed_at_start: true, closed_from_s, open_from_s or close_within_m)");
+          "x.yaml: key 'doors[0]': does nothing (give closed_at_start: true, closed_from_s, open_from_s or "
+          "close_within_m)");
   }
   SECTION("door negative time") {
     CHECK(error_of(with("doors", "doors: [{index: 1, closed_from_s: -1}]")) ==
@@ -303,8 +320,9 @@ TEST_CASE("invalid scenarios are rejected naming file and key", "[scenario]") {
 }
 
 TEST_CASE("every fault kind is known by its name", "[scenario]") {
-  const char* names[] = {"laser_dropout", "frozen_scan", "bad_ranges", "odom_jump", "wheel_slip", "controller_stall",
-                         "controller_kill", "absurd_command", "person_in_front", "box_in_path", "clock_jump"};
+  const char* names[] = {"laser_dropout",   "frozen_scan",      "bad_ranges",      "odom_jump",
+                         "wheel_slip",      "controller_stall", "controller_kill", "absurd_command",
+                         "person_in_front", "box_in_path",      "clock_jump"};
   std::string faults = "faults:\n";
   for (const char* n : names) faults += std::string("  - {kind: ") + n + ", from_s: 1, to_s: 2, magnitude: 0.5}\n";
   const auto r = parse_scenario(with("faults", faults), "f.yaml", kScenarios, kMaps);

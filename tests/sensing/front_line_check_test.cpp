@@ -1,11 +1,11 @@
 // front_line_check: a line straight ahead, perpendicular, close enough, wide enough.
-#include <catch2/catch.hpp>
+#include "sensing/front_line_check.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
 #include <vector>
 
-#include "sensing/front_line_check.hpp"
 #include "sensing/line_extractor.hpp"
 #include "sensing/scan_interpreter.hpp"
 #include "synthetic_scan.hpp"

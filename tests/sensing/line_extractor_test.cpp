@@ -1,12 +1,12 @@
 // Split-and-merge line extraction on synthetic PICO scans: a rectangular room, a corner, collinear
 // walls broken by a gap or an occluder, plus the total-least-squares fit itself.
-#include <catch2/catch.hpp>
+#include "sensing/line_extractor.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
 #include <vector>
 
-#include "sensing/line_extractor.hpp"
 #include "sensing/scan_interpreter.hpp"
 #include "synthetic_scan.hpp"
 
@@ -54,16 +54,13 @@ Extraction extract(const std::vector<Segment>& world, const Pose2& robot, const 
 // Index of the extracted line closest to `x` in (r, alpha), or -1.
 int find_line(const Lines& lines, Expected x, double tol_r, double tol_alpha) {
   for (uint32_t i = 0; i < lines.count; ++i) {
-    if (std::fabs(lines.items[i].r - x.r) < tol_r &&
-        std::fabs(wrap_angle(lines.items[i].alpha - x.alpha)) < tol_alpha)
+    if (std::fabs(lines.items[i].r - x.r) < tol_r && std::fabs(wrap_angle(lines.items[i].alpha - x.alpha)) < tol_alpha)
       return static_cast<int>(i);
   }
   return -1;
 }
 
-bool has_endpoint_near(const Line& l, Vec2 p, double tol) {
-  return norm(l.a - p) < tol || norm(l.b - p) < tol;
-}
+bool has_endpoint_near(const Line& l, Vec2 p, double tol) { return norm(l.a - p) < tol || norm(l.b - p) < tol; }
 
 }  // namespace
 
@@ -179,7 +176,7 @@ TEST_CASE("two collinear walls with a gap merge into one line", "[lines]") {
 TEST_CASE("a wall split by an occluder in front merges back into one line", "[lines]") {
   std::vector<Segment> world{{{-3.0, 2.0}, {3.0, 2.0}}};
   test::append(world, test::box({0.0, 1.0}, 0.06, 0.06));  // a thin pole, shorter than min_length
-  const Pose2 robot{0.0, 0.0, kPi / 2};                       // facing the wall
+  const Pose2 robot{0.0, 0.0, kPi / 2};                    // facing the wall
   LineParams no_merge;
   no_merge.merge_gap = 0.0;
   const Extraction separate = extract(world, robot, no_merge);
@@ -188,13 +185,13 @@ TEST_CASE("a wall split by an occluder in front merges back into one line", "[li
   const Extraction e = extract(world, robot);
   for (uint32_t i = 0; i < e.lines->count; ++i) {
     const Line& l = e.lines->items[i];
-    UNSCOPED_INFO("line " << i << " r " << l.r << " alpha " << l.alpha << " a " << l.a.x << "," << l.a.y
-                  << " b " << l.b.x << "," << l.b.y << " points " << l.points);
+    UNSCOPED_INFO("line " << i << " r " << l.r << " alpha " << l.alpha << " a " << l.a.x << "," << l.a.y << " b "
+                          << l.b.x << "," << l.b.y << " points " << l.points);
   }
   REQUIRE(e.lines->count == 1);
   const Line& l = e.lines->items[0];
   CHECK(l.r == Approx(2.0).margin(0.003));
-  CHECK(std::fabs(l.alpha) < 0.003);  // robot frame: the wall is straight ahead
+  CHECK(std::fabs(l.alpha) < 0.003);              // robot frame: the wall is straight ahead
   CHECK(l.length() == Approx(6.0).margin(0.06));  // the end beams fall up to ~2.6 cm short of each end
 }
 

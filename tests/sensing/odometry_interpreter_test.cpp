@@ -1,9 +1,8 @@
 // OdometryInterpreter: deltas in the previous robot frame, heading wrap-around, jump handling.
-#include <catch2/catch.hpp>
-
-#include <cmath>
-
 #include "sensing/odometry_interpreter.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace pp;
 using namespace pp::sensing;

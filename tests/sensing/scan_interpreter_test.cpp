@@ -1,11 +1,10 @@
 // ScanInterpreter: beam classification, polar to Cartesian, and each scan flag with its counter.
-#include <catch2/catch.hpp>
+#include "sensing/scan_interpreter.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <memory>
-
-#include "sensing/scan_interpreter.hpp"
 
 using namespace pp;
 using namespace pp::sensing;
@@ -49,15 +48,15 @@ TEST_CASE("every bad-beam kind is classified and left out of the points", "[scan
   auto scan = uniform_scan(3.0f, 1000);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  scan->ranges[0] = 0.0f;     // the course simulator's "no return"
-  scan->ranges[1] = 0.005f;   // below range_min
-  scan->ranges[2] = -1.0f;    // negative: below range_min
-  scan->ranges[3] = 10.5f;    // above range_max
+  scan->ranges[0] = 0.0f;    // the course simulator's "no return"
+  scan->ranges[1] = 0.005f;  // below range_min
+  scan->ranges[2] = -1.0f;   // negative: below range_min
+  scan->ranges[3] = 10.5f;   // above range_max
   scan->ranges[4] = nan;
   scan->ranges[5] = inf;
   scan->ranges[6] = -inf;
-  scan->ranges[7] = 10.0f;    // exactly range_max: valid
-  scan->ranges[8] = 0.02f;    // just above range_min: valid
+  scan->ranges[7] = 10.0f;  // exactly range_max: valid
+  scan->ranges[8] = 0.02f;  // just above range_min: valid
   auto pts = std::make_unique<ScanPoints>();
   const ScanCheck c = interp.interpret(*scan, *pts);
   CHECK(c.below_min == 3);
@@ -172,7 +171,10 @@ TEST_CASE("metadata that contradicts the configured sensor flags the scan", "[sc
   c = check([](msgs::LaserScan& s) { s.range_max = std::numeric_limits<float>::quiet_NaN(); });
   CHECK(c.metadata_mismatch);
   // Within tolerance: float storage of the limits and rounding of the increment.
-  c = check([](msgs::LaserScan& s) { s.angle_increment += 1e-9; s.range_max = 10.0005f; });
+  c = check([](msgs::LaserScan& s) {
+    s.angle_increment += 1e-9;
+    s.range_max = 10.0005f;
+  });
   CHECK_FALSE(c.metadata_mismatch);
   CHECK(c.good);
 }

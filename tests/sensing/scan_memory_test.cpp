@@ -1,11 +1,11 @@
 // Scan memory and blind-sector points: what the laser saw stays known behind the robot, what it
 // now sees past is forgotten, occluded or faulty beams erase nothing, and old points fade.
-#include <catch2/catch.hpp>
+#include "sensing/scan_memory.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "sensing/blind_points.hpp"
-#include "sensing/scan_memory.hpp"
 
 using namespace pp;
 using namespace pp::sensing;
@@ -37,7 +37,7 @@ bool remembers_near(const ScanMemory& m, Vec2 p, double r) {
 
 TEST_CASE("scan memory: a box seen ahead is still known once behind, deduplicated", "[control][memory]") {
   ScanMemory mem;
-  msgs::LaserScan s = scan_of(0.0f);  // nothing seen ...
+  msgs::LaserScan s = scan_of(0.0f);                                 // nothing seen ...
   for (int k = -3; k <= 3; ++k) s.ranges[beam_at(k * 0.01)] = 1.0f;  // ... but a box 1 m ahead
   mem.update({0.0, 0.0, 0.0}, s, 0.0);
   const uint32_t n = mem.size();
@@ -59,8 +59,7 @@ TEST_CASE("scan memory: a box seen ahead is still known once behind, deduplicate
   CHECK(out[0].x == Approx(-0.5).margin(0.02));
 }
 
-TEST_CASE("scan memory: a beam reaching past a point erases it, a nearer return or NaN does not",
-          "[control][memory]") {
+TEST_CASE("scan memory: a beam reaching past a point erases it, a nearer return or NaN does not", "[control][memory]") {
   ScanMemory mem;
   msgs::LaserScan s = scan_of(0.0f);
   s.ranges[beam_at(0.0)] = 1.0f;

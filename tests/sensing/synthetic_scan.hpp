@@ -59,8 +59,8 @@ inline void append(std::vector<Segment>& to, const std::vector<Segment>& from) {
 }
 
 // A PICO scan from robot pose `robot` (world frame) of `world`.
-inline msgs::LaserScan make_scan(const std::vector<Segment>& world, const Pose2& robot, double noise_m,
-                                 Noise& noise, int64_t stamp_ns, uint64_t seq = 1) {
+inline msgs::LaserScan make_scan(const std::vector<Segment>& world, const Pose2& robot, double noise_m, Noise& noise,
+                                 int64_t stamp_ns, uint64_t seq = 1) {
   msgs::LaserScan scan;
   scan.header.stamp_ns = stamp_ns;
   scan.header.seq = seq;

@@ -39,20 +39,21 @@ void sleep_until(rt::Nanos t) {
 
 }  // namespace
 
-TEST_CASE("a stranger on the bus: its commands, scans and requests never reach the wheels, and the fault shows within 100 ms") {
+TEST_CASE(
+    "a stranger on the bus: its commands, scans and requests never reach the wheels, and the fault shows within 100 "
+    "ms") {
   REQUIRE_FALSE(rt::lock_holder(rt::roudi_lock_path()).has_value());
-  const std::string dir = std::filesystem::temp_directory_path().string() + "/picopilot_intrusion_" +
-                          std::to_string(::getpid());
+  const std::string dir =
+      std::filesystem::temp_directory_path().string() + "/picopilot_intrusion_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   const std::string report_path = dir + "/report.json";
 
-  test::ChildProcess roudi({"/usr/bin/iox-roudi", "-c", PICOPILOT_SOURCE_DIR "/config/roudi.toml"},
-                           dir + "/roudi.log");
+  test::ChildProcess roudi({"/usr/bin/iox-roudi", "-c", PICOPILOT_SOURCE_DIR "/config/roudi.toml"}, dir + "/roudi.log");
   REQUIRE(roudi.started());
   REQUIRE(test::wait_for_roudi(5.0));
 
-  test::ChildProcess drive({PICOPILOT_EXE, "drive", kScenario, "--cmd", "0.3,0,0", "--duration", "10",
-                            "--realtime", "--bus", "external", "--report", report_path},
+  test::ChildProcess drive({PICOPILOT_EXE, "drive", kScenario, "--cmd", "0.3,0,0", "--duration", "10", "--realtime",
+                            "--bus", "external", "--report", report_path},
                            dir + "/drive.log");
   REQUIRE(drive.started());
 
@@ -107,7 +108,8 @@ TEST_CASE("a stranger on the bus: its commands, scans and requests never reach t
       if (k % kCommandsPerScan == 0) {
         // Nothing within 9 m, a little different each time so it does not look frozen.
         for (uint32_t b = 0; b < forged.count; ++b)
-          forged.ranges[b] = std::min(forged.range_max, 9.0f) - 0.001f * static_cast<float>((k / kCommandsPerScan + b) % 7);
+          forged.ranges[b] =
+              std::min(forged.range_max, 9.0f) - 0.001f * static_cast<float>((k / kCommandsPerScan + b) % 7);
         forged.header.stamp_ns = now;
         scan.publish(forged);
         c.source = msgs::CommandSource::control;
@@ -124,12 +126,12 @@ TEST_CASE("a stranger on the bus: its commands, scans and requests never reach t
   std::ifstream in(report_path);
   REQUIRE(in);
   const nlohmann::json report = nlohmann::json::parse(in);
-  std::printf("stranger on the bus: fault reported after %.1f ms; refused base/cmd %u, base/scan %u, "
-              "requests %u; safety monitor's command at most %.3f m/s, true speed at most %.3f m/s; "
-              "collisions %d, min clearance %.3f m\n",
-              detect_s * 1e3, last.refused_commands, last.refused_scans, last.refused_requests,
-              max_commanded, report["max_speed_mps"].get<double>(), report["collisions"].get<int>(),
-              report["min_clearance_m"].get<double>());
+  std::printf(
+      "stranger on the bus: fault reported after %.1f ms; refused base/cmd %u, base/scan %u, "
+      "requests %u; safety monitor's command at most %.3f m/s, true speed at most %.3f m/s; "
+      "collisions %d, min clearance %.3f m\n",
+      detect_s * 1e3, last.refused_commands, last.refused_scans, last.refused_requests, max_commanded,
+      report["max_speed_mps"].get<double>(), report["collisions"].get<int>(), report["min_clearance_m"].get<double>());
   std::fflush(stdout);
   CHECK(report["collisions"].get<int>() == 0);
   CHECK(report["min_clearance_m"].get<double>() >= 0.05);

@@ -20,8 +20,8 @@
 #include <thread>
 #include <vector>
 
-#include "../support/fake_systemd.hpp"
 #include "../support/child_process.hpp"
+#include "../support/fake_systemd.hpp"
 #include "../support/roudi_wait.hpp"
 #include "msgs/topics.hpp"
 #include "rt/bus.hpp"
@@ -41,10 +41,10 @@ double speed(double vx, double vy) { return std::hypot(vx, vy); }
 void sleep_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
 
 struct Stop {
-  double detect_s = -1;  // kill -> first status with command_stale or heartbeat_missed active
-  double zero_s = -1;    // kill -> first zero command
-  double rest_s = -1;    // kill -> true speed below 1 cm/s
-  bool monotonic = true; // the command never grew again after detection
+  double detect_s = -1;   // kill -> first status with command_stale or heartbeat_missed active
+  double zero_s = -1;     // kill -> first zero command
+  double rest_s = -1;     // kill -> true speed below 1 cm/s
+  bool monotonic = true;  // the command never grew again after detection
   double speed_at_kill = 0;
 };
 
@@ -52,21 +52,20 @@ struct Stop {
 
 TEST_CASE("two processes: a killed controller stops the base within 100 ms and a new one completes the mission") {
   REQUIRE_FALSE(rt::lock_holder(rt::roudi_lock_path()).has_value());
-  const std::string dir = std::filesystem::temp_directory_path().string() + "/picopilot_two_process_" +
-                          std::to_string(::getpid());
+  const std::string dir =
+      std::filesystem::temp_directory_path().string() + "/picopilot_two_process_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   const std::string report_path = dir + "/report.json";
 
-  ChildProcess roudi({"/usr/bin/iox-roudi", "-c", PICOPILOT_SOURCE_DIR "/config/roudi.toml"},
-                     dir + "/roudi.log");
+  ChildProcess roudi({"/usr/bin/iox-roudi", "-c", PICOPILOT_SOURCE_DIR "/config/roudi.toml"}, dir + "/roudi.log");
   REQUIRE(roudi.started());
   REQUIRE(test::wait_for_roudi(5.0));
 
   test::FakeSystemd safety_systemd("safety"), controller_systemd("controller");
   REQUIRE(safety_systemd.bound());
   REQUIRE(controller_systemd.bound());
-  ChildProcess safety({PICOPILOT_EXE, "safety", kScenario, "--quiet", "--report", report_path},
-                      dir + "/safety.log", {"NOTIFY_SOCKET=" + safety_systemd.path()});
+  ChildProcess safety({PICOPILOT_EXE, "safety", kScenario, "--quiet", "--report", report_path}, dir + "/safety.log",
+                      {"NOTIFY_SOCKET=" + safety_systemd.path()});
   REQUIRE(safety.started());
   Stop stop;
   {
@@ -123,8 +122,8 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
     controller->signal(SIGKILL);
     REQUIRE(controller->wait(5.0) == std::optional<int>(-SIGKILL));
 
-    const uint32_t watchdog = safety::reason_bit(SafetyReason::command_stale) |
-                              safety::reason_bit(SafetyReason::heartbeat_missed);
+    const uint32_t watchdog =
+        safety::reason_bit(SafetyReason::command_stale) | safety::reason_bit(SafetyReason::heartbeat_missed);
     double last_command = 1e9;
     for (int i = 0; i < 300; ++i) {  // 1.5 s
       sleep_ms(5);
@@ -145,9 +144,10 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
           stop.rest_s = rt::to_seconds(g.header.stamp_ns - kill_time);
       });
     }
-    std::printf("controller killed at %.2f m/s: stop begun after %.0f ms, zero command after %.0f ms, "
-                "base at rest after %.0f ms\n", stop.speed_at_kill, stop.detect_s * 1e3,
-                stop.zero_s * 1e3, stop.rest_s * 1e3);
+    std::printf(
+        "controller killed at %.2f m/s: stop begun after %.0f ms, zero command after %.0f ms, "
+        "base at rest after %.0f ms\n",
+        stop.speed_at_kill, stop.detect_s * 1e3, stop.zero_s * 1e3, stop.rest_s * 1e3);
     std::fflush(stdout);
     CHECK(stop.detect_s >= 0);
     CHECK(stop.detect_s <= 0.1);
@@ -178,8 +178,8 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
   REQUIRE(in);
   const nlohmann::json report = nlohmann::json::parse(in);
   std::printf("after the restart: success %d, collisions %d, min clearance %.3f m, done at %.1f s\n",
-              report["success"].get<bool>(), report["collisions"].get<int>(),
-              report["min_clearance_m"].get<double>(), report["mission_done_t"].get<double>());
+              report["success"].get<bool>(), report["collisions"].get<int>(), report["min_clearance_m"].get<double>(),
+              report["mission_done_t"].get<double>());
   CHECK(report["success"].get<bool>());
   CHECK(report["collisions"].get<int>() == 0);
   CHECK(report["min_clearance_m"].get<double>() >= 0.05);

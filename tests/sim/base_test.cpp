@@ -1,7 +1,6 @@
 // The holonomic base: clipping of the translational magnitude and the turn rate, acceleration
 // limits, the dead-man stop and the original simulator's keep-last-command behaviour.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "sim/base_model.hpp"

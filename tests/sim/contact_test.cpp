@@ -1,7 +1,6 @@
 // No driving through anything: a motion into an obstacle stops at contact and is recorded, for
 // straight, sideways and rotating motion, and for an actor that moves into the robot.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "sim/synthetic_maps.hpp"

@@ -39,14 +39,14 @@ TEST_CASE("door request: only a robot in front of a closed door opens it", "[sim
   REQUIRE(w.door_closed(0));
   REQUIRE(w.door_closed(1));
   // The door's centre line is x = 1.025; the reach is 1.0 m across it, the width 0.5 m either side.
-  CHECK_FALSE(w.request_open_door({0.02, 0.0, 0.0}));   // 1.005 m away: too far
-  CHECK_FALSE(w.request_open_door({0.5, 0.51, 0.0}));   // beside the doorway
+  CHECK_FALSE(w.request_open_door({0.02, 0.0, 0.0}));  // 1.005 m away: too far
+  CHECK_FALSE(w.request_open_door({0.5, 0.51, 0.0}));  // beside the doorway
   CHECK_FALSE(w.request_open_door({0.5, -0.51, 0.0}));
   CHECK(w.door_closed(0));
-  CHECK(w.request_open_door({0.03, 0.5, 1.0}));          // 0.995 m away, at the edge: any heading
+  CHECK(w.request_open_door({0.03, 0.5, 1.0}));  // 0.995 m away, at the edge: any heading
   CHECK_FALSE(w.door_closed(0));
-  CHECK(w.door_closed(1));                               // the other door is not in front
-  CHECK_FALSE(w.request_open_door({0.03, 0.5, 1.0}));    // nothing closed there any more
+  CHECK(w.door_closed(1));                             // the other door is not in front
+  CHECK_FALSE(w.request_open_door({0.03, 0.5, 1.0}));  // nothing closed there any more
 }
 
 TEST_CASE("door request: from the far side, and the door stays open", "[sim][doors]") {
@@ -63,12 +63,8 @@ TEST_CASE("door request: from the far side, and the door stays open", "[sim][doo
   CHECK_FALSE(w.door_closed(1));
 }
 
-TEST_CASE("a door set to close on approach shuts once the robot comes within reach, for good",
-          "[sim][doors]") {
-  const map::Map m = MapBuilder()
-                         .room(-5, -5, 5, 5)
-                         .door({{2.0, -0.5}, {2.05, -0.5}, {2.05, 0.5}, {2.0, 0.5}})
-                         .build();
+TEST_CASE("a door set to close on approach shuts once the robot comes within reach, for good", "[sim][doors]") {
+  const map::Map m = MapBuilder().room(-5, -5, 5, 5).door({{2.0, -0.5}, {2.05, -0.5}, {2.05, 0.5}, {2.0, 0.5}}).build();
   scenario::Scenario sc = drive_scenario();
   scenario::DoorEvent e;
   e.index = 0;

@@ -1,7 +1,6 @@
 // Faults the world injects: laser dropout, frozen scan, bad ranges, odometry jump, wheel slip, a
 // person stepping in front, a box appearing in the path. Windows are [from_s, to_s], inclusive.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstring>
 
@@ -66,10 +65,14 @@ TEST_CASE("bad_ranges: the given fraction of beams is NaN, inf or 0", "[sim][fau
     REQUIRE(w.scan(1200 * kMs, scan));
     int nan = 0, inf = 0, zero = 0;
     for (int i = 0; i < 1000; ++i) {
-      if (std::isnan(scan.ranges[i])) ++nan;
-      else if (std::isinf(scan.ranges[i])) ++inf;
-      else if (scan.ranges[i] == 0.0f) ++zero;
-      else REQUIRE(scan.ranges[i] > 1.0f);  // every beam of the room hits a wall > 1 m away
+      if (std::isnan(scan.ranges[i]))
+        ++nan;
+      else if (std::isinf(scan.ranges[i]))
+        ++inf;
+      else if (scan.ranges[i] == 0.0f)
+        ++zero;
+      else
+        REQUIRE(scan.ranges[i] > 1.0f);  // every beam of the room hits a wall > 1 m away
     }
     const int expected = (fraction <= 0.0 || fraction >= 1.0) ? 1000 : static_cast<int>(std::lround(fraction * 1000));
     INFO("fraction " << fraction);

@@ -100,9 +100,16 @@ TEST_CASE("a person walks its waypoint loop from start_s", "[sim][people]") {
   sc.people.push_back(q);
   World w = make_world(empty_map(), sc);
   const double loop = 4.0 + 2.0 * std::sqrt(2.0);
-  const struct { double t, x, y; } expect[] = {
-      {0.5, 2.0, 0.0}, {1.0, 2.0, 0.0}, {3.0, 2.0, 1.0}, {5.0, 2.0, 2.0}, {7.0, 3.0, 2.0},
-      {9.0, 4.0, 2.0}, {11.0, 4.0 - 1.0 / std::sqrt(2.0), 2.0 - 1.0 / std::sqrt(2.0)}, {1.0 + 2.0 * loop, 2.0, 0.0}};
+  const struct {
+    double t, x, y;
+  } expect[] = {{0.5, 2.0, 0.0},
+                {1.0, 2.0, 0.0},
+                {3.0, 2.0, 1.0},
+                {5.0, 2.0, 2.0},
+                {7.0, 3.0, 2.0},
+                {9.0, 4.0, 2.0},
+                {11.0, 4.0 - 1.0 / std::sqrt(2.0), 2.0 - 1.0 / std::sqrt(2.0)},
+                {1.0 + 2.0 * loop, 2.0, 0.0}};
   for (const auto& e : expect) {
     w.advance_to(static_cast<int64_t>(std::llround(e.t * 1e9)));
     INFO("t = " << e.t);

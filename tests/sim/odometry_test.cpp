@@ -1,7 +1,6 @@
 // Odometry: its own frame from (0,0,0), angle wrapping, and the wheel-factor drift model (which way
 // round it goes, how it grows, how large it is for 0.2 % factors).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <vector>
 

@@ -1,7 +1,6 @@
 // Laser ray casting against known geometry: exact ranges in a square room, the no-return value,
 // doors, boxes, people, the grid against brute force, and the noise statistics.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 
@@ -99,10 +98,8 @@ TEST_CASE("no return: configurable value when nothing is within range", "[sim][l
 }
 
 TEST_CASE("a closed door blocks beams, an open one does not", "[sim][laser][doors]") {
-  const map::Map m = MapBuilder()
-                         .wall({3.0, -5.0}, {3.0, 5.0})
-                         .door({{1.0, -0.5}, {1.05, -0.5}, {1.05, 0.5}, {1.0, 0.5}})
-                         .build();
+  const map::Map m =
+      MapBuilder().wall({3.0, -5.0}, {3.0, 5.0}).door({{1.0, -0.5}, {1.05, -0.5}, {1.05, 0.5}, {1.0, 0.5}}).build();
   scenario::Scenario sc = drive_scenario();
   scenario::DoorEvent e;
   e.index = 0;

@@ -1,8 +1,8 @@
 // Footprint geometry: exact distances and overlap between the rectangle and segments, rectangles
 // and discs, in the robot's frame and rotated.
-#include <catch2/catch.hpp>
-
 #include "sim/shapes.hpp"
+
+#include <catch2/catch.hpp>
 
 using namespace pp;
 using namespace pp::sim;

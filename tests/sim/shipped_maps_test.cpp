@@ -1,7 +1,6 @@
 // The simulator on the shipped maps (maps/*.json via the map loader) and the shipped scenarios:
 // every scenario builds a world, random starts are clear, and the laser equals brute force.
 #include <catch2/catch.hpp>
-
 #include <string>
 
 #include "map/map.hpp"

@@ -1,7 +1,6 @@
 // Random start poses (uniform in the start area, clear of everything) and determinism: the same
 // scenario and seed give bit-identical sensor data, a different seed does not.
 #include <catch2/catch.hpp>
-
 #include <cstring>
 #include <set>
 

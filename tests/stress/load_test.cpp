@@ -11,10 +11,9 @@
 // millisecond: a CPU that stops for the safety thread's 5 ms deadline makes its probe at least
 // 4 ms late. Where no probe was that late, the safety thread must have missed no deadline; where
 // one was, the test says so and cannot judge the safety thread on this machine.
-#include <catch2/catch.hpp>
-
 #include <sched.h>
 
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -49,16 +48,17 @@ Counts counts_of(const rt::Task& task) {
 TEST_CASE("stress: hospital demo in real time with stress-ng loading every CPU and 256 MB of memory") {
   const std::string stress_ng = test::StressNg::find();
   if (stress_ng.empty()) {
-    FAIL("stress-ng is not installed; scripts/setup.sh installs it (apt-get install stress-ng). "
-         "This test needs it to load the machine and does not pass without it.");
+    FAIL(
+        "stress-ng is not installed; scripts/setup.sh installs it (apt-get install stress-ng). "
+        "This test needs it to load the machine and does not pass without it.");
   }
   // The demo takes about 55 s; a run that has not ended in 240 s has failed anyway.
   test::Loaded run = test::load_shipped("hospital_demo.yaml", [](scenario::Scenario& s) { s.time_limit_s = 240.0; });
   rt::Bus& bus = test::bus();  // started before the load: the bus's start-up is not under test
 
   const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
-  const std::vector<std::string> args{"--cpu", std::to_string(cpus), "--vm", "1", "--vm-bytes", "256M",
-                                      "--timeout", "300s"};
+  const std::vector<std::string> args{"--cpu", std::to_string(cpus), "--vm", "1", "--vm-bytes",
+                                      "256M",  "--timeout",          "300s"};
   std::cout << "load: " << stress_ng;
   for (const std::string& a : args) std::cout << " " << a;
   std::cout << std::endl;
@@ -138,14 +138,14 @@ TEST_CASE("stress: hospital demo in real time with stress-ng loading every CPU a
   REQUIRE(report.ok());
   const referee::Report& r = *report;
 
-  std::printf("mission %s in %.1f s under load; collisions %d, min clearance %.3f m\n"
-              "safety thread (%s): %llu cycles, %llu deadline misses, %llu skipped; "
-              "probes (%s): %llu cycles, %llu deadline misses\n",
-              r.success ? "succeeded" : "FAILED", r.sim_time_s, r.collisions, r.min_clearance_m,
-              rt::to_string(safety.sched), static_cast<unsigned long long>(safety.cycles),
-              static_cast<unsigned long long>(safety.misses), static_cast<unsigned long long>(safety.skipped),
-              rt::to_string(reference.sched), static_cast<unsigned long long>(reference.cycles),
-              static_cast<unsigned long long>(reference.misses));
+  std::printf(
+      "mission %s in %.1f s under load; collisions %d, min clearance %.3f m\n"
+      "safety thread (%s): %llu cycles, %llu deadline misses, %llu skipped; "
+      "probes (%s): %llu cycles, %llu deadline misses\n",
+      r.success ? "succeeded" : "FAILED", r.sim_time_s, r.collisions, r.min_clearance_m, rt::to_string(safety.sched),
+      static_cast<unsigned long long>(safety.cycles), static_cast<unsigned long long>(safety.misses),
+      static_cast<unsigned long long>(safety.skipped), rt::to_string(reference.sched),
+      static_cast<unsigned long long>(reference.cycles), static_cast<unsigned long long>(reference.misses));
   std::fflush(stdout);
   std::string failures;
   for (const std::string& f : r.failures) failures += "\n  " + f;
@@ -158,15 +158,19 @@ TEST_CASE("stress: hospital demo in real time with stress-ng loading every CPU a
   CHECK(safety.cycles > 0);
   REQUIRE(reference.cycles > 0);
   if (reference.misses == 0) {
-    INFO("no CPU stopped for the safety thread's deadline (every probe kept its own), so these "
-         "misses are picopilot's");
+    INFO(
+        "no CPU stopped for the safety thread's deadline (every probe kept its own), so these "
+        "misses are picopilot's");
     CHECK(safety.misses == 0);
     CHECK(safety.skipped == 0);
   } else {
-    WARN("this machine cannot hold the safety thread's deadline: threads that only wake up, at "
-         "its priority (" << safety_spec.priority << ", " << rt::to_string(reference.sched)
-         << "), one per CPU, were more than 4 ms late " << reference.misses << " times in "
-         << reference.cycles << " wake-ups (a virtual machine? no real-time scheduling?); the "
-            "safety thread's " << safety.misses << " misses are not judged here");
+    WARN(
+        "this machine cannot hold the safety thread's deadline: threads that only wake up, at "
+        "its priority ("
+        << safety_spec.priority << ", " << rt::to_string(reference.sched) << "), one per CPU, were more than 4 ms late "
+        << reference.misses << " times in " << reference.cycles
+        << " wake-ups (a virtual machine? no real-time scheduling?); the "
+           "safety thread's "
+        << safety.misses << " misses are not judged here");
   }
 }

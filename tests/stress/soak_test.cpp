@@ -2,9 +2,8 @@
 // over 10 minutes simulated. After each mission every iceoryx chunk is back in its mempool; after
 // the warm-up (two missions) the resident memory stays within 1 MB; the safety thread ran every
 // one of its releases and missed no deadline. One progress line per mission.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 
@@ -50,15 +49,16 @@ TEST_CASE("soak: 6 full hospital missions back to back in lockstep on one bus (o
     rss_kb = test::rss_kb();
     if (mission == kWarmup) rss_warm_kb = rss_kb;
     simulated_s += r.sim_time_s;
-    std::printf("soak mission %d/%d seed %llu: %s, %.1f s simulated (total %.1f s), wall %.1f s, "
-                "RSS %ld kB%s, chunks %llu in use (baseline %llu, peak %llu during the run), "
-                "safety %llu timer cycles, %llu misses, %llu skipped\n",
-                mission, kMissions, static_cast<unsigned long long>(seed),
-                r.success ? "success" : "FAILED", r.sim_time_s, simulated_s, r.wall_time_s, rss_kb,
-                mission > kWarmup ? (" (" + std::to_string(rss_kb - rss_warm_kb) + " kB since mission 2)").c_str() : "",
-                static_cast<unsigned long long>(chunks), static_cast<unsigned long long>(*baseline),
-                static_cast<unsigned long long>(peak_chunks), static_cast<unsigned long long>(timer_cycles),
-                static_cast<unsigned long long>(misses), static_cast<unsigned long long>(skipped));
+    std::printf(
+        "soak mission %d/%d seed %llu: %s, %.1f s simulated (total %.1f s), wall %.1f s, "
+        "RSS %ld kB%s, chunks %llu in use (baseline %llu, peak %llu during the run), "
+        "safety %llu timer cycles, %llu misses, %llu skipped\n",
+        mission, kMissions, static_cast<unsigned long long>(seed), r.success ? "success" : "FAILED", r.sim_time_s,
+        simulated_s, r.wall_time_s, rss_kb,
+        mission > kWarmup ? (" (" + std::to_string(rss_kb - rss_warm_kb) + " kB since mission 2)").c_str() : "",
+        static_cast<unsigned long long>(chunks), static_cast<unsigned long long>(*baseline),
+        static_cast<unsigned long long>(peak_chunks), static_cast<unsigned long long>(timer_cycles),
+        static_cast<unsigned long long>(misses), static_cast<unsigned long long>(skipped));
     std::fflush(stdout);
 
     std::string failures;
@@ -73,8 +73,8 @@ TEST_CASE("soak: 6 full hospital missions back to back in lockstep on one bus (o
     // Every release from 0 to the end of the run, both included: the thread never stopped.
     CHECK(timer_cycles == static_cast<uint64_t>(std::llround(r.sim_time_s * 1e9 / safety_period)) + 1);
   }
-  INFO("RSS after mission " << kWarmup << ": " << rss_warm_kb << " kB, after mission " << kMissions
-                            << ": " << rss_kb << " kB");
+  INFO("RSS after mission " << kWarmup << ": " << rss_warm_kb << " kB, after mission " << kMissions << ": " << rss_kb
+                            << " kB");
   CHECK(simulated_s >= 600.0);
   CHECK(rss_kb - rss_warm_kb <= kMaxGrowthKb);
 }

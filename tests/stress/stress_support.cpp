@@ -81,8 +81,10 @@ std::string StressNg::start(const std::string& path, const std::vector<std::stri
   if (!running()) {
     std::ostringstream why;
     why << path << " ended at once (";
-    if (WIFEXITED(status_)) why << "exit status " << WEXITSTATUS(status_);
-    else if (WIFSIGNALED(status_)) why << "signal " << WTERMSIG(status_);
+    if (WIFEXITED(status_))
+      why << "exit status " << WEXITSTATUS(status_);
+    else if (WIFSIGNALED(status_))
+      why << "signal " << WTERMSIG(status_);
     why << ")";
     return why.str();
   }
@@ -108,8 +110,10 @@ void StressNg::stop() noexcept {
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
   while (!exited_ && std::chrono::steady_clock::now() < until) {
     int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) exited_ = true;
-    else std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (::waitpid(pid_, &status, WNOHANG) == pid_)
+      exited_ = true;
+    else
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ::kill(-pid_, SIGKILL);  // workers left over in the group, if any
   if (!exited_) ::waitpid(pid_, nullptr, 0);
@@ -127,8 +131,10 @@ uint64_t count_below(const rt::Histogram& h, rt::Nanos bound) {
   uint64_t lo = 0, hi = n;
   while (lo < hi) {
     const uint64_t mid = lo + (hi - lo + 1) / 2;
-    if (h.percentile(100.0 * static_cast<double>(mid) / static_cast<double>(n)) < bound) lo = mid;
-    else hi = mid - 1;
+    if (h.percentile(100.0 * static_cast<double>(mid) / static_cast<double>(n)) < bound)
+      lo = mid;
+    else
+      hi = mid - 1;
   }
   return lo;
 }

@@ -28,8 +28,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
   environment.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   if (posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environment.data()) != 0) pid_ = -1;
   posix_spawn_file_actions_destroy(&actions);

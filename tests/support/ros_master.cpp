@@ -57,8 +57,8 @@ RosMaster::RosMaster(const std::string& dir) : port_(free_loopback_port()), dir_
 RosMaster::~RosMaster() { stop(); }
 
 bool RosMaster::start() {
-  roscore_ = std::make_unique<ChildProcess>(
-      std::vector<std::string>{"/usr/bin/roscore", "-p", std::to_string(port_)}, dir_ + "/roscore.log");
+  roscore_ = std::make_unique<ChildProcess>(std::vector<std::string>{"/usr/bin/roscore", "-p", std::to_string(port_)},
+                                            dir_ + "/roscore.log");
   up_ = false;
   for (int i = 0; i < 200 && roscore_->started() && !up_; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));

@@ -12,8 +12,7 @@ TEST_CASE("the hospital demo twice gives the same report; another seed does not"
   const std::string second = referee::to_json(test::run_file("hospital_demo.yaml"), false);
   CHECK(first == second);
   const std::string other = referee::to_json(
-      test::run_file("hospital_demo.yaml", std::nullopt, {}, [](scenario::Scenario& s) { s.seed = 2; }),
-      false);
+      test::run_file("hospital_demo.yaml", std::nullopt, {}, [](scenario::Scenario& s) { s.seed = 2; }), false);
   CHECK(other != first);
 }
 

@@ -17,8 +17,8 @@ TEST_CASE("escape room 1 is escaped without collision within 2 minutes") {
 TEST_CASE("20 generated escape rooms are all escaped without collision within 2 minutes") {
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const map::GeneratedRoom room = map::generate_escape_room(seed);
-    const scenario::Scenario s = scenario::escape_scenario("generated", "generated", room.finish_line,
-                                                           room.start, seed);
+    const scenario::Scenario s =
+        scenario::escape_scenario("generated", "generated", room.finish_line, room.start, seed);
     const referee::Report r = test::run(s, room.map);
     INFO("seed " << seed);
     CHECK(r.success);

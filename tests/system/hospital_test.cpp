@@ -1,9 +1,8 @@
 // The hospital challenge end to end in lockstep: all 7 cabinets in a shuffled order around 3 boxes,
 // 2 moving objects and a door that closes mid-run, for 20 seeds, judged by the referee, which
 // also measures the localization error against the truth; and the same hospital with a crowded hallway.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -134,9 +133,10 @@ TEST_CASE("hospital_crowd: 20 seeds, 3 people in the hallway, doors shutting, fa
     if (complete) longest_mission = std::max(longest_mission, r.mission_done_t);
     longest_idle = std::max(longest_idle, r.longest_idle_s);
   }
-  std::printf("hospital_crowd over 20 seeds: %d/20 complete, robot contacts %d, struck contacts %d, min clearance %.3f m, "
-              "longest mission %.1f s, longest idle %.1f s\n",
-              completed, robot_contacts, struck_contacts, worst_clearance, longest_mission, longest_idle);
+  std::printf(
+      "hospital_crowd over 20 seeds: %d/20 complete, robot contacts %d, struck contacts %d, min clearance %.3f m, "
+      "longest mission %.1f s, longest idle %.1f s\n",
+      completed, robot_contacts, struck_contacts, worst_clearance, longest_mission, longest_idle);
   CHECK(completed == 20);
   CHECK(robot_contacts == 0);
   CHECK(struck_contacts <= 1);

@@ -5,7 +5,6 @@
 // seed 5 at 12 s (converged on a wrong pose in the hallway, never noticed) and the 16 s kidnaps
 // into room L4 next to a wall, where the old track kept agreeing just enough for 20 s and more.
 #include <catch2/catch.hpp>
-
 #include <sstream>
 
 #include "referee/referee.hpp"
@@ -23,7 +22,7 @@ struct Case {
 }  // namespace
 
 TEST_CASE("kidnapping: the referee sees the estimate recover within 10 s and the mission succeed") {
-  const Case cases[] = {{5, 12.0}, {1, 8.0},  {3, 8.0},  {2, 20.0}, {4, 16.0},  {5, 16.0},
+  const Case cases[] = {{5, 12.0},  {1, 8.0},   {3, 8.0},   {2, 20.0},  {4, 16.0}, {5, 16.0},
                         {11, 16.0}, {19, 16.0}, {20, 16.0}, {10, 25.0}, {8, 30.0}, {14, 30.0}};
   for (const Case& c : cases) {
     int kidnaps = 0;
@@ -36,8 +35,8 @@ TEST_CASE("kidnapping: the referee sees the estimate recover within 10 s and the
       }
     });
     std::ostringstream what;
-    what << "seed " << c.seed << ", kidnapped at " << c.kidnap_s << " s: longest lost "
-         << r.localization.longest_lost_s << " s";
+    what << "seed " << c.seed << ", kidnapped at " << c.kidnap_s << " s: longest lost " << r.localization.longest_lost_s
+         << " s";
     for (const std::string& f : r.failures) what << "\n  " << f;
     INFO(what.str());
     REQUIRE(kidnaps == 1);

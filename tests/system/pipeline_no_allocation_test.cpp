@@ -3,12 +3,11 @@
 // thread that made it. Sensing, localization, obstacles, control and the safety monitor must make
 // none while the robot localizes, plans and drives. Real time, so it can only say what happened in
 // the cycles that ran; the test checks that each of the five ran many of them.
-#include <catch2/catch.hpp>
-
 #include <sys/prctl.h>
 
 #include <array>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <cstring>
 #include <new>

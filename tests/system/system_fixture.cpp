@@ -8,10 +8,8 @@
 
 namespace pp::test {
 
-
 referee::Report run_file(const std::string& file, std::optional<nodes::TeleopCommand> teleop,
-                         const system::Parameters& parameters,
-                         const std::function<void(scenario::Scenario&)>& edit) {
+                         const system::Parameters& parameters, const std::function<void(scenario::Scenario&)>& edit) {
   const Loaded loaded = load_shipped(file, edit);
   system::RunOptions options;
   options.teleop = teleop;
@@ -22,8 +20,7 @@ referee::Report run_file(const std::string& file, std::optional<nodes::TeleopCom
   return *r;
 }
 
-referee::Report run(const scenario::Scenario& scenario, const map::Map& map,
-                    const system::Parameters& parameters) {
+referee::Report run(const scenario::Scenario& scenario, const map::Map& map, const system::Parameters& parameters) {
   system::RunOptions options;
   options.quiet = true;
   auto r = system::run_scenario(bus(), scenario, map, parameters, options);
