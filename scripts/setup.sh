@@ -9,7 +9,7 @@ packages=(
   iceoryx libiceoryx-posh-dev libiceoryx-hoofs-dev libacl1-dev  # the iceoryx headers need acl
   libeigen3-dev libopencv-dev catch2 libyaml-cpp-dev nlohmann-json3-dev libsystemd-dev
   rt-tests stress-ng systemd
-  clang-tidy  # scripts/check_tidy.sh, part of the test command
+  clang-tidy clang-format  # scripts/check_tidy.sh and check_format.sh, part of the test command
   lintian  # the package test (tests/package) checks the .deb with it
   # ROS 1 for the robot interface (--base ros, ros-sim): roscpp, the message packages, and
   # ros-core for roscore, rostopic and rosbag (with the messages' Python side for rostopic echo).
