@@ -26,4 +26,4 @@ set_target_properties(emc-framework PROPERTIES
 target_link_options(emc-framework PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 
 install(TARGETS emc-framework LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES data.h io.h odom.h rate.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/emc)
+install(FILES api.h data.h io.h odom.h rate.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/emc)

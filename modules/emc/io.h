@@ -7,16 +7,9 @@
 
 #include <string>
 
+#include "emc/api.h"
 #include "emc/data.h"
 #include "emc/odom.h"
-
-#ifndef EMC_FRAMEWORK_API
-#if defined(__GNUC__)
-#define EMC_FRAMEWORK_API __attribute__((visibility("default")))
-#else
-#define EMC_FRAMEWORK_API
-#endif
-#endif
 
 namespace emc {
 

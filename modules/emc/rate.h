@@ -3,13 +3,7 @@
 #ifndef EMC_RATE_H_
 #define EMC_RATE_H_
 
-#ifndef EMC_FRAMEWORK_API
-#if defined(__GNUC__)
-#define EMC_FRAMEWORK_API __attribute__((visibility("default")))
-#else
-#define EMC_FRAMEWORK_API
-#endif
-#endif
+#include "emc/api.h"
 
 namespace emc {
 

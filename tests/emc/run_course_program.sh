@@ -35,7 +35,7 @@ so=$(find "$work/prefix" -name libemc-framework.so | head -n 1)
 [ -n "$so" ] || fail "no libemc-framework.so under $work/prefix"
 lib=$(dirname "$so")
 inc="$work/prefix/include"
-for h in io.h data.h odom.h rate.h; do [ -f "$inc/emc/$h" ] || fail "not installed: include/emc/$h"; done
+for h in api.h io.h data.h odom.h rate.h; do [ -f "$inc/emc/$h" ] || fail "not installed: include/emc/$h"; done
 ldd "$so" > "$work/ldd.log" 2>&1 || fail "ldd $so"
 if grep -q "not found" "$work/ldd.log"; then fail "unresolved libraries: $(grep 'not found' "$work/ldd.log")"; fi
 if grep -q "$build" "$work/ldd.log"; then fail "the library needs files from the build tree: $(cat "$work/ldd.log")"; fi

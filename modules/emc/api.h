@@ -1,0 +1,12 @@
+// The visibility of the emc framework's API: the library is built with hidden symbols, so what a
+// course program calls is marked default. Installed as <emc/api.h>; C++11.
+#ifndef EMC_API_H_
+#define EMC_API_H_
+
+#if defined(__GNUC__)
+#define EMC_FRAMEWORK_API __attribute__((visibility("default")))
+#else
+#define EMC_FRAMEWORK_API
+#endif
+
+#endif  // EMC_API_H_
