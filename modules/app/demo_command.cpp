@@ -20,6 +20,7 @@ namespace {
 
 // Long on purpose: the demo in the order it runs (configuration, bus, its tasks, the run in lockstep
 // or real time, the health table), each start-up failure leaving early with its own message.
+// NOLINTNEXTLINE(readability-function-size)
 int run_demo(const Args& args) {
   const std::string path = args.value_or("--config", default_config_path());
   auto config = load_app_config(path);

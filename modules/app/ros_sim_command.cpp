@@ -19,6 +19,7 @@ namespace {
 
 // Long on purpose: the command's start-up, one check and one early exit per step, in the order a
 // user meets their errors.
+// NOLINTNEXTLINE(readability-function-size)
 int run_ros_sim(const Args& args) {
   auto scenario = scenario_positional(args);
   if (!scenario) return kExitUsage;

@@ -125,6 +125,7 @@ std::optional<std::string> check_outputs(const Args& args, const std::string& re
 
 // Long on purpose: every run command's start-up, one check and one early exit per step (outputs,
 // map, configuration, bus, run, report, picture), in the order a user meets their errors.
+// NOLINTNEXTLINE(readability-function-size)
 int run_and_judge(const Args& args, const scenario::Scenario& scenario, system::RunOptions options,
                   const map::Map* given_map) {
   const std::string config_path = args.value_or("--config", default_config_path());

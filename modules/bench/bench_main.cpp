@@ -32,6 +32,7 @@ int usage(const std::string& message) {
 
 // Long on purpose: the command's whole flow (options, bus, each chosen section, the JSON and the
 // plots) in the order it runs; each step is a call, and splitting would pass a dozen locals on.
+// NOLINTNEXTLINE(readability-function-size)
 int run_bench(const Args& args) {
   const std::vector<std::string> known = {"all", "bus", "loop", "e2e", "modules"};
   std::set<std::string> chosen;

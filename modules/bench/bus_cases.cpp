@@ -93,6 +93,7 @@ struct FanResult {
 // spinning threads on a 2-CPU machine would measure the scheduler). Long on purpose, as every
 // benchmark runner here: set up, measure and tear down in the order they run.
 template <typename Send, typename Receive>
+// NOLINTNEXTLINE(readability-function-size)
 FanResult run_fan(const BusOptions& o, const BusCase& c, std::size_t samples, bool busy, Send&& send,
                   Receive&& receive) {
   FanResult result;

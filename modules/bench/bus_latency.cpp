@@ -207,6 +207,7 @@ TransportRun run_mqueue(const BusOptions& o, const Progress& progress) {
 
 // Long on purpose, as every benchmark runner here: the three transports measured and reported in
 // the order they run, so the measurement can be checked by reading it once.
+// NOLINTNEXTLINE(readability-function-size)
 Section run_bus(rt::Bus& bus, const BusOptions& o, const Progress& progress) {
   Section s;
   s.name = "bus";

@@ -47,6 +47,7 @@ std::vector<double> ms(std::vector<double> us) {
 
 // Long on purpose, as every benchmark runner here: set up, measure and report in the order they
 // run, so the measurement can be checked by reading it once.
+// NOLINTNEXTLINE(readability-function-size)
 Section run_control_cycle(const ModuleOptions& o) {
   Section s;
   s.name = "control";

@@ -86,6 +86,7 @@ const Event* first_stamped_after(const std::vector<Event>& log, rt::Nanos t, std
 
 // Long on purpose, as every benchmark runner here: set up, measure, tear down and report in the
 // order they run, so the measurement can be checked by reading it once.
+// NOLINTNEXTLINE(readability-function-size)
 void run_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2eOptions& o, const Progress& progress,
                 Section& s) {
   safety::SafetyParams params = parameters.safety;
@@ -199,6 +200,7 @@ void run_reflex(rt::Bus& bus, const system::Parameters& parameters, const E2eOpt
 
 // Long on purpose, as every benchmark runner here: set up, measure, tear down and report in the
 // order they run, so the measurement can be checked by reading it once.
+// NOLINTNEXTLINE(readability-function-size)
 void run_pipeline(rt::Bus& bus, const scenario::Scenario& scenario, const map::Map& map,
                   const system::Parameters& parameters, const E2eOptions& o, const Progress& progress, Section& s) {
   const double seconds = std::max(1.0, static_cast<double>(o.samples) / 30.0);

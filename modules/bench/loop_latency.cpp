@@ -91,6 +91,7 @@ Series series_from_histogram(std::string key, std::string label, const rt::Histo
 
 // Long on purpose, as every benchmark runner here: set up, measure and report in the order they
 // run, so the measurement can be checked by reading it once.
+// NOLINTNEXTLINE(readability-function-size)
 Section run_loop(const LoopOptions& o, const Progress& progress) {
   Section s;
   s.name = "loop";

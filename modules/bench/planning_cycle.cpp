@@ -17,6 +17,7 @@ namespace {
 
 // One map's series into s, keys and titles prefixed (empty for the JSON hospital). Long on
 // purpose, as every benchmark runner here: set up, measure and report in the order they run.
+// NOLINTNEXTLINE(readability-function-size)
 void measure_map(const map::Map& m, const std::string& key, const std::string& label, const ModuleOptions& o,
                  Section& s) {
   using namespace pp::planning;

@@ -204,6 +204,7 @@ double LocalPlanner::wrapped_pursuit_heading(double goal_theta, double goal_gap)
 // Long on purpose: one control cycle in order (inputs sanitized, the points bucketed with their
 // offsets, people in the robot frame, no pose, path tracking, final approach, the sampled search);
 // each part is a call or a few lines, and they share the cycle's frames and clearances.
+// NOLINTNEXTLINE(readability-function-size)
 LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
   LocalOutput out;
   const double dt = (std::isfinite(in.dt) && in.dt > 0.0) ? in.dt : config_.period_s;

@@ -206,6 +206,7 @@ void RecoverySupervisor::advance_level(const RecoveryInput& in, RecoveryOutput& 
 // Long on purpose: the escalation ladder's decisions for one cycle, read top to bottom in the order
 // they take effect (a new goal resets, progress is measured, a blocked planner escalates, the level's
 // command, the idle guard last); each branch is short.
+// NOLINTNEXTLINE(readability-function-size)
 RecoveryOutput RecoverySupervisor::step(const RecoveryInput& in) noexcept {
   RecoveryOutput out;
   const double now = in.now_s;

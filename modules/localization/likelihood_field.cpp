@@ -39,6 +39,7 @@ std::vector<Segment> all_door_segments(const map::Map& map) {
 // Long on purpose: the field's layers (walls raster and reachable space, the faces that can be hit,
 // exact distances in the band, the transform beyond, free space) are built over the same raster and
 // its temporaries, each from the one before; it runs once, at start-up.
+// NOLINTNEXTLINE(readability-function-size)
 LikelihoodField::LikelihoodField(const std::vector<Segment>& static_segments, const std::vector<Segment>& door_segments,
                                  const map::Bounds& bounds_in, const std::optional<map::Polygon>& start_area,
                                  const LocalizationParams& params)

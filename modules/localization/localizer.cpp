@@ -145,6 +145,7 @@ int Localizer::prepare_beams(const msgs::LaserScan& scan) noexcept {
 // Long on purpose: one scan's update in the order it must happen (beams, the filter update, the
 // refinement from the track or the mode, convergence, loss, the global check, the estimate); the
 // stages share the scan's instant and poses, which a split would pass through every call.
+// NOLINTNEXTLINE(readability-function-size)
 void Localizer::on_scan(const msgs::LaserScan& scan) noexcept {
   ++stats_.scans;
   filter_evaluations_ = 0;

@@ -36,6 +36,7 @@ double circle_gap(Vec2 p, double rp, Vec2 q, double rq) { return norm(p - q) - r
 // Long on purpose: one room drawn from one random stream, step by step (corridor, room walls, the
 // finish line, boxes, start, the final turn and shift); the order of the draws is what makes a seed
 // reproducible, and a split would pass the stream and the partial room through every step.
+// NOLINTNEXTLINE(readability-function-size)
 ClutteredRoom generate_cluttered_room(uint64_t seed) {
   SeededDraw draw(seed);
   ClutteredRoom room;

@@ -34,6 +34,7 @@ bool meet(const Segment& s, Vec2 p, Vec2 q) {
 
 // Long on purpose: one rasterization over the same cell arrays (the links walls cut, connected
 // components, which are free, single-line walls drawn thick); it runs once per conversion.
+// NOLINTNEXTLINE(readability-function-size)
 OccupancyGrid grid_of(const Map& m, double res) {
   OccupancyGrid g;
   g.resolution = res;

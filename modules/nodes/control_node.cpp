@@ -70,6 +70,7 @@ void ControlNode::publish(rt::Nanos now, const control::Twist& cmd, msgs::Comman
 // Long on purpose: the node's cycle in its fixed order (inputs, the mission's own turns, no goal or
 // pose, a new goal or path, the scan memory, planner, recovery, publish); the algorithms are the
 // planner's and the supervisor's, this is only their wiring.
+// NOLINTNEXTLINE(readability-function-size)
 void ControlNode::step(rt::Nanos now) noexcept {
   const double dt = last_step_ > 0 ? rt::to_seconds(now - last_step_) : rt::to_seconds(spec().period);
   last_step_ = now;

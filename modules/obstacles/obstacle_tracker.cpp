@@ -155,6 +155,7 @@ bool ObstacleTracker::on_dynamic_track(Vec2 q, int64_t t_ns) const noexcept {
 
 // Long on purpose: one scan's tracking in order (points the map explains dropped, cluster, predict,
 // associate, update, spawn, publish) over the same preallocated arrays; each step is a short loop.
+// NOLINTNEXTLINE(readability-function-size)
 void ObstacleTracker::update(int64_t t_ns, const sensing::ScanPoints& pts, const Pose2& robot_pose_map,
                              msgs::Obstacles& out) noexcept {
   stats_ = {};

@@ -119,6 +119,7 @@ World::World(const map::Map& map, const scenario::Scenario& scenario, const SimP
 // Long on purpose: the world built in one order (doors, boxes, actors, people, faults, the beam
 // table, drift, the start pose), which is also the order of its random draws, so a seed reproduces
 // the world; it runs once, at start-up.
+// NOLINTNEXTLINE(readability-function-size)
 Result<bool> World::init(const map::Map& map, const scenario::Scenario& scenario) {
   // Doors: outline, bounding circle (for ray culling), schedule.
   for (size_t i = 0; i < map.doors.size(); ++i) {

@@ -31,6 +31,9 @@ double since_us(Clock::time_point a) { return std::chrono::duration<double, std:
 
 }  // namespace
 
+// Long on purpose, as every benchmark runner here: each stage set up, measured and printed in the
+// order it runs, so the measurement can be checked by reading it once.
+// NOLINTNEXTLINE(readability-function-size)
 int main() {
   const int kSamples = 2000;
   test::Noise noise(1);

@@ -44,6 +44,9 @@ struct Stats {
 
 }  // namespace
 
+// Long on purpose, as every benchmark runner here: set up, measure and print in the order they run,
+// so the measurement can be checked by reading it once.
+// NOLINTNEXTLINE(readability-function-size)
 int main(int argc, char** argv) {
   map::Map m;
   std::string map_name = "built-in hospital_like";
