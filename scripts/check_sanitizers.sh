@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The unit tests (every test that needs no RouDi: ctest label "unit") built with AddressSanitizer
-# and UndefinedBehaviorSanitizer, and the runtime's own tests (threads, executors, logging) with
-# ThreadSanitizer. Any report fails the run. Part of scripts/test.sh; build-asan/ and build-tsan/
-# sit beside build/.
+# and UndefinedBehaviorSanitizer, and the runtime's own tests (threads, executors, logging, the
+# in-process bus and its WaitSet) and the whole pipeline's threads in real time (fault_test's six
+# real-time drives, on the in-process bus) with ThreadSanitizer. Any report fails the run. Part of
+# scripts/test.sh; build-asan/ and build-tsan/ sit beside build/.
 # Usage: scripts/check_sanitizers.sh [asan|tsan]...   (default: both)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,11 +24,11 @@ for which in "${wanted[@]}"; do
         --output-on-failure --timeout 600
       ;;
     tsan)
-      echo "== sanitizers: thread: the runtime's tests"
+      echo "== sanitizers: thread: the runtime's tests and the real-time drives"
       cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DPICOPILOT_SANITIZE=thread >/dev/null
-      cmake --build build-tsan -j"$jobs" --target rt_core_test
+      cmake --build build-tsan -j"$jobs" --target rt_core_test rt_inproc_bus_test fault_test
       TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-        ctest --test-dir build-tsan -R '^rt_core_test\.' -j"$jobs" --output-on-failure --timeout 600
+        ctest --test-dir build-tsan -R '^(rt_core_test|rt_inproc_bus_test)\.|^fault_test\.drive: .*real time$' -j"$jobs" --output-on-failure --timeout 600
       ;;
     *) echo "check_sanitizers: unknown build '$which' (asan or tsan)" >&2; exit 2 ;;
   esac
