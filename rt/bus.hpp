@@ -130,15 +130,7 @@ class Publisher {
       local_->publish(&msg);
       return true;
     }
-    auto loaned = pub_->loan();
-    if (loaned.has_error()) {
-      ++failures_;
-      return false;
-    }
-    auto& sample = loaned.value();
-    *sample.get() = msg;
-    sample.publish();
-    return true;
+    return loan_and_publish([&msg](T& sample) { sample = msg; });
   }
 
   // Zero copy: loans a chunk holding a default T, calls fill(T&) on it, stamps seq and publishes
@@ -153,16 +145,10 @@ class Publisher {
       local_->publish(sample);
       return true;
     }
-    auto loaned = pub_->loan();
-    if (loaned.has_error()) {
-      ++failures_;
-      return false;
-    }
-    auto& sample = loaned.value();
-    fill(*sample.get());
-    sample.get()->header.seq = seq;
-    sample.publish();
-    return true;
+    return loan_and_publish([&fill, seq](T& sample) {
+      fill(sample);
+      sample.header.seq = seq;
+    });
   }
 
   // What subscribers see as this publisher's Origin.
@@ -178,6 +164,20 @@ class Publisher {
     o.historyCapacity = 1;  // a late subscriber to a latest-value topic gets the current value
     o.subscriberTooSlowPolicy = iox::popo::ConsumerTooSlowPolicy::DISCARD_OLDEST_DATA;
     return o;
+  }
+
+  // iceoryx modes: loans a chunk, lets write(T&) fill it and publishes it; counts a failed loan.
+  template <typename F>
+  bool loan_and_publish(F&& write) noexcept {
+    auto loaned = pub_->loan();
+    if (loaned.has_error()) {
+      ++failures_;
+      return false;
+    }
+    auto& sample = loaned.value();
+    write(*sample.get());
+    sample.publish();
+    return true;
   }
 
   Bus& bus_;
