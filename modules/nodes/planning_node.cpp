@@ -78,9 +78,19 @@ void PlanningNode::step(rt::Nanos now) noexcept {
   const bool blocked = path_->count == 0 || planning::path_blocked(*path_, *costmap_, from);
   if (!new_goal && !blocked && !alternative && t - last_plan_s_ < config_.replan_period_s) return;
 
-  const planning::PlanResult r =
-      planner_->plan(*costmap_, robot, Pose2{goal->x, goal->y, goal->theta}, *path_);
-  if (r.status != planning::PlanStatus::ok && r.status != planning::PlanStatus::approach) path_->count = 0;
+  const Pose2 target{goal->x, goal->y, goal->theta};
+  planning::PlanResult r = planner_->plan(*costmap_, robot, target, *path_);
+  const auto planned = [](const planning::PlanResult& p) {
+    return p.status == planning::PlanStatus::ok || p.status == planning::PlanStatus::approach;
+  };
+  if (!planned(r) && costmap_->reopen_doors() > 0) {
+    // No route with the closed doors: the way is through one of them (a person stood in it, or the
+    // recovery guessed it blocked), so go and look rather than hold still waiting for a route (in
+    // the hallway, in the people's lane: hospital_crowd seed 8 waited 400 s for cabinet 4's door).
+    costmap_->update(t);
+    r = planner_->plan(*costmap_, robot, target, *path_);
+  }
+  if (!planned(r)) path_->count = 0;
   path_->goal_id = goal->id;
   path_->header.stamp_ns = now;
   path_pub_.publish(*path_);

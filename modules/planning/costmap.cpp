@@ -139,6 +139,15 @@ bool Costmap::door_closed(int door) const noexcept {
   return door >= 0 && door < door_count() && doors_[door].closed;
 }
 
+int Costmap::reopen_doors() noexcept {
+  int n = 0;
+  for (Door& d : doors_) {
+    n += d.closed ? 1 : 0;
+    d.closed = false;
+  }
+  return n;
+}
+
 int Costmap::door_at(int row, int col) const noexcept {
   if (!in_grid(spec_, row, col)) return -1;
   return door_id_[cell_index(spec_, row, col)];

@@ -78,6 +78,11 @@ class Costmap {
   int door_count() const noexcept { return static_cast<int>(doors_.size()); }
   void set_door_closed(int door, bool closed) noexcept;
   bool door_closed(int door) const noexcept;
+  // Reopens every closed door and returns how many: for when there is no route with them closed.
+  // A door is closed on evidence that may not last (a blocked route's guess, or a person in the
+  // doorway the tracker did not take for one), and the robot sees a door only from in front of it;
+  // the laser closes it again when it looks. Call update() afterwards.
+  int reopen_doors() noexcept;
   // The door with a cell within radius of p (nearest first), or -1.
   int door_near(Vec2 p, double radius) const noexcept;
   // The door a cell belongs to, or -1.

@@ -2,6 +2,9 @@
 // replan goes around (or through the other door), a start next to a wall is not "blocked".
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
+#include "msgs/laser_scan.hpp"
 #include "planning/global_planner.hpp"
 #include "planning/path_check.hpp"
 #include "planning/route_block.hpp"
@@ -133,4 +136,57 @@ TEST_CASE("blocking a route: a door near the point is closed, elsewhere a keep-o
   CHECK(cm.cost_at({5.4, 1.2}) != kOccupied);
   cm.update(10.1);
   CHECK(cm.cost_at({5.0, 1.2}) == kFree);
+}
+
+// Issue 13's crowded hallway (hospital_crowd seed 8, order 3 0 1 5 4 2 6): the laser took a person
+// in the only doorway to cabinet 4 for a closed door, and from the hallway beside it no beam passed
+// the doorway to open it again; with no route the robot stood there waiting for one (400 s, struck
+// 20 times, never done). With no route at all the closed doors are reopened, and the laser closes
+// again whatever really is closed when the robot looks.
+TEST_CASE("no route with the doors closed: they are reopened, and the laser closes a real one again",
+          "[planning][replan]") {
+  Costmap cm(grid(60, 120));
+  cm.add_static_segment({{0.2, 0.2}, {5.8, 0.2}});
+  cm.add_static_segment({{0.2, 2.2}, {5.8, 2.2}});
+  cm.add_static_segment({{0.2, 0.2}, {0.2, 2.2}});
+  cm.add_static_segment({{5.8, 0.2}, {5.8, 2.2}});
+  cm.add_static_segment({{3.0, 0.2}, {3.0, 0.75}});
+  cm.add_static_segment({{3.0, 1.65}, {3.0, 2.2}});
+  const int door = cm.add_door({{{2.9, 0.75}, {3.1, 0.75}}, {{3.1, 0.75}, {3.1, 1.65}},
+                                {{3.1, 1.65}, {2.9, 1.65}}, {{2.9, 1.65}, {2.9, 0.75}}});
+  cm.update(0.0);
+  GlobalPlanner planner(cm.spec());
+  msgs::Path path;
+  // Closed by the laser: the returns of a wall across the doorway, at x = 2.95.
+  msgs::LaserScan scan{};
+  scan.count = 101;
+  scan.angle_min = -0.5f;
+  scan.angle_increment = 0.01f;
+  scan.range_min = 0.01f;
+  scan.range_max = 10.0f;
+  for (uint32_t i = 0; i < scan.count; ++i) {
+    const double a = scan.angle_min + i * scan.angle_increment;
+    scan.ranges[i] = static_cast<float>(1.05 / std::cos(a));
+  }
+  cm.mark_scan({1.9, 1.2, 0.0}, scan, 0.0, nullptr);
+  cm.update(100.0);  // the returns themselves have decayed from the obstacle layer: the door stays
+  REQUIRE(cm.door_closed(door));
+  CHECK(planner.plan(cm, {1.0, 1.2, 0.0}, {5.0, 1.2, 0.0}, path).status == PlanStatus::no_route);
+  CHECK(cm.reopen_doors() == 1);
+  cm.update(100.0);
+  CHECK_FALSE(cm.door_closed(door));
+  CHECK(planner.plan(cm, {1.0, 1.2, 0.0}, {5.0, 1.2, 0.0}, path).status == PlanStatus::ok);
+  CHECK(cm.reopen_doors() == 0);
+  // Looking again at a door that is closed closes it again.
+  cm.mark_scan({1.9, 1.2, 0.0}, scan, 100.0, nullptr);
+  cm.update(100.0);
+  CHECK(cm.door_closed(door));
+  // Closed on a blocked route's guess: reopened the same way.
+  cm.reopen_doors();
+  REQUIRE(block_route_at(cm, {2.6, 1.2}, 200.0) == door);
+  cm.update(200.0);
+  CHECK(planner.plan(cm, {1.0, 1.2, 0.0}, {5.0, 1.2, 0.0}, path).status == PlanStatus::no_route);
+  CHECK(cm.reopen_doors() == 1);
+  cm.update(200.0);
+  CHECK(planner.plan(cm, {1.0, 1.2, 0.0}, {5.0, 1.2, 0.0}, path).status == PlanStatus::ok);
 }
