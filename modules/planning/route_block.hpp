@@ -2,8 +2,8 @@
 // recovery supervisor's "replan with another route" step. A door near the blocked point is closed
 // (the laser reopens it once beams pass through the doorway, and the planning node reopens the
 // doors when there is no route at all with them closed: a person in the only doorway to the goal
-// is no reason to wait for a route that never comes); elsewhere a keep-out disc is put in the obstacle layer for a
-// while (a person or a box may still move away).
+// is no reason to wait for a route that never comes); elsewhere a keep-out disc is put in the
+// obstacle layer for a while (a person or a box may still move away).
 #pragma once
 
 #include "core/geometry.hpp"
