@@ -33,7 +33,7 @@ const std::string& temp_dir() {
 }
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = temp_dir() + "/" + name;
+  std::string path = temp_dir() + "/" + name;
   std::ofstream out(path, std::ios::binary);
   out << text;
   REQUIRE(out.good());

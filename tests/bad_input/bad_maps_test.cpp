@@ -49,6 +49,8 @@ Case point4(const std::string& name, const std::string& point, std::vector<std::
   return {name, edit(kGood, kPoint4, point), std::move(expect)};
 }
 
+// Long on purpose: one table of every bad map, each case a line or two with the error it must give.
+// NOLINTNEXTLINE(readability-function-size)
 std::vector<Case> bad_maps() {
   return {
       // The crashes: one stray point far away; the extent is |x|, |y| <= 100 m.

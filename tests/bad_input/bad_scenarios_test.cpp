@@ -44,6 +44,8 @@ Case bad(const std::string& name, const std::string& from, const std::string& to
   return {name, edit(kGood, from, to), std::move(expect)};
 }
 
+// Long on purpose: one table of every bad scenario, each case a line or two with the error it must give.
+// NOLINTNEXTLINE(readability-function-size)
 std::vector<Case> bad_scenarios() {
   const std::string box = "boxes: [{x: 2.0, y: 1.0, theta: 0.0, length: 0.4, width: 0.4}]";
   const std::string actor = "velocity: 0.5, trigger_radius: 1.0";

@@ -87,7 +87,8 @@ double member_value(const app::AppConfig& config, const Declaration& d) {
   if (d.size == 1) {
     int8_t w;
     std::memcpy(&w, at, 1);
-    v = w;
+    // A one-byte integer field, not a character: the sign extension is the point.
+    v = w;  // NOLINT(bugprone-signed-char-misuse)
   }
   return static_cast<double>(v);
 }

@@ -17,7 +17,7 @@ namespace {
 std::string config_path() { return std::string(PICOPILOT_SOURCE_DIR) + "/config/picopilot.yaml"; }
 
 // The scalar at "a.b.c" (reset(), not operator=: assigning a Node would overwrite the tree).
-YAML::Node leaf(YAML::Node root, const std::string& key) {
+YAML::Node leaf(const YAML::Node& root, const std::string& key) {
   YAML::Node n = root;
   std::size_t start = 0;
   while (true) {

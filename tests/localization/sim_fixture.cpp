@@ -102,7 +102,7 @@ Sample Drive::step(localization::Localizer& loc, const Twist& tw) {
   truth_ = compose(truth_, {tw.vx * dt, tw.vy * dt, tw.w * dt});
   odom_ = compose(odom_, {tw.vx * (1 + drift_x_) * dt, tw.vy * (1 + drift_y_) * dt, tw.w * (1 + drift_w_) * dt});
   msgs::Odometry od;
-  od.header.seq = static_cast<uint64_t>(steps_ + 1);
+  od.header.seq = static_cast<uint64_t>(steps_) + 1;
   od.x = odom_.x;
   od.y = odom_.y;
   od.theta = odom_.theta;

@@ -25,7 +25,8 @@ Cells occupied(const Raster& r) {
   Cells out;
   for (int row = 0; row < r.rows; ++row) {
     for (int col = 0; col < r.cols; ++col) {
-      if (r.cells[static_cast<std::size_t>(row * r.cols + col)]) out.insert({col, row});
+      if (r.cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(r.cols) + static_cast<std::size_t>(col)])
+        out.insert({col, row});
     }
   }
   return out;
@@ -35,7 +36,7 @@ Raster blank(int n) {
   Raster r;
   r.resolution = 0.1;
   r.rows = r.cols = n;
-  r.cells.assign(static_cast<std::size_t>(n * n), 0);
+  r.cells.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0);
   return r;
 }
 

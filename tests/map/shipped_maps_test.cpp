@@ -33,7 +33,7 @@ Grid free_grid(const pp::map::Map& m, const std::vector<Segment>& solid, double 
   g.oy = m.bounds.min_y;
   g.cols = static_cast<int>((m.bounds.max_x - m.bounds.min_x) / g.res) + 1;
   g.rows = static_cast<int>((m.bounds.max_y - m.bounds.min_y) / g.res) + 1;
-  g.free.assign(static_cast<std::size_t>(g.cols * g.rows), 0);
+  g.free.assign(static_cast<std::size_t>(g.cols) * static_cast<std::size_t>(g.rows), 0);
   for (int r = 0; r < g.rows; ++r) {
     for (int c = 0; c < g.cols; ++c) {
       const Vec2 p{g.ox + (c + 0.5) * g.res, g.oy + (r + 0.5) * g.res};
@@ -44,7 +44,7 @@ Grid free_grid(const pp::map::Map& m, const std::vector<Segment>& solid, double 
           break;
         }
       }
-      g.free[static_cast<std::size_t>(r * g.cols + c)] = ok;
+      g.free[static_cast<std::size_t>(r) * static_cast<std::size_t>(g.cols) + static_cast<std::size_t>(c)] = ok;
     }
   }
   return g;
@@ -64,7 +64,7 @@ std::vector<char> reachable_from(const Grid& g, Vec2 start) {
     const int next[4][2] = {{r + 1, c}, {r - 1, c}, {r, c + 1}, {r, c - 1}};
     for (const auto& n : next) {
       if (n[0] < 0 || n[1] < 0 || n[0] >= g.rows || n[1] >= g.cols) continue;
-      const auto j = static_cast<std::size_t>(n[0] * g.cols + n[1]);
+      const auto j = static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(g.cols) + static_cast<std::size_t>(n[1]);
       if (g.free[j] && !seen[j]) {
         seen[j] = 1;
         q.push_back(static_cast<int>(j));

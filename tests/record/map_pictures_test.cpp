@@ -21,7 +21,7 @@ void check_walls_drawn(const pp::record::Recorder& r, const pp::map::Map& m, con
   CHECK(img.rows == r.height());
   for (const auto& w : m.walls) {
     const pp::Vec2 px = r.to_pixel(0.5 * (w.a + w.b));
-    const cv::Vec3b c = img.at<cv::Vec3b>(static_cast<int>(std::lround(px.y)), static_cast<int>(std::lround(px.x)));
+    const cv::Vec3b& c = img.at<cv::Vec3b>(static_cast<int>(std::lround(px.y)), static_cast<int>(std::lround(px.x)));
     CHECK(static_cast<int>(c[0]) + c[1] + c[2] < 3 * 140);
   }
 }

@@ -23,7 +23,8 @@ sim::World world(const map::Map& m, const scenario::Scenario& s, const sim::SimP
 
 void observe(referee::Referee& r, sim::World& w) { nodes::observe_world(w, w.now(), r, nullptr); }
 
-referee::Report drive(const map::Map& m, scenario::Scenario s, double vx, double vy, double w_cmd, double seconds) {
+referee::Report drive(const map::Map& m, const scenario::Scenario& s, double vx, double vy, double w_cmd,
+                      double seconds) {
   sim::World w = world(m, s);
   referee::Referee r(m, s);
   observe(r, w);

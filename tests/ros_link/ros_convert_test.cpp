@@ -77,7 +77,7 @@ TEST_CASE("scans that do not fit the bus message or the profile are refused whol
   s.angle_increment = 0.01f;  // 1000 beams over 10 rad: more than a turn
   CHECK(to_bus_scan(s, profile, out) == Refusal::bad_geometry);
   s = pico_scan();
-  for (int i = 0; i < 11; ++i) s.ranges[static_cast<std::size_t>(i * 90)] = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t i = 0; i < 11; ++i) s.ranges[i * 90] = std::numeric_limits<float>::quiet_NaN();
   CHECK(to_bus_scan(s, profile, out) == Refusal::nan_ranges);  // 11 of 1000 > 1 %
   CHECK(out.count == 7);
 }

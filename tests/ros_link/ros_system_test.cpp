@@ -34,7 +34,7 @@ constexpr const char* kRoudiConfig = PICOPILOT_SOURCE_DIR "/config/roudi.toml";
 void sleep_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
 
 std::string test_dir(const std::string& name) {
-  const std::string dir =
+  std::string dir =
       std::filesystem::temp_directory_path().string() + "/picopilot_ros_" + name + "_" + std::to_string(::getpid());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

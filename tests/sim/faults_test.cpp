@@ -1,8 +1,9 @@
 // Faults the world injects: laser dropout, frozen scan, bad ranges, odometry jump, wheel slip, a
 // person stepping in front, a box appearing in the path. Windows are [from_s, to_s], inclusive.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstring>
+#include <iterator>
 
 #include "sim/synthetic_maps.hpp"
 #include "support.hpp"
@@ -53,9 +54,9 @@ TEST_CASE("frozen_scan: same ranges, new stamps", "[sim][faults]") {
   for (int64_t t = 1600 * kMs; t <= 2100 * kMs; t += 100 * kMs) w.command(0.3, 0.0, 0.5, t);
   CHECK(during.header.stamp_ns == 1500 * kMs);
   CHECK(during.header.seq == 2u);
-  CHECK(std::memcmp(before.ranges, during.ranges, sizeof before.ranges) == 0);
+  CHECK(std::equal(std::begin(before.ranges), std::end(before.ranges), std::begin(during.ranges)));
   REQUIRE(w.scan(2100 * kMs, after));
-  CHECK(std::memcmp(before.ranges, after.ranges, sizeof before.ranges) != 0);
+  CHECK_FALSE(std::equal(std::begin(before.ranges), std::end(before.ranges), std::begin(after.ranges)));
 }
 
 TEST_CASE("bad_ranges: the given fraction of beams is NaN, inf or 0", "[sim][faults]") {

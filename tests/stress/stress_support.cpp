@@ -48,7 +48,7 @@ std::string StressNg::find() {
   std::istringstream dirs(path != nullptr ? path : "/usr/bin:/bin");
   std::string dir;
   while (std::getline(dirs, dir, ':')) {
-    const std::string candidate = (dir.empty() ? "." : dir) + "/stress-ng";
+    std::string candidate = (dir.empty() ? "." : dir) + "/stress-ng";
     if (::access(candidate.c_str(), X_OK) == 0) return candidate;
   }
   return {};
