@@ -34,6 +34,22 @@ Costmap two_corridors() {
   return cm;
 }
 
+// Two rooms side by side, x in [0.2, 3.0] and [3.0, 5.8], joined only by a door at x = 3.0,
+// y in [0.75, 1.65]; `door` is its index.
+Costmap two_rooms(int& door) {
+  Costmap cm(grid(60, 120));
+  cm.add_static_segment({{0.2, 0.2}, {5.8, 0.2}});
+  cm.add_static_segment({{0.2, 2.2}, {5.8, 2.2}});
+  cm.add_static_segment({{0.2, 0.2}, {0.2, 2.2}});
+  cm.add_static_segment({{5.8, 0.2}, {5.8, 2.2}});
+  cm.add_static_segment({{3.0, 0.2}, {3.0, 0.75}});
+  cm.add_static_segment({{3.0, 1.65}, {3.0, 2.2}});
+  door = cm.add_door(
+      {{{2.9, 0.75}, {3.1, 0.75}}, {{3.1, 0.75}, {3.1, 1.65}}, {{3.1, 1.65}, {2.9, 1.65}}, {{2.9, 1.65}, {2.9, 0.75}}});
+  cm.update(0.0);
+  return cm;
+}
+
 double max_y(const msgs::Path& p, uint32_t from, uint32_t to) {
   double m = -1e9;
   for (uint32_t i = from; i < to && i < p.count; ++i) m = std::max(m, p.poses[i].y);
@@ -83,16 +99,8 @@ TEST_CASE("blocked-route replanning: the replan takes the other corridor", "[pla
 }
 
 TEST_CASE("a path blocked by a closed door names the door", "[planning][replan]") {
-  Costmap cm(grid(60, 120));
-  cm.add_static_segment({{0.2, 0.2}, {5.8, 0.2}});
-  cm.add_static_segment({{0.2, 2.2}, {5.8, 2.2}});
-  cm.add_static_segment({{0.2, 0.2}, {0.2, 2.2}});
-  cm.add_static_segment({{5.8, 0.2}, {5.8, 2.2}});
-  cm.add_static_segment({{3.0, 0.2}, {3.0, 0.75}});
-  cm.add_static_segment({{3.0, 1.65}, {3.0, 2.2}});
-  const int door = cm.add_door(
-      {{{2.9, 0.75}, {3.1, 0.75}}, {{3.1, 0.75}, {3.1, 1.65}}, {{3.1, 1.65}, {2.9, 1.65}}, {{2.9, 1.65}, {2.9, 0.75}}});
-  cm.update(0.0);
+  int door = -1;
+  Costmap cm = two_rooms(door);
   GlobalPlanner planner(cm.spec());
   msgs::Path path;
   REQUIRE(planner.plan(cm, {1.0, 1.2, 0.0}, {5.0, 1.2, 0.0}, path).status == PlanStatus::ok);
@@ -145,16 +153,8 @@ TEST_CASE("blocking a route: a door near the point is closed, elsewhere a keep-o
 // again whatever really is closed when the robot looks.
 TEST_CASE("no route with the doors closed: they are reopened, and the laser closes a real one again",
           "[planning][replan]") {
-  Costmap cm(grid(60, 120));
-  cm.add_static_segment({{0.2, 0.2}, {5.8, 0.2}});
-  cm.add_static_segment({{0.2, 2.2}, {5.8, 2.2}});
-  cm.add_static_segment({{0.2, 0.2}, {0.2, 2.2}});
-  cm.add_static_segment({{5.8, 0.2}, {5.8, 2.2}});
-  cm.add_static_segment({{3.0, 0.2}, {3.0, 0.75}});
-  cm.add_static_segment({{3.0, 1.65}, {3.0, 2.2}});
-  const int door = cm.add_door(
-      {{{2.9, 0.75}, {3.1, 0.75}}, {{3.1, 0.75}, {3.1, 1.65}}, {{3.1, 1.65}, {2.9, 1.65}}, {{2.9, 1.65}, {2.9, 0.75}}});
-  cm.update(0.0);
+  int door = -1;
+  Costmap cm = two_rooms(door);
   GlobalPlanner planner(cm.spec());
   msgs::Path path;
   // Closed by the laser: the returns of a wall across the doorway, at x = 2.95.
