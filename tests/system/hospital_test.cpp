@@ -119,7 +119,8 @@ TEST_CASE("hospital_crowd: 20 seeds, 3 people in the hallway, doors shutting, fa
          << ", struck " << r.collisions_struck << ", min clearance " << r.min_clearance_m << " m, mission "
          << r.mission_done_t << " s, longest idle " << r.longest_idle_s << " s";
     for (const referee::Contact& c : r.contacts)
-      what << "\n  contact t " << c.t << " " << c.object << " " << c.kind << " at " << c.robot_speed_mps << " m/s";
+      what << "\n  contact t " << c.t << " " << c.object << " " << c.kind << " at " << c.robot_speed_mps
+           << " m/s, robot at (" << c.pose.x << ", " << c.pose.y << ", " << c.pose.theta << ")";
     for (const std::string& f : r.failures) what << "\n  " << f;
     std::printf("hospital_crowd %s\n", what.str().c_str());
     INFO(what.str());
