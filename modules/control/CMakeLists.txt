@@ -1,6 +1,7 @@
 # control: the local planner (sampled holonomic velocities swept with the rectangular footprint, final
 # pose approach), motion limits, and the recovery supervisor. Plain C++, no threads.
 add_library(picopilot_control STATIC
+  clear_motion.cpp
   footprint.cpp
   local_planner.cpp
   path_tracker.cpp

@@ -68,59 +68,18 @@ int RecoverySupervisor::flips_since(double t) const noexcept {
   return n;
 }
 
-Vec2 RecoverySupervisor::nearest_point(const RecoveryInput& in, bool front_only, bool& found) const noexcept {
-  found = false;
-  Vec2 best;
-  double best_d = 1e300;
-  for (uint32_t i = 0; in.points && i < in.point_count; ++i) {
-    const Vec2 p = in.points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-    if (front_only && std::fabs(std::atan2(p.y, p.x)) > 0.8) continue;
-    const double d = distance_to_footprint(config_.footprint, p);
-    if (d < best_d) {
-      best_d = d;
-      best = p;
-      found = true;
-    }
-  }
-  return best;
-}
-
 // Recovery motions keep the body at the stop clearance, or, when it is already closer, no closer
 // than it is now (sliding along a wall at 5 cm is allowed, approaching it is not). Points inside the
 // body cannot be real (stale memory) and are ignored. Rotations are checked every 0.05 rad (at most
 // 1.2 cm of corner travel), translations every 5 mm.
-bool RecoverySupervisor::pose_clear(const RecoveryInput& in, const Pose2& pose) const noexcept {
-  double now = 1.0, then = 1.0;
-  for (uint32_t i = 0; in.points && i < in.point_count; ++i) {
-    const Vec2 p = in.points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-    const double d0 = distance_to_footprint(config_.footprint, p);
-    if (d0 <= 0.0) continue;
-    now = std::min(now, d0);
-    then = std::min(then, footprint_clearance(config_.footprint, pose, &p, 1, 1.0));
-  }
-  return then >= std::min(config_.stop_clearance, now) - 1e-3;  // 1 mm: the same wall, sampled differently
-}
 
-bool RecoverySupervisor::rotation_clear(const RecoveryInput& in, double direction) const noexcept {
-  for (double a = 0.05; a <= kRotateLook + 1e-9; a += 0.05) {
-    if (!pose_clear(in, {0.0, 0.0, direction * a})) return false;
-  }
-  return true;
-}
-
-bool RecoverySupervisor::straight_clear(const RecoveryInput& in, Vec2 dir, double distance) const noexcept {
-  for (double s = 0.005; s <= distance + 1e-9; s += 0.005) {
-    if (!pose_clear(in, {s * dir.x, s * dir.y, 0.0})) return false;
-  }
-  return true;
+ClearMotion RecoverySupervisor::clear_motion(const RecoveryInput& in) const noexcept {
+  return {config_.footprint, config_.stop_clearance, in.points, in.point_count};
 }
 
 bool RecoverySupervisor::pick_back_off(const RecoveryInput& in, Vec2& dir) const noexcept {
-  bool found = false;
-  const Vec2 p = nearest_point(in, false, found);
-  if (!found || norm(p) < 1e-9) return false;
+  Vec2 p;
+  if (!clear_motion(in).nearest_point(false, &p) || norm(p) < 1e-9) return false;
   const Vec2 away = (-1.0 / norm(p)) * p;
   double best = -1e300;
   bool ok = false;
@@ -132,7 +91,7 @@ bool RecoverySupervisor::pick_back_off(const RecoveryInput& in, Vec2& dir) const
     if (std::fabs(ang) > config_.blind_angle) continue;  // the laser does not see behind
     const double score = along;
     if (score <= best) continue;
-    if (!straight_clear(in, d, config_.back_off_distance)) continue;
+    if (!clear_motion(in).straight_clear(d, config_.back_off_distance)) continue;
     best = score;
     dir = d;
     ok = true;
@@ -144,13 +103,13 @@ bool RecoverySupervisor::pick_nudge(const RecoveryInput& in, Twist& motion) cons
   // Forward first (the requirement), then sideways, then a small turn.
   const Vec2 dirs[3] = {{1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
   for (const Vec2& d : dirs) {
-    if (straight_clear(in, d, config_.nudge_distance + 0.02)) {
+    if (clear_motion(in).straight_clear(d, config_.nudge_distance + 0.02)) {
       motion = {config_.nudge_speed * d.x, config_.nudge_speed * d.y, 0.0};
       return true;
     }
   }
   for (double dir : {1.0, -1.0}) {
-    if (rotation_clear(in, dir)) {
+    if (clear_motion(in).rotation_clear(dir, kRotateLook)) {
       motion = {0.0, 0.0, dir * 0.5};
       return true;
     }
@@ -169,9 +128,9 @@ void RecoverySupervisor::enter(RecoveryLevel level, const RecoveryInput& in, Rec
       out.clear_obstacles = true;
       break;
     case RecoveryLevel::rotate:
-      if (rotation_clear(in, 1.0))
+      if (clear_motion(in).rotation_clear(1.0, kRotateLook))
         rotate_dir_ = 1.0;
-      else if (rotation_clear(in, -1.0))
+      else if (clear_motion(in).rotation_clear(-1.0, kRotateLook))
         rotate_dir_ = -1.0;
       else
         return advance_level(in, out);  // not safe: skip
@@ -182,9 +141,8 @@ void RecoverySupervisor::enter(RecoveryLevel level, const RecoveryInput& in, Rec
       break;
     case RecoveryLevel::alternative_route: {
       out.request_alternative = true;
-      bool found = false;
-      const Vec2 p = nearest_point(in, true, found);
-      const Vec2 local = found ? p : Vec2{config_.block_ahead, 0.0};
+      Vec2 local{config_.block_ahead, 0.0};
+      clear_motion(in).nearest_point(true, &local);
       out.block_point = transform(in.pose, local);
       break;
     }
@@ -281,14 +239,15 @@ RecoveryOutput RecoverySupervisor::step(const RecoveryInput& in) noexcept {
             break;
           case RecoveryLevel::rotate:
             rotated_ += std::fabs(in.velocity.w) * dt;
-            if (elapsed >= config_.rotate_budget_s || rotated_ >= kTwoPi || !rotation_clear(in, rotate_dir_)) {
+            if (elapsed >= config_.rotate_budget_s || rotated_ >= kTwoPi ||
+                !clear_motion(in).rotation_clear(rotate_dir_, kRotateLook)) {
               advance_level(in, out);
             }
             break;
           case RecoveryLevel::back_off: {
             const double moved = norm(position(in.pose) - position(level_start_pose_));
             if (elapsed >= config_.back_off_budget_s || moved >= config_.back_off_distance ||
-                !straight_clear(in, back_dir_, 0.03)) {
+                !clear_motion(in).straight_clear(back_dir_, 0.03)) {
               advance_level(in, out);
             }
             break;

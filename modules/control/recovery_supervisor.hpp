@@ -11,6 +11,7 @@
 
 #include <cstdint>
 
+#include "control/clear_motion.hpp"
 #include "control/footprint.hpp"
 #include "control/local_planner.hpp"
 #include "control/twist.hpp"
@@ -96,12 +97,9 @@ class RecoverySupervisor {
  private:
   void enter(RecoveryLevel level, const RecoveryInput& in, RecoveryOutput& out) noexcept;
   void advance_level(const RecoveryInput& in, RecoveryOutput& out) noexcept;
-  bool pose_clear(const RecoveryInput& in, const Pose2& pose) const noexcept;
-  bool rotation_clear(const RecoveryInput& in, double direction) const noexcept;
-  bool straight_clear(const RecoveryInput& in, Vec2 dir, double distance) const noexcept;
+  ClearMotion clear_motion(const RecoveryInput& in) const noexcept;
   bool pick_back_off(const RecoveryInput& in, Vec2& dir) const noexcept;
   bool pick_nudge(const RecoveryInput& in, Twist& motion) const noexcept;
-  Vec2 nearest_point(const RecoveryInput& in, bool front_only, bool& found) const noexcept;
   void note_flip(const Twist& cmd, double now) noexcept;
   int flips_since(double t) const noexcept;
 
