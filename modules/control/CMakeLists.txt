@@ -6,6 +6,7 @@ add_library(picopilot_control STATIC
   local_planner.cpp
   path_tracker.cpp
   recovery_supervisor.cpp
+  room_to_turn.cpp
   scan_points.cpp
   twist.cpp
 )

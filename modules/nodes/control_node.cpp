@@ -8,6 +8,7 @@
 // goal) it requests zero, which also keeps the safety monitor's request watchdog satisfied.
 #include "nodes/control_node.hpp"
 
+#include "control/room_to_turn.hpp"
 #include "control/scan_points.hpp"
 #include "msgs/topics.hpp"
 #include "sensing/blind_points.hpp"
@@ -85,7 +86,20 @@ void ControlNode::step(rt::Nanos now) noexcept {
   if (mission_cmd_.latest() != nullptr &&
       mission_cmd_.age(now) <= rt::from_seconds(config_.mission_command_max_age_s)) {
     const msgs::BaseCommand& m = *mission_cmd_.latest();
-    publish(now, {m.vx, m.vy, m.w}, msgs::CommandSource::mission);
+    control::Twist cmd{m.vx, m.vy, m.w};
+    const msgs::PoseEstimate* pose = pose_.latest();
+    if ((pose == nullptr || !pose->converged) && scan_.latest() != nullptr) {
+      // Turning to localize beside a wall: make room first (control/room_to_turn.hpp). Only the
+      // laser's points: without a trusted pose the map's walls cannot be placed.
+      const uint32_t n = control::scan_to_points(*scan_.latest(), points_.data(), 1024);
+      const control::ClearMotion clear{config_.recovery.footprint, config_.recovery.stop_clearance, points_.data(), n};
+      control::RoomToTurnConfig room;
+      room.step_speed = config_.recovery.back_off_speed;
+      room.step_check = config_.recovery.back_off_distance;
+      room.blind_angle = config_.recovery.blind_angle;
+      cmd = control::room_to_turn(cmd, clear, room);
+    }
+    publish(now, cmd, msgs::CommandSource::mission);
     return;
   }
 
