@@ -71,8 +71,7 @@ int RecoverySupervisor::flips_since(double t) const noexcept {
 // Recovery motions keep the body at the stop clearance, or, when it is already closer, no closer
 // than it is now (sliding along a wall at 5 cm is allowed, approaching it is not). Points inside the
 // body cannot be real (stale memory) and are ignored. Rotations are checked every 0.05 rad (at most
-// 1.2 cm of corner travel), translations every 5 mm.
-
+// 1.2 cm of corner travel), translations every 5 mm: control/clear_motion.hpp.
 ClearMotion RecoverySupervisor::clear_motion(const RecoveryInput& in) const noexcept {
   return {config_.footprint, config_.stop_clearance, in.points, in.point_count};
 }
