@@ -11,6 +11,9 @@
 
 namespace pp::control {
 
+// rad of a turn in place that must be clear before it is started or carried on, each cycle.
+constexpr double kTurnLook = 0.3;
+
 struct ClearMotion {
   Footprint footprint;
   double stop_clearance = 0.06;  // m

@@ -8,7 +8,6 @@ namespace pp::control {
 
 namespace {
 constexpr double kTwoPi = 2.0 * kPi;
-constexpr double kRotateLook = 0.3;  // rad of rotation checked ahead each cycle
 }  // namespace
 
 const char* to_string(RecoveryLevel level) noexcept {
@@ -108,7 +107,7 @@ bool RecoverySupervisor::pick_nudge(const RecoveryInput& in, Twist& motion) cons
     }
   }
   for (double dir : {1.0, -1.0}) {
-    if (clear_motion(in).rotation_clear(dir, kRotateLook)) {
+    if (clear_motion(in).rotation_clear(dir, kTurnLook)) {
       motion = {0.0, 0.0, dir * 0.5};
       return true;
     }
@@ -127,9 +126,9 @@ void RecoverySupervisor::enter(RecoveryLevel level, const RecoveryInput& in, Rec
       out.clear_obstacles = true;
       break;
     case RecoveryLevel::rotate:
-      if (clear_motion(in).rotation_clear(1.0, kRotateLook))
+      if (clear_motion(in).rotation_clear(1.0, kTurnLook))
         rotate_dir_ = 1.0;
-      else if (clear_motion(in).rotation_clear(-1.0, kRotateLook))
+      else if (clear_motion(in).rotation_clear(-1.0, kTurnLook))
         rotate_dir_ = -1.0;
       else
         return advance_level(in, out);  // not safe: skip
@@ -239,7 +238,7 @@ RecoveryOutput RecoverySupervisor::step(const RecoveryInput& in) noexcept {
           case RecoveryLevel::rotate:
             rotated_ += std::fabs(in.velocity.w) * dt;
             if (elapsed >= config_.rotate_budget_s || rotated_ >= kTwoPi ||
-                !clear_motion(in).rotation_clear(rotate_dir_, kRotateLook)) {
+                !clear_motion(in).rotation_clear(rotate_dir_, kTurnLook)) {
               advance_level(in, out);
             }
             break;

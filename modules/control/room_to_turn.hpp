@@ -12,7 +12,7 @@
 namespace pp::control {
 
 struct RoomToTurnConfig {
-  double look = 0.3;          // rad of the turn that must be clear
+  double look = kTurnLook;    // rad of the turn that must be clear
   double step_speed = 0.1;    // m/s of the step away
   double step_check = 0.1;    // m of the step that must be clear
   double blind_angle = 1.75;  // rad: the step stays within the laser's view

@@ -8,7 +8,6 @@
 // goal) it requests zero, which also keeps the safety monitor's request watchdog satisfied.
 #include "nodes/control_node.hpp"
 
-#include "control/room_to_turn.hpp"
 #include "control/scan_points.hpp"
 #include "msgs/topics.hpp"
 #include "sensing/blind_points.hpp"
@@ -51,6 +50,9 @@ ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map, c
       recovery_(std::make_unique<control::RecoverySupervisor>(config.recovery)),
       memory_(std::make_unique<sensing::ScanMemory>()),
       points_(control::LocalPlanner::kMaxPoints) {
+  room_.step_speed = config.recovery.back_off_speed;
+  room_.step_check = config.recovery.back_off_distance;
+  room_.blind_angle = config.recovery.blind_angle;
   wake_on(obstacles_);
   period_as_fallback();
 }
@@ -93,11 +95,7 @@ void ControlNode::step(rt::Nanos now) noexcept {
       // laser's points: without a trusted pose the map's walls cannot be placed.
       const uint32_t n = control::scan_to_points(*scan_.latest(), points_.data(), 1024);
       const control::ClearMotion clear{config_.recovery.footprint, config_.recovery.stop_clearance, points_.data(), n};
-      control::RoomToTurnConfig room;
-      room.step_speed = config_.recovery.back_off_speed;
-      room.step_check = config_.recovery.back_off_distance;
-      room.blind_angle = config_.recovery.blind_angle;
-      cmd = control::room_to_turn(cmd, clear, room);
+      cmd = control::room_to_turn(cmd, clear, room_);
     }
     publish(now, cmd, msgs::CommandSource::mission);
     return;

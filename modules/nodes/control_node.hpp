@@ -8,6 +8,7 @@
 
 #include "control/local_planner.hpp"
 #include "control/recovery_supervisor.hpp"
+#include "control/room_to_turn.hpp"
 #include "map/map.hpp"
 #include "rt/bus.hpp"
 #include "rt/task.hpp"
@@ -42,6 +43,7 @@ class ControlNode final : public rt::Task {
   std::unique_ptr<control::LocalPlanner> local_;
   std::unique_ptr<control::RecoverySupervisor> recovery_;
   std::unique_ptr<sensing::ScanMemory> memory_;  // what the laser saw behind the robot
+  control::RoomToTurnConfig room_;               // the step that makes room for a turn: the recovery's back-off
   uint64_t remembered_seq_ = 0;
   std::vector<Vec2> points_;
   control::Twist velocity_;  // the last request sent
