@@ -4,10 +4,25 @@
 # in-process bus and its WaitSet) and the whole pipeline's threads in real time (fault_test's six
 # real-time drives, on the in-process bus) with ThreadSanitizer. Any report fails the run. Part of
 # scripts/test.sh; build-asan/ and build-tsan/ sit beside build/.
+# Under TSan the threads run SCHED_OTHER (the executor's own fallback, reported as degraded): TSan's
+# runtime takes spin locks that yield, and a yield never lets a lower SCHED_FIFO priority run. As
+# the pipeline's threads exit, safety, sim_base and sensing spun on TSan's clock allocator lock
+# while localization, which held it, sat preempted below them: one drive spun on both CPUs for
+# 10 minutes (gdb), two timed out in CI. With SCHED_FIFO refused, 66/66 pass, three drives at
+# once on one CPU included.
 # Usage: scripts/check_sanitizers.sh [asan|tsan]...   (default: both)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
+
+# Runs a command with SCHED_FIFO refused: no rtprio limit, and no CAP_SYS_NICE either.
+without_fifo() (
+  ulimit -r 0
+  no_nice=(setpriv --bounding-set=-sys_nice --inh-caps=-sys_nice --)
+  if "${no_nice[@]}" true 2>/dev/null; then exec "${no_nice[@]}" "$@"; fi
+  [ "$(id -u)" -ne 0 ] || echo "check_sanitizers: cannot drop CAP_SYS_NICE (setpriv): SCHED_FIFO under TSan" >&2
+  exec "$@"
+)
 wanted=("$@")
 [ ${#wanted[@]} -gt 0 ] || wanted=(asan tsan)
 
@@ -28,7 +43,7 @@ for which in "${wanted[@]}"; do
       cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DPICOPILOT_SANITIZE=thread >/dev/null
       cmake --build build-tsan -j"$jobs" --target rt_core_test rt_inproc_bus_test fault_test
       TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-        ctest --test-dir build-tsan -R '^(rt_core_test|rt_inproc_bus_test)\.|^fault_test\.drive: .*real time$' -j"$jobs" --output-on-failure --timeout 600
+        without_fifo ctest --test-dir build-tsan -R '^(rt_core_test|rt_inproc_bus_test)\.|^fault_test\.drive: .*real time$' -j"$jobs" --output-on-failure --timeout 600
       ;;
     *) echo "check_sanitizers: unknown build '$which' (asan or tsan)" >&2; exit 2 ;;
   esac
