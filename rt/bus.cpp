@@ -13,12 +13,15 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
 
+#include "iceoryx_hoofs/error_handling/error_handling.hpp"
 #include "iceoryx_hoofs/log/logmanager.hpp"
 #include "iceoryx_hoofs/posix_wrapper/posix_access_rights.hpp"
 #include "iceoryx_posh/iceoryx_posh_config.hpp"
@@ -301,6 +304,16 @@ pp::Result<std::unique_ptr<Bus>> Bus::start(BusMode mode, const std::string& app
   std::unique_ptr<Bus> bus(new Bus(mode, app_name));
   {
     QuietStreams quiet;
+    // iceoryx's own report of a fatal error would go to the silenced streams, leaving only an
+    // assertion: name the error on stderr, then abort as iceoryx does (an abnormal exit, which
+    // systemd's Restart=on-abnormal restarts).
+    const auto named_errors = iox::ErrorHandler::setTemporaryErrorHandler(
+        [&app_name](const iox::Error error, const std::function<void()>&, const iox::ErrorLevel level) {
+          if (level == iox::ErrorLevel::MODERATE) return;
+          std::fprintf(stderr, "picopilot: iceoryx failed while connecting as '%s': %s\n", app_name.c_str(),
+                       iox::ErrorHandler::toString(error));
+          std::abort();
+        });
     const iox::RuntimeName_t name(iox::cxx::TruncateToCapacity, app_name.c_str());
     if (mode == BusMode::embedded) {
       iox::mepoo::MePooConfig pools;
