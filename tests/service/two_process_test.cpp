@@ -34,7 +34,8 @@ using msgs::SafetyReason;
 using test::ChildProcess;
 
 constexpr const char* kScenario = PICOPILOT_SOURCE_DIR "/maps/scenarios/hospital_demo.yaml";
-constexpr double kDriving = 0.3;  // m/s of true speed at which the controller is killed
+constexpr double kDriving = 0.3;   // m/s of true speed at which the controller is killed
+constexpr int kStartsAllowed = 3;  // controller starts after the kill (systemd would go on)
 
 double speed(double vx, double vy) { return std::hypot(vx, vy); }
 
@@ -157,11 +158,19 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
     // The safety process's own threads are fine: it keeps telling systemd so (1.5 s: 30 pings).
     CHECK(pings(safety_notes) - safety_pings_before_kill >= 20);
 
-    // systemd would restart it (Restart=on-abnormal): the new controller localizes again, away
-    // from the start area, and runs the mission from its first cabinet.
-    controller = std::make_unique<ChildProcess>(
-        std::vector<std::string>{PICOPILOT_EXE, "controller", kScenario, "--quiet"}, dir + "/controller2.log");
-    REQUIRE(controller->started());
+    // systemd restarts it (Restart=on-abnormal, RestartSec=1s), and so does this test: a start
+    // that iceoryx aborts while RouDi is still dropping the killed controller is started again,
+    // as the unit would. The new controller localizes again, away from the start area, and runs
+    // the mission from its first cabinet.
+    int starts = 0;
+    const auto start_controller = [&] {
+      ++starts;
+      controller =
+          std::make_unique<ChildProcess>(std::vector<std::string>{PICOPILOT_EXE, "controller", kScenario, "--quiet"},
+                                         dir + "/controller" + std::to_string(starts + 1) + ".log");
+      return controller->started();
+    };
+    REQUIRE(start_controller());
     std::optional<int> safety_exit;
     for (int i = 0; i < 3000 && !safety_exit; ++i) {  // at most 300 s
       status.drain([](const msgs::SafetyStatus&) {});
@@ -169,7 +178,13 @@ TEST_CASE("two processes: a killed controller stops the base within 100 ms and a
       events.drain([](const msgs::MissionEvent&) {});
       read_notifications();
       safety_exit = safety.wait(0.1);
+      if (!safety_exit && starts < kStartsAllowed && controller->wait(0).value_or(0) < 0) {
+        std::printf("controller start %d ended abnormally:\n%s\n", starts, controller->log_tail(5).c_str());
+        sleep_ms(1000);
+        REQUIRE(start_controller());
+      }
     }
+    std::printf("controller started %d time(s) after the kill\n", starts);
     INFO("safety log:\n" << safety.log_tail() << "\ncontroller log:\n" << controller->log_tail());
     CHECK(controller->wait(10.0) == std::optional<int>(0));
     REQUIRE(safety_exit == std::optional<int>(0));
