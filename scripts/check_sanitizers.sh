@@ -4,12 +4,12 @@
 # in-process bus and its WaitSet) and the whole pipeline's threads in real time (fault_test's six
 # real-time drives, on the in-process bus) with ThreadSanitizer. Any report fails the run. Part of
 # scripts/test.sh; build-asan/ and build-tsan/ sit beside build/.
-# Under TSan the threads run SCHED_OTHER (the executor's own fallback, reported as degraded): TSan's
-# runtime takes spin locks that yield, and a yield never lets a lower SCHED_FIFO priority run. As
-# the pipeline's threads exit, safety, sim_base and sensing spun on TSan's clock allocator lock
-# while localization, which held it, sat preempted below them: one drive spun on both CPUs for
-# 10 minutes (gdb), two timed out in CI. With SCHED_FIFO refused, 66/66 pass, three drives at
-# once on one CPU included.
+# Under the sanitizers the threads run SCHED_OTHER (the executor's own fallback, reported as
+# degraded): their runtimes take spin locks that yield, and a yield never lets a lower SCHED_FIFO
+# priority run. Under TSan, as the pipeline's threads exit, safety, sim_base and sensing spun on
+# TSan's clock allocator lock while localization, which held it, sat preempted below them: one
+# drive spun on both CPUs for 10 minutes (gdb), two timed out in CI. With SCHED_FIFO refused,
+# 66/66 pass, three drives at once on one CPU included.
 # Usage: scripts/check_sanitizers.sh [asan|tsan]...   (default: both)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +20,7 @@ without_fifo() (
   ulimit -r 0
   no_nice=(setpriv --bounding-set=-sys_nice --inh-caps=-sys_nice --)
   if "${no_nice[@]}" true 2>/dev/null; then exec "${no_nice[@]}" "$@"; fi
-  [ "$(id -u)" -ne 0 ] || echo "check_sanitizers: cannot drop CAP_SYS_NICE (setpriv): SCHED_FIFO under TSan" >&2
+  [ "$(id -u)" -ne 0 ] || echo "check_sanitizers: cannot drop CAP_SYS_NICE (setpriv): SCHED_FIFO under the sanitizer" >&2
   exec "$@"
 )
 wanted=("$@")
@@ -35,7 +35,7 @@ for which in "${wanted[@]}"; do
       # The property test's first 250 seeds only: the other 750 run the same code (as they do in
       # the plain build), and under ASan they would add 6 minutes of CPU.
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        ctest --test-dir build-asan -L unit -E 'safety_property_test\..*seeds (251|501|751)-' -j"$jobs" \
+        without_fifo ctest --test-dir build-asan -L unit -E 'safety_property_test\..*seeds (251|501|751)-' -j"$jobs" \
         --output-on-failure --timeout 600
       ;;
     tsan)
