@@ -1,6 +1,7 @@
 // A turn in place, or the step away from what blocks it.
 #include "control/room_to_turn.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pp::control {
@@ -11,8 +12,14 @@ Twist room_to_turn(const Twist& turn, const ClearMotion& clear, const RoomToTurn
   if (clear.rotation_clear(dir, config.look)) return turn;
   if (clear.rotation_clear(-dir, config.look)) return {0.0, 0.0, -turn.w};
   Vec2 p;
-  if (!clear.nearest_point(false, &p) || norm(p) < 1e-9) return turn;
-  const Vec2 away = (-1.0 / norm(p)) * p;
+  if (!clear.nearest_point(false, &p)) return turn;
+  // Away from it along the outline's normal there: a wall along the rear edge sends the robot
+  // straight ahead, not off along the bearing of the wall's nearest point.
+  const Footprint& f = clear.footprint;
+  Vec2 out = Vec2{std::clamp(p.x, f.x_min, f.x_max), std::clamp(p.y, f.y_min, f.y_max)} - p;
+  if (norm(out) < 1e-9) out = -1.0 * p;  // inside the outline: away from the centre
+  if (norm(out) < 1e-9) return turn;
+  const Vec2 away = (1.0 / norm(out)) * out;
   // The directions in view, every 22.5 degrees, and the edges of the view (facing a wall, the way
   // away is nearly behind: the edge is the most of it the laser sees).
   double best = 1e-3;

@@ -1,9 +1,11 @@
 // Room to turn: a turn in place asked for beside a wall or a person (the mission turning the robot to
-// localize again) sweeps the body's corners into it. The safety monitor refuses that, and the robot
-// stands still, in a hallway in people's way: hospital_crowd seed 6 stood so for 117 s, lost, facing
-// the hallway's wall. A turn that is not clear either way becomes a slow step away from the nearest
-// point, within the laser's view, until it is; when no such step is clear, the turn stays as asked
-// (the safety monitor decides).
+// localize again, or its small move after standing still) sweeps the body's corners into it. The
+// safety monitor refuses that, and the robot stands still, in a hallway in people's way:
+// hospital_crowd seed 6 stood so for 117 s, lost, facing the hallway's wall; seeds 10, 12 and 20
+// stood 40 s, their first small move refused for what the monitor remembered behind them. A turn
+// that is not clear either way becomes a slow step away from the nearest point (along the body's
+// normal there), within the laser's view, until it is; when no such step is clear, the turn stays
+// as asked (the safety monitor decides).
 #pragma once
 
 #include "control/clear_motion.hpp"

@@ -57,6 +57,20 @@ ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map, c
   period_as_fallback();
 }
 
+uint32_t ControlNode::gather_points(const Pose2& robot, const msgs::LaserScan& scan, double now_s) noexcept {
+  if (scan.header.seq != remembered_seq_) {
+    remembered_seq_ = scan.header.seq;
+    memory_->update(robot, scan, now_s);
+  }
+  uint32_t n = control::scan_to_points(scan, points_.data(), 1024);
+  // Behind the robot the laser is blind: the map's walls and remembered returns stand in.
+  const auto room = static_cast<uint32_t>(points_.size());
+  sensing::append_blind_points(robot, sensing::BlindSector{}, statics_.data(), static_cast<uint32_t>(statics_.size()),
+                               nullptr, 0, points_.data(), &n, room);
+  memory_->append_blind(robot, sensing::BlindSector{}, points_.data(), &n, room);
+  return n;
+}
+
 void ControlNode::publish(rt::Nanos now, const control::Twist& cmd, msgs::CommandSource source) noexcept {
   velocity_ = cmd;
   msgs::BaseCommand c{};
@@ -90,10 +104,12 @@ void ControlNode::step(rt::Nanos now) noexcept {
     const msgs::BaseCommand& m = *mission_cmd_.latest();
     control::Twist cmd{m.vx, m.vy, m.w};
     const msgs::PoseEstimate* pose = pose_.latest();
-    if ((pose == nullptr || !pose->converged) && scan_.latest() != nullptr) {
-      // Turning to localize beside a wall: make room first (control/room_to_turn.hpp). Only the
-      // laser's points: without a trusted pose the map's walls cannot be placed.
-      const uint32_t n = control::scan_to_points(*scan_.latest(), points_.data(), 1024);
+    if (scan_.latest() != nullptr) {
+      // A turn beside a wall or a person: make room first (control/room_to_turn.hpp). Without a
+      // trusted pose only the laser's points: the map's walls and the memory cannot be placed.
+      const uint32_t n = pose != nullptr && pose->converged
+                             ? gather_points(Pose2{pose->x, pose->y, pose->theta}, *scan_.latest(), rt::to_seconds(now))
+                             : control::scan_to_points(*scan_.latest(), points_.data(), 1024);
       const control::ClearMotion clear{config_.recovery.footprint, config_.recovery.stop_clearance, points_.data(), n};
       cmd = control::room_to_turn(cmd, clear, room_);
     }
@@ -134,21 +150,11 @@ void ControlNode::step(rt::Nanos now) noexcept {
   }
 
   const Pose2 robot{pose->x, pose->y, pose->theta};
-  const msgs::LaserScan& scan = *scan_.latest();
-  if (scan.header.seq != remembered_seq_) {
-    remembered_seq_ = scan.header.seq;
-    memory_->update(robot, scan, t);
-  }
   control::LocalInput in;
   in.pose = robot;
   in.velocity = velocity_;
   in.goal = Pose2{goal->x, goal->y, goal->theta};
-  in.point_count = control::scan_to_points(scan, points_.data(), 1024);
-  // Behind the robot the laser is blind: the map's walls and remembered returns stand in.
-  sensing::append_blind_points(robot, sensing::BlindSector{}, statics_.data(), static_cast<uint32_t>(statics_.size()),
-                               nullptr, 0, points_.data(), &in.point_count, static_cast<uint32_t>(points_.size()));
-  memory_->append_blind(robot, sensing::BlindSector{}, points_.data(), &in.point_count,
-                        static_cast<uint32_t>(points_.size()));
+  in.point_count = gather_points(robot, *scan_.latest(), t);
   in.points = points_.data();
   in.obstacles = obstacles_.latest();
   in.dt = dt;

@@ -29,6 +29,9 @@ class ControlNode final : public rt::Task {
 
  private:
   void publish(rt::Nanos now, const control::Twist& cmd, msgs::CommandSource source) noexcept;
+  // Fills points_ (robot frame): the scan's returns, and in the blind sector behind the robot the
+  // map's walls and the remembered returns (the memory takes the scan first). Returns the count.
+  uint32_t gather_points(const Pose2& robot, const msgs::LaserScan& scan, double now_s) noexcept;
 
   rt::Subscriber<msgs::PoseEstimate> pose_;
   rt::Subscriber<msgs::Path> path_;

@@ -1,6 +1,8 @@
 // Room to turn: facing a wall closer than the corners' swing, a turn in place becomes a slow step
 // away from the wall within the laser's view; with room, or when the turn is not in place, the
-// request is kept; the other way round is taken when only it is clear.
+// request is kept; the other way round is taken when only it is clear. Behind the robot, where the
+// laser is blind, what the control node stands in for it (the map's walls, remembered returns)
+// blocks the turn the same way, and the step is then forward.
 #include "control/room_to_turn.hpp"
 
 #include <catch2/catch.hpp>
@@ -77,4 +79,18 @@ TEST_CASE("room to turn: the other way round when only it is clear, and the turn
   CHECK(kept.w == 0.4);
   CHECK(kept.vx == 0.0);
   CHECK(kept.vy == 0.0);
+}
+
+TEST_CASE("room to turn: a wall behind, known only from the map or the memory, makes the step forward") {
+  // The rear edge is at x = -0.10; a wall 3 cm behind it (as the control node adds it in the blind
+  // sector): the rear corners would swing into it either way.
+  std::vector<Vec2> behind;
+  for (double y = -1.0; y <= 1.0 + 1e-9; y += 0.01) behind.push_back({-0.13, y});
+  const ClearMotion clear = clear_of(behind);
+  REQUIRE_FALSE(clear.rotation_clear(1.0, 0.3));
+  REQUIRE_FALSE(clear.rotation_clear(-1.0, 0.3));
+  const Twist step = room_to_turn({0.0, 0.0, -0.3}, clear);
+  CHECK(step.w == 0.0);
+  CHECK(step.vx == Approx(RoomToTurnConfig{}.step_speed));  // straight ahead, away from the wall
+  CHECK(std::fabs(step.vy) < 1e-9);
 }
