@@ -14,10 +14,11 @@ using namespace pp::control;
 
 namespace {
 
-// A wall across the robot's front at x = front (robot frame), 2 m wide, points every 1 cm.
-std::vector<Vec2> wall_ahead(double front) {
+// A wall across the robot's axis at x (robot frame: ahead when positive, behind when negative),
+// 2 m wide, points every 1 cm.
+std::vector<Vec2> wall_across(double x) {
   std::vector<Vec2> w;
-  for (double y = -1.0; y <= 1.0 + 1e-9; y += 0.01) w.push_back({front, y});
+  for (double y = -1.0; y <= 1.0 + 1e-9; y += 0.01) w.push_back({x, y});
   return w;
 }
 
@@ -32,7 +33,7 @@ ClearMotion clear_of(const std::vector<Vec2>& points) {
 
 TEST_CASE("room to turn: facing a wall too close to turn, the robot steps away from it, in view") {
   // The body's front is at x = 0.10; the corners swing out to the half-diagonal, 0.224 m.
-  const std::vector<Vec2> near = wall_ahead(0.19);  // 9 cm from the front: turning would touch it
+  const std::vector<Vec2> near = wall_across(0.19);  // 9 cm from the front: turning would touch it
   const ClearMotion clear = clear_of(near);
   REQUIRE_FALSE(clear.rotation_clear(1.0, 0.3));
   REQUIRE_FALSE(clear.rotation_clear(-1.0, 0.3));
@@ -44,7 +45,7 @@ TEST_CASE("room to turn: facing a wall too close to turn, the robot steps away f
   CHECK(clear.straight_clear({step.vx / 0.1, step.vy / 0.1}, RoomToTurnConfig{}.step_check));
 
   // Far enough: the turn as asked.
-  const std::vector<Vec2> far = wall_ahead(0.40);
+  const std::vector<Vec2> far = wall_across(0.40);
   const Twist turn = room_to_turn({0.0, 0.0, 0.4}, clear_of(far));
   CHECK(turn.vx == 0.0);
   CHECK(turn.vy == 0.0);
@@ -84,8 +85,7 @@ TEST_CASE("room to turn: the other way round when only it is clear, and the turn
 TEST_CASE("room to turn: a wall behind, known only from the map or the memory, makes the step forward") {
   // The rear edge is at x = -0.10; a wall 3 cm behind it (as the control node adds it in the blind
   // sector): the rear corners would swing into it either way.
-  std::vector<Vec2> behind;
-  for (double y = -1.0; y <= 1.0 + 1e-9; y += 0.01) behind.push_back({-0.13, y});
+  const std::vector<Vec2> behind = wall_across(-0.13);
   const ClearMotion clear = clear_of(behind);
   REQUIRE_FALSE(clear.rotation_clear(1.0, 0.3));
   REQUIRE_FALSE(clear.rotation_clear(-1.0, 0.3));
