@@ -4,8 +4,7 @@ add_library(picopilot_localization
   particle_filter.cpp
   scan_refiner.cpp
   global_check.cpp
-  localizer.cpp
-  dynamic_mask.cpp)
+  localizer.cpp)
 target_include_directories(picopilot_localization PUBLIC ${PICOPILOT_SOURCE_DIR}/modules)
 target_include_directories(picopilot_localization PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(picopilot_localization PUBLIC picopilot_core picopilot_msgs picopilot_map PRIVATE ${OpenCV_LIBS})

@@ -8,8 +8,11 @@
 // goal) it requests zero, which also keeps the safety monitor's request watchdog satisfied.
 #include "nodes/control_node.hpp"
 
+#include <limits>
+
 #include "control/scan_points.hpp"
 #include "msgs/topics.hpp"
+#include "obstacles/dynamic_mask.hpp"
 #include "sensing/blind_points.hpp"
 
 namespace pp::nodes {
@@ -49,6 +52,7 @@ ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map, c
       local_(std::make_unique<control::LocalPlanner>(config.local)),
       recovery_(std::make_unique<control::RecoverySupervisor>(config.recovery)),
       memory_(std::make_unique<sensing::ScanMemory>()),
+      masked_(std::make_unique<msgs::LaserScan>()),
       points_(control::LocalPlanner::kMaxPoints) {
   room_.step_speed = config.recovery.back_off_speed;
   room_.step_check = config.recovery.back_off_distance;
@@ -60,7 +64,18 @@ ControlNode::ControlNode(rt::Bus& bus, rt::TaskSpec spec, const map::Map& map, c
 uint32_t ControlNode::gather_points(const Pose2& robot, const msgs::LaserScan& scan, double now_s) noexcept {
   if (scan.header.seq != remembered_seq_) {
     remembered_seq_ = scan.header.seq;
-    memory_->update(robot, scan, now_s);
+    // Not the people the tracker follows: their returns, kept, would stay behind the robot as
+    // walls once they walked past (hospital_crowd seed 7 stood 40 s in the hallway, boxed in by
+    // them). Their beams say nothing, so what they hide stays remembered.
+    const msgs::Obstacles* people = obstacles_.latest();
+    if (people != nullptr && people->count > 0) {
+      *masked_ = scan;
+      obstacles::mask_dynamic_beams(robot, *people, config_.people_margin, *masked_,
+                                    std::numeric_limits<float>::quiet_NaN());
+      memory_->update(robot, *masked_, now_s);
+    } else {
+      memory_->update(robot, scan, now_s);
+    }
   }
   uint32_t n = control::scan_to_points(scan, points_.data(), 1024);
   // Behind the robot the laser is blind: the map's walls and remembered returns stand in.

@@ -20,6 +20,7 @@ struct ControlNodeConfig {
   control::LocalPlannerConfig local;
   control::RecoveryConfig recovery;
   double mission_command_max_age_s = 0.3;  // a mission request older than this is over
+  double people_margin = 0.0;              // the localization's mask_margin: returns this near a person are the person
 };
 
 class ControlNode final : public rt::Task {
@@ -46,6 +47,7 @@ class ControlNode final : public rt::Task {
   std::unique_ptr<control::LocalPlanner> local_;
   std::unique_ptr<control::RecoverySupervisor> recovery_;
   std::unique_ptr<sensing::ScanMemory> memory_;  // what the laser saw behind the robot
+  std::unique_ptr<msgs::LaserScan> masked_;      // the scan without the people, for the memory
   control::RoomToTurnConfig room_;               // the step that makes room for a turn: the recovery's back-off
   uint64_t remembered_seq_ = 0;
   std::vector<Vec2> points_;

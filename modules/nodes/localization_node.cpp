@@ -1,8 +1,8 @@
 // LocalizationNode: odometry first, then the scan of the same instant, as the Localizer asks.
 #include "nodes/localization_node.hpp"
 
-#include "localization/dynamic_mask.hpp"
 #include "msgs/topics.hpp"
+#include "obstacles/dynamic_mask.hpp"
 
 namespace pp::nodes {
 
@@ -32,7 +32,7 @@ void LocalizationNode::step(rt::Nanos) noexcept {
     const localization::Estimate e = localizer_->estimate();
     if (people != nullptr && people->count > 0 && e.converged) {
       *masked_ = *scan_.latest();
-      localization::mask_dynamic_beams(compose(e.pose, laser_offset_), *people, mask_margin_, *masked_);
+      obstacles::mask_dynamic_beams(compose(e.pose, laser_offset_), *people, mask_margin_, *masked_);
       localizer_->on_scan(*masked_);
     } else {
       localizer_->on_scan(*scan_.latest());

@@ -4,5 +4,6 @@ add_library(picopilot_obstacles
   distance_grid.cpp
   door_monitor.cpp
   clustering.cpp
-  obstacle_tracker.cpp)
+  obstacle_tracker.cpp
+  dynamic_mask.cpp)
 target_link_libraries(picopilot_obstacles PUBLIC picopilot_core picopilot_msgs picopilot_sensing picopilot_map)

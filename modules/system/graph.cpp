@@ -111,7 +111,9 @@ std::optional<Error> add_controller(Graph& g, rt::Bus& bus, const scenario::Scen
       safety_params.watched_threads = {specs.localization.name, specs.control.name, specs.mission.name};
       if (controller) {
         g.planning = std::make_unique<nodes::PlanningNode>(bus, specs.planning, map, parameters.planning);
-        g.control = std::make_unique<nodes::ControlNode>(bus, specs.control, map, parameters.control);
+        nodes::ControlNodeConfig control = parameters.control;
+        control.people_margin = parameters.localization.mask_margin;
+        g.control = std::make_unique<nodes::ControlNode>(bus, specs.control, map, control);
         g.hospital = std::make_unique<nodes::HospitalNode>(bus, specs.mission, std::move(*mission), parameters.scan);
       }
     }

@@ -1,13 +1,13 @@
 // Masking the beams that end on dynamic objects (see dynamic_mask.hpp).
-#include "localization/dynamic_mask.hpp"
+#include "obstacles/dynamic_mask.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace pp::localization {
+namespace pp::obstacles {
 
-uint32_t mask_dynamic_beams(const Pose2& pose, const msgs::Obstacles& obstacles, double margin,
-                            msgs::LaserScan& scan) noexcept {
+uint32_t mask_dynamic_beams(const Pose2& pose, const msgs::Obstacles& obstacles, double margin, msgs::LaserScan& scan,
+                            float fill) noexcept {
   struct Disc {
     Vec2 c;
     double r;
@@ -33,7 +33,7 @@ uint32_t mask_dynamic_beams(const Pose2& pose, const msgs::Obstacles& obstacles,
     const Vec2 end = position(pose) + static_cast<double>(r) * Vec2{std::cos(a), std::sin(a)};
     for (uint32_t k = 0; k < n; ++k) {
       if (norm(end - discs[k].c) <= discs[k].r) {
-        scan.ranges[i] = 0.0f;  // below range_min: "no return", as the course's simulator reported it
+        scan.ranges[i] = fill;
         ++masked;
         break;
       }
@@ -42,4 +42,4 @@ uint32_t mask_dynamic_beams(const Pose2& pose, const msgs::Obstacles& obstacles,
   return masked;
 }
 
-}  // namespace pp::localization
+}  // namespace pp::obstacles

@@ -1,9 +1,11 @@
 // The people mask: beams ending on a dynamic track (predicted to the scan's instant) become "no
-// return"; beams on static tracks, beyond the track or before its stamp's prediction are kept.
-#include "localization/dynamic_mask.hpp"
+// return", or the fill asked for; beams on static tracks, beyond the track or before its stamp's
+// prediction are kept.
+#include "obstacles/dynamic_mask.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 using namespace pp;
@@ -45,7 +47,7 @@ TEST_CASE("dynamic mask: beams on a moving person become no return, a static box
   obs.items[0].vy = 1.0;
   obs.items[1] = person(0.0, 3.0, 0.0, false);  // a static box straight left
   auto scan = ring_scan();
-  const uint32_t masked = localization::mask_dynamic_beams(robot, obs, 0.1, *scan);
+  const uint32_t masked = obstacles::mask_dynamic_beams(robot, obs, 0.1, *scan);
   // The disc of radius 0.28 + 0.1 round (3, 0) covers about 2 * 0.38 / 3 rad of the 3 m ring.
   CHECK(masked > 50);
   CHECK(masked < 80);
@@ -56,6 +58,12 @@ TEST_CASE("dynamic mask: beams on a moving person become no return, a static box
   // Not predicted: the same person at its old place masks other beams (below the axis).
   obs.items[0].vy = 0.0;
   auto unpredicted = ring_scan();
-  localization::mask_dynamic_beams(robot, obs, 0.1, *unpredicted);
+  obstacles::mask_dynamic_beams(robot, obs, 0.1, *unpredicted);
   CHECK(unpredicted->ranges[499] == 3.0f);
+  // Filled with NaN ("nothing known", as the control node remembers scans): the same beams.
+  obs.items[0].vy = 1.0;
+  auto unknown = ring_scan();
+  CHECK(obstacles::mask_dynamic_beams(robot, obs, 0.1, *unknown, std::numeric_limits<float>::quiet_NaN()) == masked);
+  CHECK(std::isnan(unknown->ranges[499]));
+  CHECK(unknown->ranges[0] == 3.0f);
 }
