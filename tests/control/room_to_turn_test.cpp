@@ -94,3 +94,22 @@ TEST_CASE("room to turn: a wall behind, known only from the map or the memory, m
   CHECK(step.vx == Approx(RoomToTurnConfig{}.step_speed));  // straight ahead, away from the wall
   CHECK(std::fabs(step.vy) < 1e-9);
 }
+
+TEST_CASE("room to turn: facing a wall with both sides blocked, the step is straight back") {
+  // The wall 9 cm from the front (as in the first case) and a post 10 cm off each side: no step in
+  // view is clear, so only backing makes room; nothing is known behind (laser points only).
+  std::vector<Vec2> pocket = wall_across(0.19);
+  pocket.push_back({-0.05, 0.30});
+  pocket.push_back({-0.05, -0.30});
+  const ClearMotion clear = clear_of(pocket);
+  REQUIRE_FALSE(clear.rotation_clear(1.0, 0.3));
+  REQUIRE_FALSE(clear.rotation_clear(-1.0, 0.3));
+  const Twist step = room_to_turn({0.0, 0.0, 0.4}, clear);
+  CHECK(step.w == 0.0);
+  CHECK(step.vx == Approx(-RoomToTurnConfig{}.step_speed));
+  CHECK(std::fabs(step.vy) < 1e-9);
+  // A wall behind as well (the map's or the memory's, with a trusted pose): the turn is kept.
+  std::vector<Vec2> boxed = pocket;
+  for (const Vec2& p : wall_across(-0.13)) boxed.push_back(p);
+  CHECK(room_to_turn({0.0, 0.0, 0.4}, clear_of(boxed)).w == 0.4);
+}
