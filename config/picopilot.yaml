@@ -141,7 +141,7 @@ localization:             # particle filter and scan-to-map refinement (modules/
   global_check_agreement: 0.85  # fraction of agreeing beams a challenger needs at least, [0.5, 1]
   global_check_margin: 0.15     # by which it must beat the track's agreement, [0, 0.99]
   global_check_confirm: 10      # consecutive scans, [1, 1000]
-  mask_margin: 0.10             # m beyond a tracked person's half-diagonal: beams ending there are the person, not the map, [0, 1]
+  mask_margin: 0.10             # m beyond a tracked person's half-diagonal: beams ending there are the person, not the map (nor remembered by control behind the robot), [0, 1]
 
 escape:                   # escape room (modules/mission)
   strategy: gap           # gap: find the exit as a gap in the wall; wall-follow: the seed's wall follower
