@@ -141,7 +141,7 @@ localization:             # particle filter and scan-to-map refinement (modules/
   global_check_agreement: 0.85  # fraction of agreeing beams a challenger needs at least, [0.5, 1]
   global_check_margin: 0.15     # by which it must beat the track's agreement, [0, 0.99]
   global_check_confirm: 10      # consecutive scans, [1, 1000]
-  mask_margin: 0.10             # m beyond a tracked person's half-diagonal: beams ending there are the person, not the map (nor remembered by control behind the robot), [0, 1]
+  mask_margin: 0.10             # m beyond a tracked person's half-diagonal: beams ending there are the person, not the map, [0, 1]
 
 escape:                   # escape room (modules/mission)
   strategy: gap           # gap: find the exit as a gap in the wall; wall-follow: the seed's wall follower
@@ -272,6 +272,7 @@ planning:                 # costmap and global planner (modules/planning)
 
 control:                  # local planner and recovery ladder (modules/control)
   mission_command_max_age_s: 0.3  # s: a mission turn request older than this is over, [0.02, 5]
+  people_margin: 0.3              # m beyond a moving person's half-diagonal: returns there are not remembered for the blind side, [0, 1]
   limits:                 # what control asks for, local planner and recovery alike; the safety monitor clips to "robot"
     max_speed: 0.5        # m/s, [0.05, 0.5]
     max_turn: 1.2         # rad/s, [0.05, 1.2]

@@ -455,6 +455,7 @@ void read_section(config::Node& n, PlanningNodeConfig& p) {
 
 void read_section(config::Node& n, ControlNodeConfig& p) {
   n.number("mission_command_max_age_s", p.mission_command_max_age_s, 0.02, 5.0);
+  n.number("people_margin", p.people_margin, 0.0, 1.0);
   n.section("limits", p.local.limits);
   p.recovery.limits = p.local.limits;
   n.section("local", p.local);

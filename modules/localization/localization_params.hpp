@@ -101,8 +101,7 @@ struct LocalizationParams {
 
   Pose2 laser_offset{};  // laser pose in the robot frame (PICO: at the base centre)
   // Beams ending this far beyond a tracked dynamic object's half-diagonal are that object, not the
-  // map: the localization node masks them, and the control node's memory of the blind side leaves
-  // them out (obstacles/dynamic_mask.hpp).
+  // map: the localization node masks them (obstacles/dynamic_mask.hpp).
   double mask_margin = 0.10;  // m
   uint64_t seed = 1;
 };

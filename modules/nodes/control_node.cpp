@@ -66,12 +66,13 @@ uint32_t ControlNode::gather_points(const Pose2& robot, const msgs::LaserScan& s
     remembered_seq_ = scan.header.seq;
     // Not the people the tracker follows: their returns, kept, would stay behind the robot as
     // walls once they walked past (hospital_crowd seed 7 stood 40 s in the hallway, boxed in by
-    // them). Their beams say nothing, so what they hide stays remembered.
+    // them). Their beams say nothing, so what they hide stays remembered. One that slows down is
+    // remembered again: it may stop where it is (an actor pauses beside the robot).
     const msgs::Obstacles* people = obstacles_.latest();
     if (people != nullptr && people->count > 0) {
       *masked_ = scan;
       obstacles::mask_dynamic_beams(robot, *people, config_.people_margin, *masked_,
-                                    std::numeric_limits<float>::quiet_NaN());
+                                    std::numeric_limits<float>::quiet_NaN(), config_.people_speed);
       memory_->update(robot, *masked_, now_s);
     } else {
       memory_->update(robot, scan, now_s);

@@ -20,7 +20,13 @@ struct ControlNodeConfig {
   control::LocalPlannerConfig local;
   control::RecoveryConfig recovery;
   double mission_command_max_age_s = 0.3;  // a mission request older than this is over
-  double people_margin = 0.0;              // the localization's mask_margin: returns this near a person are the person
+  // The memory of the blind side leaves out returns this far beyond a moving person's half-diagonal
+  // (m): wider than the localization's mask, as what the tracker's box misses of a person (its
+  // fringe, a lagging box) stays behind the robot as a lone point it cannot turn beside (crowd seed
+  // 15 stood 40 s in mid-hallway at 0.1 m); walls come from the map, and a box is remembered from
+  // the scans without a person beside it.
+  double people_margin = 0.3;
+  double people_speed = 0.0;  // the tracker's dynamic_speed: a slower person is remembered like a box
 };
 
 class ControlNode final : public rt::Task {

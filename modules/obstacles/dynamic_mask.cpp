@@ -7,7 +7,7 @@
 namespace pp::obstacles {
 
 uint32_t mask_dynamic_beams(const Pose2& pose, const msgs::Obstacles& obstacles, double margin, msgs::LaserScan& scan,
-                            float fill) noexcept {
+                            float fill, double min_speed) noexcept {
   struct Disc {
     Vec2 c;
     double r;
@@ -21,6 +21,7 @@ uint32_t mask_dynamic_beams(const Pose2& pose, const msgs::Obstacles& obstacles,
     const msgs::Obstacle& o = obstacles.items[i];
     if (!o.dynamic || !std::isfinite(o.x) || !std::isfinite(o.y)) continue;
     const Vec2 v = std::isfinite(o.vx) && std::isfinite(o.vy) ? Vec2{o.vx, o.vy} : Vec2{};
+    if (norm(v) < min_speed) continue;
     discs[n++] = {Vec2{o.x, o.y} + ahead * v, 0.5 * std::hypot(o.length, o.width) + margin};
   }
   if (n == 0) return 0;

@@ -17,8 +17,9 @@ namespace pp::obstacles {
 
 // pose: the laser's pose in the map frame at the scan; margin: metres beyond each object's
 // half-diagonal that still count as the object; fill: the range written into a masked beam (0, below
-// range_min: "no return"; NaN: "nothing known"). Returns the beams masked.
+// range_min: "no return"; NaN: "nothing known"); min_speed: slower dynamic objects are kept (m/s).
+// Returns the beams masked.
 uint32_t mask_dynamic_beams(const Pose2& pose, const msgs::Obstacles& obstacles, double margin, msgs::LaserScan& scan,
-                            float fill = 0.0f) noexcept;
+                            float fill = 0.0f, double min_speed = 0.0) noexcept;
 
 }  // namespace pp::obstacles

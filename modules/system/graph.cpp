@@ -112,7 +112,7 @@ std::optional<Error> add_controller(Graph& g, rt::Bus& bus, const scenario::Scen
       if (controller) {
         g.planning = std::make_unique<nodes::PlanningNode>(bus, specs.planning, map, parameters.planning);
         nodes::ControlNodeConfig control = parameters.control;
-        control.people_margin = parameters.localization.mask_margin;
+        control.people_speed = parameters.tracker.dynamic_speed;
         g.control = std::make_unique<nodes::ControlNode>(bus, specs.control, map, control);
         g.hospital = std::make_unique<nodes::HospitalNode>(bus, specs.mission, std::move(*mission), parameters.scan);
       }

@@ -1,6 +1,6 @@
 // The people mask: beams ending on a dynamic track (predicted to the scan's instant) become "no
-// return", or the fill asked for; beams on static tracks, beyond the track or before its stamp's
-// prediction are kept.
+// return", or the fill asked for; beams on static tracks, on slow ones when asked, beyond the track
+// or before its stamp's prediction are kept.
 #include "obstacles/dynamic_mask.hpp"
 
 #include <catch2/catch.hpp>
@@ -66,4 +66,11 @@ TEST_CASE("dynamic mask: beams on a moving person become no return, a static box
   CHECK(obstacles::mask_dynamic_beams(robot, obs, 0.1, *unknown, std::numeric_limits<float>::quiet_NaN()) == masked);
   CHECK(std::isnan(unknown->ranges[499]));
   CHECK(unknown->ranges[0] == 3.0f);
+  // A dynamic object slower than min_speed is kept (it may stop where it is): at 1 m/s it is masked
+  // with min_speed 0.9, not with 1.1.
+  auto fast = ring_scan();
+  CHECK(obstacles::mask_dynamic_beams(robot, obs, 0.1, *fast, 0.0f, 0.9) == masked);
+  auto slow = ring_scan();
+  CHECK(obstacles::mask_dynamic_beams(robot, obs, 0.1, *slow, 0.0f, 1.1) == 0);
+  CHECK(slow->ranges[499] == 3.0f);
 }
