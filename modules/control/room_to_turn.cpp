@@ -34,9 +34,9 @@ Twist room_to_turn(const Twist& turn, const ClearMotion& clear, const RoomToTurn
     step = {config.step_speed * d.x, config.step_speed * d.y, 0.0};
   }
   // Nothing in view: facing a wall with both sides blocked (a box, a person), only straight back
-  // makes room (when the way away is within 45 degrees of it). The laser cannot vouch for it; the safety monitor lets
-  // it go only into space it has seen, and the points behind (the map's walls, the memory, with a trusted pose) are
-  // checked here.
+  // makes room (when the way away is within 45 degrees of it). The laser cannot vouch for it: the
+  // safety monitor lets it go only into space it has seen, and the points behind (the map's walls,
+  // the memory, with a trusted pose) are checked here.
   const Vec2 back{-1.0, 0.0};
   if (best <= 1e-3 && dot(back, away) > 0.7 && clear.straight_clear(back, config.step_check)) {
     step = {-config.step_speed, 0.0, 0.0};

@@ -3,8 +3,9 @@
 // round the robot reads as fewer beams, not as a scan that disagrees with the map (which lost the
 // track and stopped the robot in the people's way). Before control remembers the scan for its blind
 // side they become NaN, "nothing known": a person who walked past is not left behind the robot as a
-// wall (the tracker predicts where the person went), and what the person hides is not forgotten. Static tracks are left
-// alone: a wall seen from a wrong pose is a static track and must keep disagreeing. Plain C++, no allocation.
+// wall (the tracker predicts where the person went), and what the person hides is not forgotten.
+// Static tracks are left alone: a wall seen from a wrong pose is a static track and must keep
+// disagreeing. Plain C++, no allocation.
 #pragma once
 
 #include <cstdint>
