@@ -21,6 +21,8 @@ constexpr double kMemoryCell = 0.02;           // m: the memory's cells (SeenSpa
 
 // The memory of returns: one point per 2 cm, kept while within 2 m (what can come within reach while
 // the laser is turned away), for a minute unless the laser sees past it. 4096 points are 82 m of wall.
+// Returns of something walking (where the laser saw through half a second before) are kept 2 s, the
+// memory's default: kept for a minute, a person who walked past stood behind the robot as a wall.
 sensing::ScanMemoryConfig returns_memory_config() noexcept {
   sensing::ScanMemoryConfig c;
   c.capacity = 4096;

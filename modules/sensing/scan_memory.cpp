@@ -1,4 +1,5 @@
-// Projective free-space check of remembered points against the new scan, then deduplicated insert.
+// Projective free-space check of remembered points against the new scan, the moving test of new
+// returns against two older scans, then deduplicated insert.
 #include "sensing/scan_memory.hpp"
 
 #include <algorithm>
@@ -13,6 +14,8 @@ bool valid_range(const msgs::LaserScan& s, float r) { return std::isfinite(r) &&
 ScanMemory::ScanMemory(const ScanMemoryConfig& config) : config_(config) {
   pts_.resize(config.capacity);
   stamps_.resize(config.capacity);
+  moving_.resize(config.capacity);
+  if (moving_enabled()) references_.resize(2);
   uint32_t size = 1;
   while (size < 2 * config.capacity) size <<= 1;
   table_.assign(size, -1);
@@ -26,6 +29,41 @@ uint32_t ScanMemory::slot_of(Vec2 p) const noexcept {
   return static_cast<uint32_t>((ix * 73856093) ^ (iy * 19349663)) & mask_;
 }
 
+uint32_t ScanMemory::moving() const noexcept {
+  uint32_t n = 0;
+  for (uint32_t i = 0; i < count_; ++i) n += moving_[i];
+  return n;
+}
+
+bool ScanMemory::seen_through(const Reference& ref, Vec2 p) const noexcept {
+  const msgs::LaserScan& s = ref.scan;
+  const uint32_t n = std::min<uint32_t>(s.count, msgs::LaserScan::kMaxBeams);
+  const Vec2 q = rotate(p - position(ref.pose), -ref.pose.theta);
+  const double r = norm(q);
+  const double bearing = std::atan2(q.y, q.x);
+  const double a_min = s.angle_min, a_max = s.angle_min + (n - 1) * s.angle_increment;
+  if (n == 0 || bearing < a_min || bearing > a_max) return false;
+  const int b = static_cast<int>(std::lround((bearing - a_min) / s.angle_increment));
+  for (int k = std::max(0, b - 1); k <= std::min<int>(n - 1, b + 1); ++k) {
+    const float rk = s.ranges[k];
+    // NaN or below range_min says nothing; a return short of p (plus the margin) saw p's place or
+    // something in front of it.
+    if (std::isnan(rk) || rk < s.range_min || (rk <= s.range_max && rk <= r + config_.moving_margin)) return false;
+  }
+  return true;
+}
+
+void ScanMemory::take_reference(const Pose2& pose, const msgs::LaserScan& scan, double now_s) noexcept {
+  const Reference& newest = references_[newest_reference_];
+  if (newest.valid && now_s - newest.stamp < config_.moving_check_s) return;
+  newest_reference_ ^= 1u;
+  Reference& r = references_[newest_reference_];
+  r.scan = scan;
+  r.pose = pose;
+  r.stamp = now_s;
+  r.valid = true;
+}
+
 void ScanMemory::update(const Pose2& pose, const msgs::LaserScan& scan, double now_s) noexcept {
   const uint32_t n = std::min<uint32_t>(scan.count, msgs::LaserScan::kMaxBeams);
   if (n == 0 || !(scan.angle_increment > 0.0)) return;
@@ -37,7 +75,8 @@ void ScanMemory::update(const Pose2& pose, const msgs::LaserScan& scan, double n
   for (uint32_t i = 0; i < count_; ++i) {
     const Vec2 p = pts_[i];
     const double dx = p.x - pose.x, dy = p.y - pose.y;
-    if (dx * dx + dy * dy > r2_max || now_s - stamps_[i] > config_.max_age_s) continue;
+    const double max_age = moving_[i] ? config_.moving_max_age_s : config_.max_age_s;
+    if (dx * dx + dy * dy > r2_max || now_s - stamps_[i] > max_age) continue;
     const Vec2 q{c * dx + s * dy, -s * dx + c * dy};  // in the laser's frame
     const double r = norm(q);
     const double bearing = std::atan2(q.y, q.x);
@@ -54,6 +93,7 @@ void ScanMemory::update(const Pose2& pose, const msgs::LaserScan& scan, double n
     }
     pts_[kept] = p;
     stamps_[kept] = stamps_[i];
+    moving_[kept] = moving_[i];
     ++kept;
   }
   count_ = kept;
@@ -62,7 +102,7 @@ void ScanMemory::update(const Pose2& pose, const msgs::LaserScan& scan, double n
     std::fill(table_gen_.begin(), table_gen_.end(), 0u);
     gen_ = 1;
   }
-  auto insert = [&](Vec2 p, double stamp) {
+  auto insert = [&](Vec2 p, double stamp, uint8_t moving) {
     const int64_t ix = static_cast<int64_t>(std::floor(p.x / config_.cell));
     const int64_t iy = static_cast<int64_t>(std::floor(p.y / config_.cell));
     for (uint32_t probe = 0, s = slot_of(p); probe <= mask_; ++probe, s = (s + 1) & mask_) {
@@ -72,13 +112,17 @@ void ScanMemory::update(const Pose2& pose, const msgs::LaserScan& scan, double n
         table_[s] = static_cast<int32_t>(count_);
         pts_[count_] = p;
         stamps_[count_] = stamp;
+        moving_[count_] = moving;
         ++count_;
         return;
       }
       const Vec2 o = pts_[table_[s]];
       if (static_cast<int64_t>(std::floor(o.x / config_.cell)) == ix &&
           static_cast<int64_t>(std::floor(o.y / config_.cell)) == iy) {
-        if (stamp >= stamps_[table_[s]]) pts_[table_[s]] = p;  // the newest observation of the cell
+        if (stamp >= stamps_[table_[s]]) {  // the newest observation of the cell
+          pts_[table_[s]] = p;
+          moving_[table_[s]] = moving;
+        }
         stamps_[table_[s]] = std::max(stamps_[table_[s]], stamp);
         return;
       }
@@ -88,14 +132,18 @@ void ScanMemory::update(const Pose2& pose, const msgs::LaserScan& scan, double n
   count_ = 0;
   for (uint32_t i = 0; i < survivors; ++i) {
     // Re-insert in place (count_ never overtakes i).
-    insert(pts_[i], stamps_[i]);
+    insert(pts_[i], stamps_[i], moving_[i]);
   }
   for (uint32_t i = 0; i < n; ++i) {
     const float r = scan.ranges[i];
     if (!valid_range(scan, r) || r > config_.radius) continue;
     const double a = pose.theta + scan.angle_min + i * scan.angle_increment;
-    insert({pose.x + r * std::cos(a), pose.y + r * std::sin(a)}, now_s);
+    const Vec2 p{pose.x + r * std::cos(a), pose.y + r * std::sin(a)};
+    bool moving = false;
+    for (const Reference& ref : references_) moving = moving || (ref.valid && seen_through(ref, p));
+    insert(p, now_s, moving ? 1 : 0);
   }
+  if (moving_enabled()) take_reference(pose, scan, now_s);
 }
 
 uint32_t ScanMemory::append_blind(const Pose2& pose, const BlindSector& sector, Vec2* out, uint32_t* count,

@@ -102,6 +102,68 @@ TEST_CASE("scan memory: points out of view fade after max_age_s and beyond radiu
   CHECK(mem.size() == 0);
 }
 
+namespace {
+
+// A wall 2 m ahead across the whole view, with a person (returns at `person_range` around bearing 0)
+// in front of it, or none at person_range 0.
+msgs::LaserScan wall_and_person(float person_range) {
+  msgs::LaserScan s = scan_of(0.0f);
+  for (uint32_t i = 0; i < s.count; ++i) {
+    const double bearing = s.angle_min + i * s.angle_increment;
+    if (std::fabs(bearing) < 0.6) s.ranges[i] = static_cast<float>(2.0 / std::cos(bearing));
+  }
+  if (person_range > 0.0f) {
+    for (int k = -10; k <= 10; ++k) s.ranges[beam_at(k * 0.01)] = person_range;
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("scan memory: a person who walked in where the laser saw through fades after moving_max_age_s",
+          "[control][memory]") {
+  ScanMemory mem;  // moving returns: 2 s, reference scans 0.5 s apart
+  const Pose2 here{0.0, 0.0, 0.0};
+  // The way is clear for a second: only the wall, 2 m ahead, is seen (and taken as the reference).
+  for (int k = 0; k <= 10; ++k) mem.update(here, wall_and_person(0.0f), 0.1 * k);
+  CHECK(mem.moving() == 0);
+  // A person steps in 1 m ahead, where the beams reached the wall: moving returns.
+  mem.update(here, wall_and_person(1.0f), 1.1);
+  REQUIRE(remembers_near(mem, {1.0, 0.0}, 0.02));
+  CHECK(mem.moving() >= 2);
+  // The robot turns away: the wall and the person are behind it. The person is forgotten after
+  // moving_max_age_s, the wall (never seen through) is kept.
+  const Pose2 turned{0.0, 0.0, kPi};
+  mem.update(turned, scan_of(0.0f), 3.0);
+  CHECK(remembers_near(mem, {1.0, 0.0}, 0.02));
+  mem.update(turned, scan_of(0.0f), 3.2);
+  CHECK_FALSE(remembers_near(mem, {1.0, 0.0}, 0.05));
+  CHECK(remembers_near(mem, {2.0, 0.0}, 0.02));
+  CHECK(mem.moving() == 0);
+}
+
+TEST_CASE("scan memory: a person who stands still in view is kept like a wall; moving returns can be off",
+          "[control][memory]") {
+  ScanMemory mem;  // moving returns: 2 s, reference scans 0.5 s apart
+  const Pose2 here{0.0, 0.0, 0.0};
+  for (int k = 0; k <= 10; ++k) mem.update(here, wall_and_person(0.0f), 0.1 * k);
+  // The person walks in, then stands: after both references have seen them there, their returns
+  // are no longer moving, and they stay when the robot turns away.
+  for (int k = 0; k <= 20; ++k) mem.update(here, wall_and_person(1.0f), 1.1 + 0.1 * k);
+  CHECK(mem.moving() == 0);
+  mem.update({0.0, 0.0, kPi}, scan_of(0.0f), 10.0);
+  CHECK(remembers_near(mem, {1.0, 0.0}, 0.02));
+  // With moving_max_age_s not below max_age_s nothing is moving.
+  ScanMemoryConfig off;
+  off.moving_max_age_s = off.max_age_s;
+  ScanMemory plain(off);
+  for (int k = 0; k <= 10; ++k) plain.update(here, wall_and_person(0.0f), 0.1 * k);
+  plain.update(here, wall_and_person(1.0f), 1.1);
+  CHECK(plain.moving() == 0);
+  plain.update({0.0, 0.0, kPi}, scan_of(0.0f), 10.0);
+  CHECK(remembers_near(plain, {1.0, 0.0}, 0.02));
+}
+
 TEST_CASE("blind points: map segments sampled exactly, only behind the robot and within the radius",
           "[control][memory]") {
   // A wall 0.3 m behind the robot (x = -0.3) and one 0.3 m ahead (x = 0.3).
