@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/clear_motion.hpp"
+#include "control/room_to_turn.hpp"
+
 namespace pp::control {
 
 namespace {
@@ -225,6 +228,11 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
     if (std::fabs(p.x) >= reach_ || std::fabs(p.y) >= reach_ || norm(p) > reach_) continue;
     if (norm(p - last) < kPointDecimation) continue;
+    // Inside the body cannot be an obstacle (a stale remembered point, a person the simulator lets
+    // walk through): dropped. Kept, at the stop clearance, it failed the sweep's coarse check after
+    // need_time on every motion, whose collision cost then held the robot still (hospital_crowd
+    // seed 8 stood 13 s on a line of such points in L3's doorway).
+    if (distance_to_footprint(config_.footprint, p) <= 0.0) continue;
     const int bx = std::min(nb - 1, static_cast<int>((p.x + reach_) / kBucket));
     const int by = std::min(nb - 1, static_cast<int>((p.y + reach_) / kBucket));
     scratch_[n] = p;
@@ -239,13 +247,12 @@ LocalOutput LocalPlanner::step(const LocalInput& in) noexcept {
   n_points_ = n;
   // A point already closer than the stop clearance (a person stepped close, a stale map cell) may
   // not come any closer, every other point must stay at the stop clearance: per-point offsets.
-  // Points inside the body cannot be real obstacles and are thereby ignored.
   threshold_ = config_.stop_clearance;
   have_offsets_ = false;
   clear_now_ = 1.0;
   for (uint32_t i = 0; i < n_points_; ++i) {
     const double d = distance_to_footprint(config_.footprint, points_[i]);
-    if (d > 0.0) clear_now_ = std::min(clear_now_, d);
+    clear_now_ = std::min(clear_now_, d);
     offsets_[i] = std::max(0.0, config_.stop_clearance - d);
     have_offsets_ = have_offsets_ || offsets_[i] > 0.0;
   }
@@ -361,6 +368,14 @@ void LocalPlanner::final_step(const LocalInput& in, double dt, LocalOutput& out)
       {config_.final_turn, config_.final_turn_gain * std::fabs(turn), std::sqrt(2.0 * aw * 0.6 * std::fabs(turn))});
   desired.w = turn >= 0.0 ? w_mag : -w_mag;
   out.status = LocalStatus::final_approach;
+  if (desired.vx == 0.0 && desired.vy == 0.0) {
+    // Turning first, the goal behind: either way round will do, and when neither is clear a slow
+    // step away from what blocks the turn makes room. Its translation alone, zero, stood for good:
+    // hospital_crowd seed 5 stood 400 s 0.45 m from cabinet 4, a wall 8 cm off a rear corner.
+    const ClearMotion clear{config_.footprint, config_.stop_clearance, points_, n_points_};
+    const RoomToTurnConfig room{kTurnLook, config_.blind_speed, 0.1, config_.blind_angle};
+    desired = room_to_turn(desired, clear, room);
+  }
   // The first admissible of: the command, its translation alone (reaching the goal often frees the
   // turn), its rotation alone, then smaller fractions of it (the goal may be close to a cabinet).
   const Twist candidates[6] = {desired,

@@ -288,6 +288,52 @@ TEST_CASE("final approach from an approach point to a goal close to a cabinet", 
   CHECK(r.min_clearance >= 0.05);
 }
 
+TEST_CASE("the goal behind, a wall too close to turn either way: it steps away, turns and arrives",
+          "[control][final]") {
+  // A wall along the robot's left side, 6 cm off: turning either way swings a left corner to within
+  // 4 cm of it. The goal is 0.45 m behind (and 0.1 m further from the wall), facing back.
+  KinematicWorld world;
+  world.walls = {{{-1.5, 0.26}, {1.5, 0.26}}};
+  LocalPlanner lp;
+  const Pose2 goal{-0.45, -0.1, kPi};
+  const RunResult r = run(world, lp, {0.0, 0.0, 0.0}, goal, 30.0);
+  REQUIRE(r.status == LocalStatus::arrived);
+  CHECK(norm(position(r.pose) - position(goal)) <= 0.03);
+  CHECK(r.min_clearance >= 0.05);
+}
+
+TEST_CASE("points inside the body (stale memory, a person walked through) neither block nor hold it",
+          "[control][follow]") {
+  // A clear corridor ahead, and a line of remembered points running through the body and out past
+  // its rear-left corner (hospital_crowd seed 8 stood on such a line in L3's doorway).
+  KinematicWorld world;
+  world.walls = {{{-1.0, -0.75}, {6.0, -0.75}}, {{-1.0, 0.75}, {6.0, 0.75}}};
+  LocalPlanner lp;
+  lp.set_path(straight_path({0.0, 0.0}, {3.0, 0.0}, 0.0));
+  static Vec2 pts[1100];
+  Pose2 pose{0.0, 0.0, 0.0};
+  Twist vel;
+  double travelled = 0.0;
+  for (int k = 0; k < 40; ++k) {  // 2 s
+    uint32_t n = world.scan(pose, pts, 1024);
+    // The line is fixed in the map; in the robot frame it moves back as the robot moves on.
+    for (int i = 0; i < 8; ++i) pts[n++] = transform(inverse(pose), Vec2{-0.02 - 0.025 * i, 0.02 + 0.01 * i});
+    LocalInput in;
+    in.pose = pose;
+    in.velocity = vel;
+    in.goal = {3.0, 0.0, 0.0};
+    in.points = pts;
+    in.point_count = n;
+    in.dt = 0.05;
+    const LocalOutput out = lp.step(in);
+    vel = out.cmd;
+    const Pose2 next = advance(pose, vel, 0.05);
+    travelled += norm(position(next) - position(pose));
+    pose = next;
+  }
+  CHECK(travelled > 0.3);
+}
+
 TEST_CASE("a dynamic object within 0.8 m caps the speed at 0.3 m/s", "[control][dynamic]") {
   KinematicWorld world;
   world.walls = {{{-1.0, -1.5}, {8.0, -1.5}}, {{-1.0, 1.5}, {8.0, 1.5}}};
