@@ -41,7 +41,7 @@ class ScanMemory {
   void update(const Pose2& laser_pose, const msgs::LaserScan& scan, double now_s) noexcept;
   void clear() noexcept { count_ = 0; }
   uint32_t size() const noexcept { return count_; }
-  uint32_t moving() const noexcept;  // how many of the points are moving returns
+  uint32_t moving() const noexcept;                            // how many of the points are moving returns
   const Vec2* points() const noexcept { return pts_.data(); }  // map frame
 
   // Appends the remembered points in the blind sector of the robot at `pose` (robot frame).
@@ -65,7 +65,7 @@ class ScanMemory {
   uint32_t count_ = 0;
   std::vector<Vec2> pts_;
   std::vector<double> stamps_;
-  std::vector<uint8_t> moving_;  // 1: a moving return
+  std::vector<uint8_t> moving_;        // 1: a moving return
   std::vector<Reference> references_;  // two when moving returns are on
   uint32_t newest_reference_ = 0;
   std::vector<int32_t> table_;       // open addressing: point index or -1
